@@ -1,0 +1,128 @@
+cmake_minimum_required(VERSION 3.18)
+project(sloshing_vessel_sim LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SVS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SVS_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
+option(SVS_WERROR "Treat warnings in project code as errors" OFF)
+
+# Warnings for project code only (set per target, never globally).
+set(SVS_WARNINGS -Wall -Wextra -Wpedantic)
+if(SVS_WERROR)
+  list(APPEND SVS_WARNINGS -Werror)
+endif()
+if(SVS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp std_msgs geometry_msgs std_srvs tf2 tf2_ros tf2_geometry_msgs message_generation)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_path(CERF_INCLUDE_DIR cerf.h REQUIRED)
+find_library(CERF_LIBRARY cerf REQUIRED)
+
+add_message_files(FILES WaveProfile.msg SeaState.msg)
+add_service_files(FILES SetSeaState.srv)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES svs_core
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs std_srvs tf2 tf2_ros message_runtime)
+
+# ---------------------------------------------------------------------------------------------
+# Core: ROS-free solver library (Eigen, std, libcerf). Its tests link only this target.
+add_library(svs_core
+  src/core/bem/cerf_bridge.c
+  src/core/bem/transient_green_function.cpp
+  src/core/common/config_error.cpp
+  src/core/diagnostics/record_statistics.cpp
+  src/core/simulation/scenario_config.cpp
+  src/core/waves/incident_wave_field.cpp
+  src/core/waves/sea_state.cpp
+  src/core/waves/sea_state_params.cpp
+  src/core/waves/wave_spectrum.cpp)
+target_include_directories(svs_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_include_directories(svs_core SYSTEM PUBLIC ${CERF_INCLUDE_DIR})
+target_link_libraries(svs_core PUBLIC Eigen3::Eigen ${CERF_LIBRARY})
+target_compile_options(svs_core PRIVATE ${SVS_WARNINGS})
+set_target_properties(svs_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Offline tooling: YAML scenarios and the command-line runner (no ROS).
+add_library(svs_tools
+  src/tools/wave_run.cpp
+  src/tools/yaml_param_source.cpp)
+target_link_libraries(svs_tools PUBLIC svs_core yaml-cpp)
+target_compile_options(svs_tools PRIVATE ${SVS_WARNINGS})
+
+add_executable(vessel_sim src/tools/vessel_sim_main.cpp)
+target_link_libraries(vessel_sim PRIVATE svs_tools)
+target_compile_options(vessel_sim PRIVATE ${SVS_WARNINGS})
+
+# ---------------------------------------------------------------------------------------------
+# ROS layer: parameters -> core config, core -> messages. No physics here.
+add_library(svs_ros
+  src/ros/ros_param_source.cpp
+  src/ros/sea_state_conversions.cpp
+  src/ros/vessel_sim_node.cpp)
+target_include_directories(svs_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(svs_ros PUBLIC svs_core ${catkin_LIBRARIES})
+target_compile_options(svs_ros PRIVATE ${SVS_WARNINGS})
+add_dependencies(svs_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+add_executable(vessel_sim_node src/nodes/vessel_sim_node_main.cpp)
+target_link_libraries(vessel_sim_node PRIVATE svs_ros)
+target_compile_options(vessel_sim_node PRIVATE ${SVS_WARNINGS})
+
+# The command-line runner is also reachable as `rosrun sloshing_vessel_sim vessel_sim`.
+set_target_properties(vessel_sim vessel_sim_node PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# ---------------------------------------------------------------------------------------------
+# Benchmarks (not part of the test run).
+if(SVS_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_waves bench/bench_waves.cpp)
+    target_link_libraries(bench_waves PRIVATE svs_core benchmark::benchmark)
+    target_compile_options(bench_waves PRIVATE ${SVS_WARNINGS})
+  endif()
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Tests: gtest for the core (links svs_core only), gtest for the tools, rostest for the node.
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_core
+    test/core/test_record_statistics.cpp
+    test/core/test_sea_state.cpp
+    test/core/test_transient_green_function.cpp
+    test/core/test_wave_kinematics.cpp
+    test/core/test_wave_spectrum.cpp)
+  target_link_libraries(test_core svs_core gtest_main)
+  target_compile_options(test_core PRIVATE ${SVS_WARNINGS})
+
+  catkin_add_gtest(test_tools test/tools/test_scenario_yaml.cpp)
+  target_link_libraries(test_tools svs_tools gtest_main)
+  target_compile_options(test_tools PRIVATE ${SVS_WARNINGS})
+  target_compile_definitions(test_tools PRIVATE
+    SVS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    SVS_VESSEL_SIM="$<TARGET_FILE:vessel_sim>")
+
+  find_package(rostest REQUIRED)
+  add_rostest(test/ros/wave_node.test DEPENDENCIES vessel_sim_node)
+  add_rostest(test/ros/bad_config.test DEPENDENCIES vessel_sim_node)
+endif()
+
+install(TARGETS vessel_sim vessel_sim_node
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,39 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+#include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
+
+#include <cmath>
+
+#include "sloshing_vessel_sim/core/waves/sea_state_params.hpp"
+
+namespace svs {
+
+void ScenarioConfig::validate(ConfigErrors& errors) const {
+  errors.requireInRange("gravity", gravity_m_s2, 1.0, 30.0, "m/s^2");
+  errors.requireAboveAtMost("simulation.duration", duration_s, 0.0, 1e6, "s");
+  errors.requireAboveAtMost("simulation.time_step", time_step_s, 0.0, 1.0, "s");
+  if (wave_probes_y_m.size() > 64)
+    errors.add("output.wave_probes_y", "has " + std::to_string(wave_probes_y_m.size()) +
+                                           " entries; at most 64 are allowed");
+  for (std::size_t i = 0; i < wave_probes_y_m.size(); ++i)
+    errors.requireInRange("output.wave_probes_y[" + std::to_string(i) + "]", wave_probes_y_m[i],
+                          -1e4, 1e4, "m");
+}
+
+ScenarioConfig loadScenarioConfig(ParamSource& p) {
+  ScenarioConfig c;
+  ConfigErrors& errors = p.errors();
+  c.gravity_m_s2 = p.getDouble("gravity", c.gravity_m_s2);
+  c.duration_s = p.getDouble("simulation.duration", c.duration_s);
+  c.time_step_s = p.getDouble("simulation.time_step", c.time_step_s);
+  if (p.has("output.wave_probes_y")) c.wave_probes_y_m = p.getList("output.wave_probes_y");
+  SeaStateConfig wave_defaults;
+  wave_defaults.gravity_m_s2 = c.gravity_m_s2;
+  c.waves = loadSeaStateConfig(p, "waves", wave_defaults, errors);
+  c.validate(errors);
+  for (const auto& key : p.unusedKeys())
+    errors.add(key, "unknown key (misspelt, or not used by this version)");
+  errors.throwIfAny();
+  return c;
+}
+
+}  // namespace svs

@@ -1,0 +1,151 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+#include "sloshing_vessel_sim/ros/ros_param_source.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace svs_ros {
+namespace {
+
+std::string rosName(std::string key) {
+  std::replace(key.begin(), key.end(), '.', '/');
+  return key;
+}
+
+bool asNumber(XmlRpc::XmlRpcValue& v, double* out) {
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+    *out = static_cast<double>(v);
+    return true;
+  }
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) {
+    *out = static_cast<int>(v);
+    return true;
+  }
+  return false;
+}
+
+std::string describe(XmlRpc::XmlRpcValue& v) {
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeString:
+      return "'" + static_cast<std::string>(v) + "'";
+    case XmlRpc::XmlRpcValue::TypeArray:
+      return "a list";
+    case XmlRpc::XmlRpcValue::TypeStruct:
+      return "a mapping";
+    default:
+      return v.toXml();
+  }
+}
+
+}  // namespace
+
+bool RosParamSource::fetch(const std::string& key, XmlRpc::XmlRpcValue* value) {
+  if (!nh_.getParam(rosName(key), *value)) return false;
+  used_.insert(key);
+  return true;
+}
+
+bool RosParamSource::has(const std::string& key) {
+  XmlRpc::XmlRpcValue v;
+  return fetch(key, &v);
+}
+
+double RosParamSource::getDouble(const std::string& key, double fallback) {
+  XmlRpc::XmlRpcValue v;
+  if (!fetch(key, &v)) return fallback;
+  double d;
+  if (asNumber(v, &d)) return d;
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeString && static_cast<std::string>(v) == "nan")
+    return std::numeric_limits<double>::quiet_NaN();
+  errors_.add(key, "expected a number, got " + describe(v));
+  return fallback;
+}
+
+long long RosParamSource::getInt(const std::string& key, long long fallback) {
+  XmlRpc::XmlRpcValue v;
+  if (!fetch(key, &v)) return fallback;
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(v);
+  // Large seeds arrive as strings or doubles from YAML; accept whole numbers.
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+    const double d = static_cast<double>(v);
+    if (d == static_cast<double>(static_cast<long long>(d))) return static_cast<long long>(d);
+  }
+  errors_.add(key, "expected an integer, got " + describe(v));
+  return fallback;
+}
+
+bool RosParamSource::getBool(const std::string& key, bool fallback) {
+  XmlRpc::XmlRpcValue v;
+  if (!fetch(key, &v)) return fallback;
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeBoolean) return static_cast<bool>(v);
+  errors_.add(key, "expected true or false, got " + describe(v));
+  return fallback;
+}
+
+std::string RosParamSource::getString(const std::string& key, const std::string& fallback) {
+  XmlRpc::XmlRpcValue v;
+  if (!fetch(key, &v)) return fallback;
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeString) return static_cast<std::string>(v);
+  errors_.add(key, "expected a string, got " + describe(v));
+  return fallback;
+}
+
+std::vector<double> RosParamSource::getList(const std::string& key) {
+  std::vector<double> out;
+  XmlRpc::XmlRpcValue v;
+  if (!fetch(key, &v)) return out;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray) {
+    errors_.add(key, "expected a list of numbers, got " + describe(v));
+    return out;
+  }
+  for (int i = 0; i < v.size(); ++i) {
+    double d;
+    if (asNumber(v[i], &d))
+      out.push_back(d);
+    else
+      errors_.add(key + "[" + std::to_string(i) + "]", "expected a number, got " + describe(v[i]));
+  }
+  return out;
+}
+
+std::vector<std::vector<double>> RosParamSource::getTable(const std::string& key) {
+  std::vector<std::vector<double>> out;
+  XmlRpc::XmlRpcValue v;
+  if (!fetch(key, &v)) return out;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray) {
+    errors_.add(key, "expected a list of rows, got " + describe(v));
+    return out;
+  }
+  for (int i = 0; i < v.size(); ++i) {
+    const std::string rk = key + "[" + std::to_string(i) + "]";
+    if (v[i].getType() != XmlRpc::XmlRpcValue::TypeArray) {
+      errors_.add(rk, "expected a row of numbers, got " + describe(v[i]));
+      continue;
+    }
+    std::vector<double> row;
+    for (int j = 0; j < v[i].size(); ++j) {
+      double d;
+      if (asNumber(v[i][j], &d))
+        row.push_back(d);
+      else
+        errors_.add(rk, "expected a number, got " + describe(v[i][j]));
+    }
+    out.push_back(row);
+  }
+  return out;
+}
+
+std::vector<std::string> RosParamSource::unusedKeys() const {
+  std::vector<std::string> names, unused;
+  if (!nh_.getParamNames(names)) return unused;
+  const std::string ns = nh_.getNamespace() + "/";
+  for (const auto& full : names) {
+    if (full.compare(0, ns.size(), ns) != 0) continue;
+    std::string key = full.substr(ns.size());
+    std::replace(key.begin(), key.end(), '/', '.');
+    if (!used_.count(key)) unused.push_back(key);
+  }
+  return unused;
+}
+
+}  // namespace svs_ros

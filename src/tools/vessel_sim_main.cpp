@@ -1,0 +1,96 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+// vessel_sim: the offline command-line runner (no ROS master needed).
+//
+//   vessel_sim run SCENARIO.yaml [--duration S] [--out DIR] [--set dotted.key=value]...
+//   vessel_sim check SCENARIO.yaml [--set dotted.key=value]...
+//
+// Exit codes: 0 success, 1 runtime failure, 2 bad usage or invalid scenario.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "sloshing_vessel_sim/core/common/config_error.hpp"
+#include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
+#include "sloshing_vessel_sim/tools/wave_run.hpp"
+#include "sloshing_vessel_sim/tools/yaml_param_source.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage:\n"
+    "  vessel_sim run SCENARIO.yaml [--duration S] [--out DIR] [--set dotted.key=value]...\n"
+    "  vessel_sim check SCENARIO.yaml [--set dotted.key=value]...\n";
+
+struct Args {
+  std::string command, scenario, out_dir = "out";
+  std::vector<std::string> overrides;
+  bool ok = true;
+  std::string error;
+};
+
+Args parseArgs(int argc, char** argv) {
+  Args a;
+  if (argc < 3) {
+    a.ok = false;
+    a.error = "expected a command and a scenario file";
+    return a;
+  }
+  a.command = argv[1];
+  a.scenario = argv[2];
+  for (int i = 3; i < argc; ++i) {
+    const std::string flag = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (flag == "--set" && has_value) {
+      a.overrides.push_back(argv[++i]);
+    } else if (flag == "--duration" && has_value && a.command == "run") {
+      a.overrides.push_back(std::string("simulation.duration=") + argv[++i]);
+    } else if (flag == "--out" && has_value && a.command == "run") {
+      a.out_dir = argv[++i];
+    } else {
+      a.ok = false;
+      a.error = "unexpected or incomplete argument '" + flag + "'";
+      return a;
+    }
+  }
+  if (a.command != "run" && a.command != "check") {
+    a.ok = false;
+    a.error = "unknown command '" + a.command + "'";
+  }
+  return a;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args args = parseArgs(argc, argv);
+  if (!args.ok) {
+    std::cerr << "vessel_sim: " << args.error << "\n" << kUsage;
+    return 2;
+  }
+  svs::ScenarioConfig scenario;
+  try {
+    auto params = svs::YamlParamSource::fromFile(args.scenario);
+    for (const auto& o : args.overrides) params.applyOverride(o);
+    scenario = svs::loadScenarioConfig(params);
+  } catch (const svs::ConfigError& e) {
+    std::cerr << args.scenario << ": " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "vessel_sim: " << e.what() << "\n";
+    return 2;
+  }
+  for (const auto& w : scenario.waves.warnings("waves")) std::cerr << "warning: " << w << "\n";
+  if (args.command == "check") {
+    std::cout << args.scenario << ": OK\n";
+    return 0;
+  }
+  try {
+    return svs::runWaveScenario(scenario, args.out_dir, std::cout, std::cerr, isatty(2) != 0);
+  } catch (const std::exception& e) {
+    std::cerr << "vessel_sim: run failed: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,140 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+// Scenario files: the shipped defaults load, bad files list every error, overrides apply,
+// and the runner CLI rejects bad input without writing anything and reproduces its output.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
+#include "sloshing_vessel_sim/tools/yaml_param_source.hpp"
+
+namespace svs {
+namespace {
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool exists(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+std::string tempDir(const std::string& name) {
+  const std::string dir = std::string(::testing::TempDir()) + "svs_" + name;
+  std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str());
+  return dir;
+}
+
+TEST(ScenarioYaml, ShippedDefaultLoads) {
+  auto p = YamlParamSource::fromFile(SVS_SOURCE_DIR "/config/default.yaml");
+  const ScenarioConfig c = loadScenarioConfig(p);
+  EXPECT_EQ(c.waves.type, SeaStateType::kIrregular);
+  EXPECT_EQ(c.waves.spectrum.type, SpectrumType::kJonswap);
+  EXPECT_DOUBLE_EQ(c.waves.spectrum.hs_m, 0.04);
+  EXPECT_EQ(c.wave_probes_y_m.size(), 2u);
+}
+
+TEST(ScenarioYaml, EveryErrorIsListedWithKeyValueAndRange) {
+  auto p = YamlParamSource::fromString(R"(
+simulation: {duration: -5, time_step: abc}
+waves:
+  type: regular
+  height: 0.0
+  period: 1.3
+  direcion: 1
+  spectrum: jonswapp
+)");
+  try {
+    loadScenarioConfig(p);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string all = e.what();
+    EXPECT_NE(all.find("simulation.time_step: expected a number, got 'abc'"), std::string::npos)
+        << all;
+    EXPECT_NE(all.find("simulation.duration: value -5 is outside the allowed range (0, 1000000] s"),
+              std::string::npos)
+        << all;
+    EXPECT_NE(all.find("waves.height: value 0 is outside the allowed range (0, 30] m"),
+              std::string::npos)
+        << all;
+    EXPECT_NE(all.find("waves.spectrum: value 'jonswapp' is not one of"), std::string::npos) << all;
+    EXPECT_NE(all.find("waves.direcion: unknown key"), std::string::npos) << all;
+    EXPECT_EQ(e.errors().size(), 5u) << all;
+  }
+}
+
+TEST(ScenarioYaml, OverridesApplyAndAreValidated) {
+  auto p = YamlParamSource::fromFile(SVS_SOURCE_DIR "/config/default.yaml");
+  p.applyOverride("waves.type=regular");
+  p.applyOverride("waves.height=0.03");
+  p.applyOverride("output.wave_probes_y=[1.0, 2.0, 3.0]");
+  const ScenarioConfig c = loadScenarioConfig(p);
+  EXPECT_EQ(c.waves.type, SeaStateType::kRegular);
+  EXPECT_DOUBLE_EQ(c.waves.height_m, 0.03);
+  EXPECT_EQ(c.wave_probes_y_m, (std::vector<double>{1.0, 2.0, 3.0}));
+
+  auto q = YamlParamSource::fromFile(SVS_SOURCE_DIR "/config/default.yaml");
+  q.applyOverride("waves.gamma=0.5");
+  q.applyOverride("nonsense");
+  try {
+    loadScenarioConfig(q);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.errors().size(), 2u) << e.what();
+  }
+}
+
+TEST(RunnerCli, BadScenarioFailsWithExitTwoAndWritesNothing) {
+  const std::string dir = tempDir("bad");
+  std::ofstream(dir + "/bad.yaml") << "waves: {type: regular, height: -1, period: 0}\n";
+  const std::string cmd = std::string(SVS_VESSEL_SIM) + " run " + dir + "/bad.yaml --out " + dir +
+                          "/out 2>" + dir + "/err.txt";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  const std::string err = readFile(dir + "/err.txt");
+  EXPECT_NE(err.find("waves.height: value -1"), std::string::npos) << err;
+  EXPECT_NE(err.find("waves.period: value 0"), std::string::npos) << err;
+  EXPECT_FALSE(exists(dir + "/out"));
+}
+
+TEST(RunnerCli, SameScenarioAndSeedReproduceIdenticalCsv) {
+  const std::string dir = tempDir("repro");
+  for (const char* run : {"a", "b"}) {
+    const std::string cmd = std::string(SVS_VESSEL_SIM) +
+                            " run " SVS_SOURCE_DIR "/config/default.yaml --duration 30 --out " +
+                            dir + "/" + run + " >/dev/null 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+  }
+  const std::string a = readFile(dir + "/a/timeseries.csv"),
+                    b = readFile(dir + "/b/timeseries.csv");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a.substr(0, a.find('\n')), "t,wave.probe0.eta,wave.probe1.eta");
+  // A different seed gives a different sea.
+  const std::string cmd = std::string(SVS_VESSEL_SIM) +
+                          " run " SVS_SOURCE_DIR
+                          "/config/default.yaml --duration 30 --set waves.seed=2 --out " +
+                          dir + "/c >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_NE(readFile(dir + "/c/timeseries.csv"), a);
+}
+
+TEST(RunnerCli, CheckValidatesOnly) {
+  const std::string cmd =
+      std::string(SVS_VESSEL_SIM) + " check " SVS_SOURCE_DIR "/config/default.yaml >/dev/null 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  const int rc =
+      std::system((std::string(SVS_VESSEL_SIM) + " frobnicate x.yaml 2>/dev/null").c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+}
+
+}  // namespace
+}  // namespace svs
