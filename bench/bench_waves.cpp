@@ -26,7 +26,7 @@ void BM_Kinematics(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * state.range(0) * n);
 }
-BENCHMARK(BM_Kinematics)->Args({1, 64})->Args({200, 64})->Args({200, 256})->Args({1000, 64});
+BENCHMARK(BM_Kinematics)->Args({20, 64})->Args({200, 64})->Args({200, 256})->Args({1000, 64});
 
 }  // namespace
 
