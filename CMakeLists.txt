@@ -42,10 +42,14 @@ catkin_package(
 # ---------------------------------------------------------------------------------------------
 # Core: ROS-free solver library (Eigen, std, libcerf). Its tests link only this target.
 add_library(svs_core
+  src/core/bem/boundary_mesh.cpp
   src/core/bem/cerf_bridge.c
+  src/core/bem/laplace_bem.cpp
+  src/core/bem/quadrature.cpp
   src/core/bem/transient_green_function.cpp
   src/core/common/config_error.cpp
   src/core/diagnostics/record_statistics.cpp
+  src/core/geometry/bspline_curve.cpp
   src/core/simulation/scenario_config.cpp
   src/core/waves/incident_wave_field.cpp
   src/core/waves/sea_state.cpp
@@ -103,6 +107,7 @@ endif()
 # Tests: gtest for the core (links svs_core only), gtest for the tools, rostest for the node.
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_core
+    test/core/test_bspline_curve.cpp
     test/core/test_record_statistics.cpp
     test/core/test_sea_state.cpp
     test/core/test_transient_green_function.cpp
@@ -110,6 +115,11 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_wave_spectrum.cpp)
   target_link_libraries(test_core svs_core gtest_main)
   target_compile_options(test_core PRIVATE ${SVS_WARNINGS})
+
+  # Own executable: it interposes malloc to prove the BEM hot path allocates nothing.
+  catkin_add_gtest(test_bem test/core/test_laplace_bem.cpp)
+  target_link_libraries(test_bem svs_core gtest_main)
+  target_compile_options(test_bem PRIVATE ${SVS_WARNINGS})
 
   catkin_add_gtest(test_tools test/tools/test_scenario_yaml.cpp)
   target_link_libraries(test_tools svs_tools gtest_main)
