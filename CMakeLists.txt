@@ -47,8 +47,13 @@ add_library(svs_core
   src/core/bem/laplace_bem.cpp
   src/core/bem/quadrature.cpp
   src/core/bem/transient_green_function.cpp
+  src/core/body/planar_motion.cpp
   src/core/common/config_error.cpp
   src/core/diagnostics/record_statistics.cpp
+  src/core/flows/linear_sloshing.cpp
+  src/core/flows/tank_config.cpp
+  src/core/flows/tank_flow.cpp
+  src/core/flows/tank_flow_state.cpp
   src/core/geometry/bspline_curve.cpp
   src/core/simulation/scenario_config.cpp
   src/core/waves/incident_wave_field.cpp
@@ -108,8 +113,10 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_core
     test/core/test_bspline_curve.cpp
+    test/core/test_linear_sloshing.cpp
     test/core/test_record_statistics.cpp
     test/core/test_sea_state.cpp
+    test/core/test_tank_flow.cpp
     test/core/test_transient_green_function.cpp
     test/core/test_wave_kinematics.cpp
     test/core/test_wave_spectrum.cpp)

@@ -1,0 +1,61 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+/// @file
+/// Configuration of one tank: shape, liquid, dissipation, numerics (scenario `tanks[]`).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "sloshing_vessel_sim/core/common/config_error.hpp"
+
+namespace svs {
+
+/// A symmetric 45°-or-other chamfer at both lower (or upper) corners: the corner is cut by a
+/// straight edge `width_m` along the horizontal wall and `height_m` up the side wall. 0 = none.
+struct ChamferConfig {
+  double width_m = 0.0;   ///< [m], [0, breadth/2)
+  double height_m = 0.0;  ///< [m], [0, height)
+  bool present() const { return width_m > 0.0 && height_m > 0.0; }
+};
+
+enum class DissipationMode {
+  kNone,          ///< inviscid walls
+  kMu,            ///< porous-wall coefficient μ given [s/m] (method.md §5)
+  kDampingRatio,  ///< target first-mode damping ratio ζ₁; μ from the rectangular-tank formula
+};
+
+/// Numerical resolution of a tank's BEM.
+struct TankNumerics {
+  int free_surface_nodes = 33;       ///< markers on the free surface, [9, 401]
+  double wall_spacing_factor = 1.0;  ///< wall node spacing / free-surface spacing, [0.25, 4]
+  int min_wall_nodes = 5;            ///< nodes on each side wall at least, [3, 200]
+  int regrid_interval = 4;           ///< steps between arc-length redistributions, [1, 10000]
+  int bspline_order = 4;             ///< panel order (4 = cubic), [2, 8]
+};
+
+struct TankConfig {
+  std::string name = "tank";
+  /// Body-frame position of the tank's bottom centre (the tank frame origin) [m].
+  Eigen::Vector2d position_B = Eigen::Vector2d(0.0, -0.3);
+  double breadth_m = 1.73;         ///< inner breadth l [m], (0, 200]
+  double height_m = 1.0;           ///< inner height (bottom to roof) [m], (0, 200]
+  double fill_depth_m = 0.6;       ///< calm liquid depth h [m], inside the vertical side walls
+  double liquid_density = 1000.0;  ///< ρ_l [kg/m³], [1, 20000]
+  ChamferConfig lower_chamfer, upper_chamfer;
+  DissipationMode dissipation = DissipationMode::kNone;
+  double mu_s_m = 0.0;             ///< porous-wall μ [s/m] (kMu), [0, 1]
+  double damping_ratio = 0.0;      ///< target ζ₁ [-] (kDampingRatio), [0, 0.2]
+  std::vector<double> probes_y_m;  ///< wave gauges, tank-frame y [m], inside the tank
+  TankNumerics numerics;
+
+  /// Appends one message per bad field (keys `prefix`.name).
+  void validate(const std::string& prefix, ConfigErrors& errors) const;
+  /// Height where the vertical side walls end below and above [m].
+  double sideWallBottom() const { return lower_chamfer.present() ? lower_chamfer.height_m : 0.0; }
+  double sideWallTop() const {
+    return upper_chamfer.present() ? height_m - upper_chamfer.height_m : height_m;
+  }
+};
+
+}  // namespace svs

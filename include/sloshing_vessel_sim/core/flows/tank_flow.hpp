@@ -1,0 +1,157 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+/// @file
+/// Fully nonlinear potential-flow sloshing in a moving tank (method.md §3, §5;
+/// docs/tank_flow.md for every equation referenced as (T·)).
+///
+/// Each call to evaluate() is one boundary-element stage: the liquid boundary is rebuilt from
+/// the free-surface markers (free surface, side walls up to the contact points, bottom,
+/// chamfers), assembled and factorised once, and the Φ problem solved; the marker and Φ rates
+/// follow (T6), (T7). loads() then solves the Φ_t problem with the same factorisation for the
+/// body-acceleration-free part and for the three unit accelerations (mode decomposition), and
+/// integrates the wall pressure (T4) into a liquid force and moment that are affine in the body
+/// accelerations — the form the ISITIMFB coupler needs.
+///
+/// The free-surface markers are stored left to right (tank-frame y increasing); marker 0 is the
+/// contact point on the −y wall, marker N−1 the one on the +y wall.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sloshing_vessel_sim/core/bem/laplace_bem.hpp"
+#include "sloshing_vessel_sim/core/flows/tank_config.hpp"
+#include "sloshing_vessel_sim/core/flows/tank_frame.hpp"
+
+namespace svs {
+
+struct TankFlowImpl;  // private data (src/core/flows/tank_flow_impl.hpp)
+
+/// Free-surface state: marker positions (tank frame, 2 × N) and Φ at the markers.
+struct TankState {
+  Eigen::Matrix2Xd markers;
+  Eigen::VectorXd phi;
+};
+
+/// Rates of the free-surface state (same layout).
+struct TankStateRate {
+  Eigen::Matrix2Xd markers;
+  Eigen::VectorXd phi;
+};
+
+/// Liquid load on the tank, earth frame, about the body origin, affine in the body
+/// accelerations a = (ÿ_o, z̈_o, α̈): f(a) = f0 + df_da · a, f = (F_y [N/m], F_z [N/m],
+/// M_x [N·m/m]). Includes the liquid's weight and inertia.
+struct TankLoads {
+  Eigen::Vector3d f0 = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d df_da = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d at(const Eigen::Vector3d& a) const { return f0 + df_da * a; }
+};
+
+/// Monitored every step (method.md §3).
+struct TankDiagnostics {
+  double volume_m2 = 0;             ///< liquid area [m²/m... per unit length: m²]
+  double volume_error = 0;          ///< (volume − initial) / initial [-]
+  double kinetic_energy_J_m = 0;    ///< ½ρ∮Φ ∂Φ/∂n dS [J/m]
+  double potential_energy_J_m = 0;  ///< ρ g ∫ Z dA [J/m]
+  double eta_wall_neg_m = 0;        ///< elevation above the calm level at the −y wall [m]
+  double eta_wall_pos_m = 0;        ///< at the +y wall [m]
+  double spacing_ratio = 1;         ///< max / min marker spacing [-]
+  double max_slope = 0;             ///< max |dz/dy| of the free surface [-]
+};
+
+/// Events the potential-flow model cannot represent: detected, counted, handled locally.
+struct TankEvents {
+  int roof_contact = 0;            ///< a contact point reached the top of a vertical side wall
+  int wall_crossing = 0;           ///< a marker left the tank and was put back on the wall
+  int steep_crest = 0;             ///< free-surface slope beyond the steepness limit
+  int overturning = 0;             ///< markers out of order in y (the crest overturns): smoothed
+  double first_event_time_s = -1;  ///< time of the first event of any kind, −1 if none
+  int total() const { return roof_contact + wall_crossing + steep_crest + overturning; }
+};
+
+class TankFlow {
+ public:
+  /// @throws ConfigError on an invalid config.
+  TankFlow(const TankConfig& config, double gravity_m_s2);
+  TankFlow(const TankFlow&) = delete;
+  TankFlow& operator=(const TankFlow&) = delete;
+  TankFlow(TankFlow&&) noexcept;
+  TankFlow& operator=(TankFlow&&) noexcept;
+  ~TankFlow();
+
+  const TankConfig& config() const;
+  int numMarkers() const;
+  double dissipationMu() const;  ///< μ actually used [s/m]
+
+  /// Calm liquid at rest (markers evenly spaced on z = h, Φ = 0).
+  TankState calmState() const;
+  /// Free surface z = h + η(y) at rest relative to the tank with Φ(y) given at the markers.
+  TankState initialState(const std::function<double(double)>& eta,
+                         const std::function<double(double)>& phi) const;
+
+  /// One BEM stage at `state` with the tank frame `frame` (its accelerations are not used).
+  /// Fills `rate`. @throws std::runtime_error (with the time) if the BEM fails.
+  void evaluate(const TankState& state, const TankFrame& frame, TankStateRate* rate);
+
+  /// Liquid loads for the last evaluate() (same state and frame): the Φ_t problems with the
+  /// same factorisation. Also stores the wall pressure at `frame`'s accelerations (used for
+  /// the next stage's porous-wall leakage and for output).
+  TankLoads loads(const TankFrame& frame);
+
+  /// Wall pressure [Pa] at the wall nodes of the last loads() call, with their tank-frame
+  /// positions (2 × n), in boundary order.
+  const Eigen::VectorXd& wallPressure() const;
+  const Eigen::Matrix2Xd& wallNodes() const;
+
+  /// Diagnostics of `state` (uses the last evaluate() at that state for the energy).
+  TankDiagnostics diagnostics(const TankState& state, const TankFrame& frame) const;
+
+  /// Sets the reference for TankDiagnostics::volume_error to the volume of `state`.
+  void setReferenceVolume(const TankState& state);
+
+  /// Redistributes markers evenly in arc length along the free-surface spline, Φ with it.
+  void regrid(TankState* state) const;
+
+  /// Checks and repairs `state` after a step (walls, roof, order, steepness), counting events
+  /// at time t [s]. Returns true if anything was repaired.
+  bool enforceConstraints(TankState* state, double t_s);
+  const TankEvents& events() const;
+
+  /// Free-surface elevation above the calm level at tank-frame y (interpolated) [m].
+  double elevationAt(const TankState& state, double y_m) const;
+
+ private:
+  std::unique_ptr<TankFlowImpl> impl_;
+};
+
+/// Steps a tank under prescribed body motion with classical RK4 (method.md §7), with regridding
+/// every `numerics.regrid_interval` steps and constraint repair after every step.
+class PrescribedTankSimulation {
+ public:
+  PrescribedTankSimulation(const TankConfig& config, double gravity_m_s2,
+                           const PrescribedMotion& motion);
+  void setState(const TankState& state, double t_s);
+  /// Advances by dt [s]; returns the number of BEM stages used (4).
+  void step(double dt_s);
+  double time() const { return t_; }
+  const TankState& state() const { return state_; }
+  TankFlow& flow() { return flow_; }
+  /// Loads and diagnostics at the current state and time (one extra BEM stage).
+  TankLoads loads();
+  TankDiagnostics diagnostics();
+
+ private:
+  TankFrame frameAt(double t) const;
+  TankFlow flow_;
+  PrescribedMotion motion_;
+  TankState state_;
+  double t_ = 0;
+  long steps_ = 0;
+  TankStateRate k_[4];
+  TankState stage_;
+};
+
+}  // namespace svs

@@ -1,0 +1,57 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+#include "sloshing_vessel_sim/core/flows/tank_config.hpp"
+
+#include <cmath>
+
+namespace svs {
+
+void TankConfig::validate(const std::string& p, ConfigErrors& e) const {
+  if (name.empty()) e.add(p + ".name", "must not be empty");
+  e.requireInRange(p + ".position[0]", position_B.x(), -1e3, 1e3, "m");
+  e.requireInRange(p + ".position[1]", position_B.y(), -1e3, 1e3, "m");
+  e.requireAboveAtMost(p + ".breadth", breadth_m, 0.0, 200.0, "m");
+  e.requireAboveAtMost(p + ".height", height_m, 0.0, 200.0, "m");
+  e.requireInRange(p + ".liquid_density", liquid_density, 1.0, 20000.0, "kg/m^3");
+  if (!e.empty()) return;  // the checks below need a sane box
+  for (const auto* c : {&lower_chamfer, &upper_chamfer}) {
+    const std::string k = p + (c == &lower_chamfer ? ".chamfers.lower" : ".chamfers.upper");
+    e.requireInRange(k + ".width", c->width_m, 0.0, 0.45 * breadth_m, "m");
+    e.requireInRange(k + ".height", c->height_m, 0.0, 0.45 * height_m, "m");
+    if ((c->width_m > 0.0) != (c->height_m > 0.0))
+      e.add(k, "width and height must both be > 0 (a chamfer) or both 0 (none)");
+  }
+  const double lo = sideWallBottom(), hi = sideWallTop();
+  // The free surface must meet the vertical side walls (docs/tank_flow.md): keep a margin of
+  // 2% of the wall so the contact points start on them.
+  const double margin = 0.02 * (hi - lo);
+  if (!(std::isfinite(fill_depth_m) && fill_depth_m > lo + margin && fill_depth_m < hi - margin))
+    e.add(p + ".fill_depth", "value " + formatValue(fill_depth_m) +
+                                 " is outside the allowed range (" + formatValue(lo + margin) +
+                                 ", " + formatValue(hi - margin) +
+                                 ") m: the calm free surface must meet the vertical side walls");
+  switch (dissipation) {
+    case DissipationMode::kNone:
+      break;
+    case DissipationMode::kMu:
+      e.requireInRange(p + ".dissipation.mu", mu_s_m, 0.0, 1.0, "s/m");
+      break;
+    case DissipationMode::kDampingRatio:
+      e.requireInRange(p + ".dissipation.damping_ratio", damping_ratio, 0.0, 0.2, "");
+      if (lower_chamfer.present() || upper_chamfer.present())
+        e.add(p + ".dissipation.damping_ratio",
+              "is only defined for rectangular tanks (the formula of method.md §5); give "
+              "dissipation.mu for a chamfered tank");
+      break;
+  }
+  for (std::size_t i = 0; i < probes_y_m.size(); ++i)
+    e.requireInRange(p + ".probes_y[" + std::to_string(i) + "]", probes_y_m[i], -0.5 * breadth_m,
+                     0.5 * breadth_m, "m");
+  const std::string n = p + ".numerics";
+  e.requireIntInRange(n + ".free_surface_nodes", numerics.free_surface_nodes, 9, 401);
+  e.requireInRange(n + ".wall_spacing_factor", numerics.wall_spacing_factor, 0.25, 4.0, "");
+  e.requireIntInRange(n + ".min_wall_nodes", numerics.min_wall_nodes, 3, 200);
+  e.requireIntInRange(n + ".regrid_interval", numerics.regrid_interval, 1, 10000);
+  e.requireIntInRange(n + ".bspline_order", numerics.bspline_order, 2, 8);
+}
+
+}  // namespace svs

@@ -1,0 +1,326 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+// Tank flow: one BEM stage (geometry → assembly → factorisation → Φ solve → rates) and the
+// Φ_t problems for the loads. Equations (T·) are those of docs/tank_flow.md.
+#include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "sloshing_vessel_sim/core/bem/quadrature.hpp"
+#include "sloshing_vessel_sim/core/flows/linear_sloshing.hpp"
+#include "tank_flow_impl.hpp"
+
+namespace svs {
+
+namespace {
+
+// Outward normal of a curve at node k: the curve normal (t_z, −t_y).
+Eigen::Vector2d nodeNormal(const BsplineCurve& c, int k) {
+  return c.outwardNormal(c.nodeParameters()[k]);
+}
+
+int nodesFor(double length, double spacing, int minimum) {
+  return std::max(minimum, static_cast<int>(std::lround(length / spacing)) + 1);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Construction: topology and node counts
+// ---------------------------------------------------------------------------------------------
+
+std::vector<BoundarySegmentSpec> TankFlowImpl::buildSegments(const TankConfig& c,
+                                                             TankSegments* ids) {
+  const TankNumerics& num = c.numerics;
+  const double l = c.breadth_m;
+  const double ds = l / (num.free_surface_nodes - 1) * num.wall_spacing_factor;
+  const ChamferConfig& ch = c.lower_chamfer;
+  std::vector<BoundarySegmentSpec> segs;
+  const auto add = [&segs](int n, BoundaryCondition bc, const char* name) {
+    segs.push_back({n, bc, name});
+    return static_cast<int>(segs.size()) - 1;
+  };
+  const int wall_nodes = nodesFor(c.fill_depth_m - c.sideWallBottom(), ds, num.min_wall_nodes);
+  const double chamfer_len = std::hypot(ch.width_m, ch.height_m);
+  ids->bottom = add(nodesFor(l - 2 * ch.width_m, ds, num.min_wall_nodes),
+                    BoundaryCondition::kNeumann, "bottom");
+  ids->chamfer_pos = ch.present() ? add(nodesFor(chamfer_len, ds, 3), BoundaryCondition::kNeumann,
+                                        "lower chamfer +y")
+                                  : -1;
+  ids->wall_pos = add(wall_nodes, BoundaryCondition::kNeumann, "wall +y");
+  ids->free_surface = add(num.free_surface_nodes, BoundaryCondition::kDirichlet, "free surface");
+  ids->wall_neg = add(wall_nodes, BoundaryCondition::kNeumann, "wall -y");
+  ids->chamfer_neg = ch.present() ? add(nodesFor(chamfer_len, ds, 3), BoundaryCondition::kNeumann,
+                                        "lower chamfer -y")
+                                  : -1;
+  ids->walls.clear();
+  for (int s = 0; s < static_cast<int>(segs.size()); ++s)
+    if (s != ids->free_surface) ids->walls.push_back(s);
+  return segs;
+}
+
+static LaplaceBemConfig bemConfigFor(const TankConfig& c) {
+  LaplaceBemConfig b;
+  b.curve.order = c.numerics.bspline_order;
+  b.compute_residual = false;  // hot path: the residual costs O(N²) per solve
+  return b;
+}
+
+static const TankConfig& validated(const TankConfig& c, double g) {
+  ConfigErrors e;
+  c.validate("tank", e);
+  e.requireInRange("gravity", g, 1.0, 30.0, "m/s^2");
+  e.throwIfAny();
+  return c;
+}
+
+TankFlowImpl::TankFlowImpl(const TankConfig& c, double gravity)
+    : cfg(validated(c, gravity)),
+      g(gravity),
+      model(bemConfigFor(cfg), buildSegments(cfg, &seg)),
+      mesh(makeBoundaryMesh(model)),
+      data(model) {
+  n_fs = cfg.numerics.free_surface_nodes;
+  // Bernoulli constant: heights are measured from the calm free surface at rest, so Φ has no
+  // secular drift −g Z t (the pressure is unchanged: p = 0 on the free surface either way).
+  z_ref = cfg.position_B.y() + cfg.fill_depth_m;
+  const int np = model.numPhi(), nq = model.numQ();
+  phi.setZero(np);
+  q.setZero(nq);
+  phit.setZero(np);
+  qt.setZero(nq);
+  for (int k = 0; k < 3; ++k) {
+    phit_mode[k].setZero(np);
+    qt_mode[k].setZero(nq);
+  }
+  grad_fs.setZero(2, n_fs);
+  grad_wall.setZero(2, nq);
+  x_wall.setZero(2, nq);
+  n_wall.setZero(2, nq);
+  w_area.setZero(nq);
+  w_fy.setZero(nq);
+  w_fz.setZero(nq);
+  w_mx.setZero(nq);
+  p_d.setZero(nq);
+  q_d.setZero(nq);
+  pressure.setZero(nq);
+  const int nmax = model.maxNodesPerSegment();
+  dphids.setZero(nmax);
+  nodal.setZero(nmax);
+  coef.setZero(4, nmax);
+  line_nodes.setZero(2, nmax);
+  fs_nodes.setZero(2, n_fs);
+  switch (cfg.dissipation) {
+    case DissipationMode::kNone:
+      mu = 0.0;
+      break;
+    case DissipationMode::kMu:
+      mu = cfg.mu_s_m;
+      break;
+    case DissipationMode::kDampingRatio:
+      mu = porousWallCoefficientForDampingRatio(cfg.damping_ratio, cfg.breadth_m, cfg.fill_depth_m,
+                                                g);
+      break;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Geometry stage
+// ---------------------------------------------------------------------------------------------
+
+void TankFlowImpl::setLine(int s, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const int n = model.numNodes(s);
+  auto nodes = line_nodes.leftCols(n);  // preallocated for the largest segment
+  for (int k = 0; k < n; ++k) nodes.col(k) = a + (b - a) * (static_cast<double>(k) / (n - 1));
+  mesh.setSegmentNodes(s, nodes);
+}
+
+void TankFlowImpl::layout(const TankState& st) {
+  const double l = cfg.breadth_m, half = 0.5 * l;
+  const ChamferConfig& ch = cfg.lower_chamfer;
+  const double zb = cfg.sideWallBottom();
+  const Eigen::Vector2d bl(-half + ch.width_m, 0.0), br(half - ch.width_m, 0.0);
+  const Eigen::Vector2d wr(half, zb), wl(-half, zb);
+  const Eigen::Vector2d cr = st.markers.col(n_fs - 1), cl = st.markers.col(0);
+  setLine(seg.bottom, bl, br);
+  if (seg.chamfer_pos >= 0) setLine(seg.chamfer_pos, br, wr);
+  setLine(seg.wall_pos, wr, Eigen::Vector2d(half, cr.y()));
+  for (int k = 0; k < n_fs; ++k) fs_nodes.col(k) = st.markers.col(n_fs - 1 - k);
+  fs_nodes.col(0).x() = half;  // contact points exactly on the walls
+  fs_nodes.col(n_fs - 1).x() = -half;
+  mesh.setSegmentNodes(seg.free_surface, fs_nodes);
+  setLine(seg.wall_neg, Eigen::Vector2d(-half, cl.y()), wl);
+  if (seg.chamfer_neg >= 0) setLine(seg.chamfer_neg, wl, bl);
+}
+
+void TankFlowImpl::wallWeights(const TankFrame& frame) {
+  // Per wall node i: ∫ L_i ds, ∫ L_i n_y ds, ∫ L_i n_z ds, ∫ L_i (r_B × n) ds, with L_i the
+  // cardinal functions of the segment's B-spline (the same representation the BEM uses).
+  const QuadratureRule& gl = gaussLegendre(6);
+  BsplineBasisValues b;
+  for (int s : seg.walls) {
+    const BsplineCurve& c = mesh.curve(s);
+    const int n = c.numNodes(), off = model.qOffset(s);
+    coef.setZero();
+    for (int e = 0; e < c.numSpans(); ++e) {
+      const double u0 = c.spanBegin(e), u1 = c.spanEnd(e);
+      for (int gp = 0; gp < gl.size(); ++gp) {
+        const double u = u0 + (u1 - u0) * gl.nodes[gp];
+        c.basisInSpan(e, u, 0, &b);
+        const Eigen::Vector2d x = c.point(u), nrm = c.outwardNormal(u);
+        const double jw = gl.weights[gp] * (u1 - u0) * c.derivative(u).norm();
+        const Eigen::Vector2d rb = frame.bodyPoint(x);
+        const double f[4] = {1.0, nrm.x(), nrm.y(), rb.x() * nrm.y() - rb.y() * nrm.x()};
+        for (int j = 0; j < b.count; ++j)
+          for (int r = 0; r < 4; ++r) coef(r, b.first + j) += jw * f[r] * b.d[0][j];
+      }
+    }
+    // Node weights = Cᵀ (coefficient weights).
+    const Eigen::MatrixXd& C = c.cardinalMatrix();
+    for (int i = 0; i < n; ++i) {
+      w_area[off + i] = coef.row(0).head(n).dot(C.col(i));
+      w_fy[off + i] = coef.row(1).head(n).dot(C.col(i));
+      w_fz[off + i] = coef.row(2).head(n).dot(C.col(i));
+      w_mx[off + i] = coef.row(3).head(n).dot(C.col(i));
+      x_wall.col(off + i) = c.nodes().col(i);
+      n_wall.col(off + i) = nodeNormal(c, i);
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Φ problem and rates (T5)–(T7)
+// ---------------------------------------------------------------------------------------------
+
+void TankFlowImpl::evaluate(const TankState& st, const TankFrame& frame, TankStateRate* rate) {
+  layout(st);
+  assembleInfluenceMatrices(model, mesh, &data);
+  const BemFactorisationReport fr = factoriseSystem(model, &data);
+  if (!fr.ok) throw std::runtime_error(std::string("tank BEM factorisation failed: ") + fr.message);
+  wallWeights(frame);
+
+  // Porous-wall leakage q_d = (μ/ρ)(p_d − p̄_d) from the last stage's p_d (lagged one stage,
+  // docs/tank_flow.md §Dissipation); the mean uses this geometry's weights, so ∫ q_d dS = 0.
+  if (mu > 0.0) {
+    double area = 0.0, mean = 0.0;
+    for (int s : seg.walls)
+      for (int k = 0; k < model.numNodes(s); ++k) {
+        const int i = model.qIndex(s, k);
+        area += w_area[i];
+        mean += w_area[i] * p_d[i];
+      }
+    mean /= area;
+    for (int s : seg.walls)
+      for (int k = 0; k < model.numNodes(s); ++k) {
+        const int i = model.qIndex(s, k);
+        q_d[i] = mu / cfg.liquid_density * (p_d[i] - mean);
+      }
+  }
+
+  for (int k = 0; k < n_fs; ++k) phi[model.phiIndex(seg.free_surface, k)] = st.phi[n_fs - 1 - k];
+  for (int s : seg.walls)
+    for (int k = 0; k < model.numNodes(s); ++k) {
+      const int i = model.qIndex(s, k);
+      q[i] = frame.velocity(x_wall.col(i)).dot(n_wall.col(i)) + q_d[i];  // (T5)
+    }
+  const BemSolveReport sr = solveBoundaryValues(model, &data, phi, q);
+  if (!sr.ok) throw std::runtime_error(std::string("tank BEM solve failed: ") + sr.message);
+
+  // Free-surface gradient ∇Φ = Φ_s t + Φ_n n at the nodes (BEM order: +y wall → −y wall).
+  const BsplineCurve& fc = mesh.curve(seg.free_surface);
+  for (int k = 0; k < n_fs; ++k) nodal[k] = phi[model.phiIndex(seg.free_surface, k)];
+  dphids.head(n_fs).noalias() = fc.nodeArcDerivativeMatrix() * nodal.head(n_fs);
+  rate->markers.resize(2, n_fs);
+  rate->phi.resize(n_fs);
+  for (int k = 0; k < n_fs; ++k) {
+    const double u = fc.nodeParameters()[k];
+    const Eigen::Vector2d t = fc.unitTangent(u), nrm(t.y(), -t.x());
+    const Eigen::Vector2d grad = dphids[k] * t + q[model.qIndex(seg.free_surface, k)] * nrm;
+    const int i = n_fs - 1 - k;
+    const Eigen::Vector2d x = fs_nodes.col(k), ve = frame.velocity(x);
+    Eigen::Vector2d w = grad - ve;             // (T6)
+    if (i == 0 || i == n_fs - 1) w.x() = 0.0;  // contact points slide on the walls
+    rate->markers.col(i) = w;
+    rate->phi[i] = ve.dot(grad) - 0.5 * grad.squaredNorm() - g * (frame.earthHeight(x) - z_ref) +
+                   w.dot(grad);  // (T7)
+    grad_fs.col(i) = grad;
+  }
+
+  // Wall gradients (for the pressure): tangential derivative of the wall Φ + the normal flux.
+  for (int s : seg.walls) {
+    const BsplineCurve& c = mesh.curve(s);
+    const int n = c.numNodes();
+    for (int k = 0; k < n; ++k) nodal[k] = phi[model.phiIndex(s, k)];
+    dphids.head(n).noalias() = c.nodeArcDerivativeMatrix() * nodal.head(n);
+    for (int k = 0; k < n; ++k) {
+      const int i = model.qIndex(s, k);
+      const Eigen::Vector2d t = c.unitTangent(c.nodeParameters()[k]);
+      grad_wall.col(i) = dphids[k] * t + q[i] * n_wall.col(i);
+    }
+  }
+  evaluated = true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Φ_t problems and loads (T4), (T8)
+// ---------------------------------------------------------------------------------------------
+
+TankLoads TankFlowImpl::loads(const TankFrame& frame) {
+  if (!evaluated) throw std::logic_error("TankFlow::loads called before evaluate");
+  const double rho = cfg.liquid_density;
+  // Body-acceleration-free part: Dirichlet from p = 0, Neumann from (T2) at a = 0. The rate
+  // of the porous leakage, ∂q_d/∂t, is neglected (docs/tank_flow.md §Dissipation).
+  for (int k = 0; k < n_fs; ++k) {
+    const int i = n_fs - 1 - k;
+    const Eigen::Vector2d x = fs_nodes.col(k), grad = grad_fs.col(i);
+    phit[model.phiIndex(seg.free_surface, k)] =
+        frame.velocity(x).dot(grad) - 0.5 * grad.squaredNorm() - g * (frame.earthHeight(x) - z_ref);
+    for (int m = 0; m < 3; ++m) phit_mode[m][model.phiIndex(seg.free_surface, k)] = 0.0;
+  }
+  const Eigen::Vector2d a_vel = frame.accelerationAtZeroBodyAcceleration();
+  for (int s : seg.walls)
+    for (int k = 0; k < model.numNodes(s); ++k) {
+      const int i = model.qIndex(s, k);
+      qt[i] = a_vel.dot(n_wall.col(i));
+      for (int m = 0; m < 3; ++m)
+        qt_mode[m][i] = frame.accelerationMode(m, x_wall.col(i)).dot(n_wall.col(i));
+    }
+  solveBoundaryValues(model, &data, phit, qt);
+  for (int m = 0; m < 3; ++m) solveBoundaryValues(model, &data, phit_mode[m], qt_mode[m]);
+
+  TankLoads out;
+  Eigen::Vector3d fb0 = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d fbk = Eigen::Matrix3d::Zero();  // column m: body-axes load per unit a_m
+  // Actual body accelerations of `frame` for the stored pressure: a = (ÿ, z̈, α̈).
+  const Eigen::Vector3d a = frame.bodyAccelerations();
+  for (int s : seg.walls)
+    for (int k = 0; k < model.numNodes(s); ++k) {
+      const int i = model.qIndex(s, k);
+      const int p = model.phiIndex(s, k);
+      const Eigen::Vector2d x = x_wall.col(i), grad = grad_wall.col(i);
+      const double z = frame.earthHeight(x) - z_ref;
+      const double p0 = -rho * (phit[p] - frame.velocity(x).dot(grad) + 0.5 * grad.squaredNorm() +
+                                g * z);  // (T4)
+      const Eigen::Vector3d w(w_fy[i], w_fz[i], w_mx[i]);
+      fb0 += p0 * w;
+      double pa = p0;
+      for (int m = 0; m < 3; ++m) {
+        const double pm = -rho * phit_mode[m][p];
+        fbk.col(m) += pm * w;
+        pa += pm * a[m];
+      }
+      pressure[i] = pa;
+      p_d[i] = pa + rho * g * z;  // hydrodynamic part, for the next stage's leakage
+    }
+  // Body axes → earth axes for the force; the moment about o is the same in both.
+  const auto toEarth = [&frame](const Eigen::Vector3d& f) {
+    const Eigen::Vector2d fe = frame.toEarth(f.head<2>());
+    return Eigen::Vector3d(fe.x(), fe.y(), f.z());
+  };
+  out.f0 = toEarth(fb0);
+  for (int m = 0; m < 3; ++m) out.df_da.col(m) = toEarth(fbk.col(m));
+  return out;
+}
+
+}  // namespace svs

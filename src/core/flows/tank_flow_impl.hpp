@@ -1,0 +1,61 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+// Private: the data behind TankFlow (Pinocchio-style Model/Data: the BEM model is the constant
+// topology, everything else is preallocated scratch reused every stage).
+#pragma once
+
+#include <vector>
+
+#include "sloshing_vessel_sim/core/bem/laplace_bem.hpp"
+#include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
+
+namespace svs {
+
+/// Segment indices of the liquid boundary, counter-clockwise: bottom, lower chamfer +y,
+/// wall +y (up to the contact), free surface (+y → −y), wall −y (down), lower chamfer −y.
+struct TankSegments {
+  int bottom = -1, chamfer_pos = -1, wall_pos = -1, free_surface = -1, wall_neg = -1,
+      chamfer_neg = -1;
+  std::vector<int> walls;  ///< every Neumann segment, in boundary order
+};
+
+struct TankFlowImpl {
+  TankFlowImpl(const TankConfig& config, double gravity);
+
+  static std::vector<BoundarySegmentSpec> buildSegments(const TankConfig& c, TankSegments* ids);
+  void setLine(int segment, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+  void layout(const TankState& state);
+  void wallWeights(const TankFrame& frame);
+  void evaluate(const TankState& state, const TankFrame& frame, TankStateRate* rate);
+  TankLoads loads(const TankFrame& frame);
+
+  TankConfig cfg;
+  double g;
+  double mu = 0.0;
+  double z_ref = 0.0;  ///< earth height of the calm free surface at rest [m] (Bernoulli gauge)
+  int n_fs = 0;
+  TankSegments seg;
+  LaplaceBemModel model;
+  BoundaryMesh mesh;
+  LaplaceBemData data;
+
+  // Φ problem (numPhi, numQ) and Φ_t problems (body-acceleration-free part, three modes).
+  Eigen::VectorXd phi, q, phit, qt;
+  Eigen::VectorXd phit_mode[3], qt_mode[3];
+  // Free surface, left to right: ∇Φ at the markers.
+  Eigen::Matrix2Xd grad_fs;
+  Eigen::Matrix2Xd fs_nodes;  ///< free-surface nodes in BEM order (+y → −y)
+  // Per wall node (indexed like q): position, normal, ∇Φ, quadrature weights, pressures.
+  Eigen::Matrix2Xd x_wall, n_wall, grad_wall;
+  Eigen::VectorXd w_area, w_fy, w_fz, w_mx;
+  Eigen::VectorXd p_d, q_d, pressure;
+  // Scratch.
+  Eigen::VectorXd dphids, nodal;
+  Eigen::MatrixXd coef;
+  Eigen::Matrix2Xd line_nodes;
+
+  TankEvents events;
+  double initial_volume = 0.0;
+  bool evaluated = false;
+};
+
+}  // namespace svs
