@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "sloshing_vessel_sim/core/diagnostics/record_statistics.hpp"
@@ -120,6 +121,287 @@ TEST(TankFlow, ForcedSwayMatchesLinearModalSolution) {
       l, h, T, A, peak, worst, 100 * worst / peak, peak_force, 100 * worst_force / peak_force);
   EXPECT_LT(worst, 0.03 * peak);
   EXPECT_LT(worst_force, 0.03 * peak_force);
+}
+
+// Standing wave of the first mode released from rest: η = a cos(k(y + l/2)), Φ = 0.
+PrescribedTankSimulation* standingWave(double l, double hl, double ka, int nodes) {
+  TankConfig c = rectangularTank(l, hl * l, nodes);
+  auto* sim = new PrescribedTankSimulation(c, kG, PrescribedMotion());
+  const double k = kPi / l, a = ka / k;
+  sim->setState(sim->flow().initialState([=](double y) { return a * std::cos(k * (y + 0.5 * l)); },
+                                         [](double) { return 0.0; }),
+                0.0);
+  return sim;
+}
+
+TEST(TankFlow, StandingWaveConservesVolumeAndEnergyOverFiftyPeriods) {
+  std::unique_ptr<PrescribedTankSimulation> sim(standingWave(1.0, 0.5, 0.1, 21));
+  const double T = 2 * kPi / naturalFrequency(1, 1.0, 0.5, kG);
+  const int spp = 30;
+  const TankDiagnostics d0 = sim->diagnostics();
+  const double e0 = d0.kinetic_energy_J_m + d0.potential_energy_J_m;
+  // Energy relative to the calm state's potential energy: E − E_calm is the wave energy.
+  TankConfig calm_cfg = rectangularTank(1.0, 0.5, 21);
+  PrescribedTankSimulation calm(calm_cfg, kG, PrescribedMotion());
+  const TankDiagnostics dc = calm.diagnostics();
+  const double e_calm = dc.kinetic_energy_J_m + dc.potential_energy_J_m;
+  const double wave_energy0 = e0 - e_calm;
+  double worst_volume = 0, worst_energy = 0;
+  for (int p = 1; p <= 50; ++p) {
+    for (int i = 0; i < spp; ++i) sim->step(T / spp);
+    const TankDiagnostics d = sim->diagnostics();
+    worst_volume = std::max(worst_volume, std::abs(d.volume_error));
+    worst_energy = std::max(
+        worst_energy,
+        std::abs((d.kinetic_energy_J_m + d.potential_energy_J_m - e_calm) / wave_energy0 - 1));
+  }
+  std::printf(
+      "[ MEASURED ] standing wave ka=0.1 h/l=0.5, 50 periods, 21 markers, T/30: wave energy "
+      "%.4e J/m (linear theory %.4e), max volume drift %.2e, max energy drift %.2e, "
+      "events %d\n",
+      wave_energy0, standingWaveEnergy(0.1 / kPi, 1.0, 1000.0, kG), worst_volume, worst_energy,
+      sim->flow().events().total());
+  EXPECT_LT(worst_volume, 1e-3);
+  EXPECT_LT(worst_energy, 5e-3);
+  EXPECT_NEAR(wave_energy0 / standingWaveEnergy(0.1 / kPi, 1.0, 1000.0, kG), 1.0, 0.02);
+  EXPECT_EQ(sim->flow().events().total(), 0);
+}
+
+// Projection of the free surface on the first mode, (2/l)∫ η cos(k(y + l/2)) dy (trapezoid over
+// the markers): removes the even modes that a pure-cosine start excites at second order.
+double modeOneAmplitude(const TankState& s, double l, double h) {
+  const double k = kPi / l;
+  double sum = 0;
+  for (int i = 1; i < s.markers.cols(); ++i) {
+    const double y0 = s.markers(0, i - 1), y1 = s.markers(0, i);
+    const double f0 = (s.markers(1, i - 1) - h) * std::cos(k * (y0 + 0.5 * l));
+    const double f1 = (s.markers(1, i) - h) * std::cos(k * (y1 + 0.5 * l));
+    sum += 0.5 * (f0 + f1) * (y1 - y0);
+  }
+  return 2.0 / l * sum;
+}
+
+TEST(TankFlow, NonlinearPeriodShiftFollowsTadjbakhshKeller) {
+  // ω/ω0 − 1 from the mode-1 projection over 14 periods (a pure-cosine start also excites
+  // free even modes; over 6 periods their beating still biased the shallow case by ~20 %). The
+  // discretisation's own linear period (ka = 0.005, where the TK shift is < 3e-6) is the baseline,
+  // so the comparison isolates the nonlinear shift from the (small) linear period error of the
+  // mesh.
+  const auto shift = [](double hl, double ka) {
+    std::unique_ptr<PrescribedTankSimulation> sim(standingWave(1.0, hl, ka, 21));
+    const double T0 = 2 * kPi / naturalFrequency(1, 1.0, hl, kG);
+    const int spp = 24, periods = 14;
+    std::vector<double> a1;
+    for (int i = 0; i <= periods * spp; ++i) {
+      a1.push_back(modeOneAmplitude(sim->state(), 1.0, hl));
+      if (i < periods * spp) sim->step(T0 / spp);
+    }
+    return T0 / measuredPeriod(a1, T0 / spp) - 1.0;
+  };
+  std::printf("[ MEASURED ] %5s %5s %12s %12s %12s\n", "h/l", "ka", "shift_TK", "shift_bem",
+              "linear_base");
+  for (double hl : {0.5, 0.25}) {
+    const double base = shift(hl, 0.005);
+    for (double ka : {0.05, 0.1, 0.15}) {
+      const double shift_bem = shift(hl, ka) - base;
+      const double shift_tk = tadjbakhshKellerFrequencyRatio(kPi, ka / kPi, hl) - 1.0;
+      std::printf("[ MEASURED ] %5.2f %5.2f %+12.3e %+12.3e %+12.3e\n", hl, ka, shift_tk, shift_bem,
+                  base);
+      // Third-order theory: its O((ka)⁴) remainder grows as the depth decreases (Ursell
+      // number (ka)/(kh)³ = 0.3 at h/l = 0.25, ka = 0.15): measured 5 % there.
+      EXPECT_NEAR(shift_bem, shift_tk, 0.1 * std::abs(shift_tk) + 5e-5) << hl << " " << ka;
+    }
+  }
+}
+
+// Peaks of |x| by parabolic interpolation: (time, |value|).
+std::vector<std::pair<double, double>> absolutePeaks(const std::vector<double>& x, double dt) {
+  std::vector<std::pair<double, double>> out;
+  for (std::size_t i = 1; i + 1 < x.size(); ++i) {
+    const double a = std::abs(x[i - 1]), b = std::abs(x[i]), c = std::abs(x[i + 1]);
+    if (b > a && b >= c) {
+      const double den = a - 2 * b + c, s = den != 0 ? 0.5 * (a - c) / den : 0.0;
+      out.emplace_back((static_cast<double>(i) + s) * dt, b - 0.25 * (a - c) * s);
+    }
+  }
+  return out;
+}
+
+TEST(TankFlow, PorousWallFreeDecayMatchesDampingRatio) {
+  const double l = 1.73, h = 0.6;
+  const double T1 = 2 * kPi / naturalFrequency(1, l, h, kG);
+  std::printf("[ MEASURED ] %10s %12s %12s %10s\n", "zeta_1", "mu [s/m]", "zeta_bem", "error");
+  for (double zeta : {0.005, 0.01, 0.03}) {
+    TankConfig c = rectangularTank(l, h, 21);
+    c.dissipation = DissipationMode::kDampingRatio;
+    c.damping_ratio = zeta;
+    PrescribedTankSimulation sim(c, kG, PrescribedMotion());
+    const double k = kPi / l, a = 2e-3;
+    sim.setState(sim.flow().initialState([=](double y) { return a * std::cos(k * (y + 0.5 * l)); },
+                                         [](double) { return 0.0; }),
+                 0.0);
+    const int spp = 24;
+    std::vector<double> a1;
+    for (int i = 0; i <= 5 * spp; ++i) {
+      a1.push_back(modeOneAmplitude(sim.state(), l, h));
+      if (i < 5 * spp) sim.step(T1 / spp);
+    }
+    // Least-squares slope of ln|peak| against time: −ζ ω₁ (ζ ≪ 1).
+    const auto peaks = absolutePeaks(a1, T1 / spp);
+    double st = 0, sy = 0, stt = 0, sty = 0;
+    for (const auto& p : peaks) {
+      st += p.first, sy += std::log(p.second), stt += p.first * p.first,
+          sty += p.first * std::log(p.second);
+    }
+    const double n = static_cast<double>(peaks.size());
+    const double slope = (n * sty - st * sy) / (n * stt - st * st);
+    const double zeta_bem = -slope * T1 / (2 * kPi);
+    std::printf("[ MEASURED ] %10.4f %12.4e %12.5f %+10.2e\n", zeta, sim.flow().dissipationMu(),
+                zeta_bem, zeta_bem / zeta - 1);
+    ASSERT_GE(peaks.size(), 8u);
+    EXPECT_NEAR(zeta_bem / zeta, 1.0, 0.05) << "zeta " << zeta;
+    EXPECT_LT(std::abs(sim.diagnostics().volume_error), 1e-4);
+  }
+}
+
+TEST(TankFlow, SlowRollMomentEqualsQuasiStaticValue) {
+  // Roll about the body origin, tank bottom 0.3 m below it; T = 15 T1, ramped over one period.
+  const double l = 1.73, h = 0.6, alpha0 = 0.01;
+  TankConfig c = rectangularTank(l, h, 21);
+  c.position_B = Eigen::Vector2d(0.0, -0.3);
+  const double T1 = 2 * kPi / naturalFrequency(1, l, h, kG), T = 15 * T1;
+  PrescribedMotionConfig pm;
+  pm.roll.push_back({alpha0, T, -0.5 * kPi});  // α = α0 sin(2πt/T)
+  pm.ramp_time_s = T;
+  const PrescribedMotion motion(pm);
+  PrescribedTankSimulation sim(c, kG, motion);
+  RectangularTank ref;
+  ref.breadth_m = l;
+  ref.depth_m = h;
+  ref.bottom_z_B_m = -0.3;
+  ref.gravity_m_s2 = kG;
+  const int spp = 24;
+  const double dt = T1 / spp;
+  double worst = 0, peak = 0;
+  while (sim.time() < 2 * T) {
+    sim.step(dt);
+    if (sim.time() > T && static_cast<int>(std::lround(sim.time() / dt)) % 6 == 0) {
+      const PlanarMotion m = motion.at(sim.time());
+      const double mx = sim.loads().at(m.a)[2];
+      const double ref_m = quasiStaticRollMoment(ref, m.q[2]);
+      peak = std::max(peak, std::abs(ref_m));
+      worst = std::max(worst, std::abs(mx - ref_m));
+    }
+  }
+  std::printf(
+      "[ MEASURED ] slow roll alpha0=%.3f T=15 T1: quasi-static moment peak %.4e N m/m "
+      "(K = %.4e N m/rad), max deviation %.2f %%\n",
+      alpha0, peak, quasiStaticRollMomentCoefficient(ref), 100 * worst / peak);
+  EXPECT_LT(worst, 0.02 * peak);
+}
+
+TEST(TankFlow, WallPressureForceEqualsMomentumRateNonlinear) {
+  // Large sway near resonance (nonlinear): the force integrated from the Φ_t pressure must
+  // equal −dP/dt + weight, P = ρ∮Φ n dS the liquid momentum (sway only: tank axes = earth).
+  const double l = 1.73, h = 0.6, T = 1.5, A = 0.01;
+  TankConfig c = rectangularTank(l, h, 25);
+  PrescribedMotionConfig pm;
+  pm.sway.push_back({-A, T, 0.0});
+  pm.ramp_time_s = T;
+  const PrescribedMotion motion(pm);
+  PrescribedTankSimulation sim(c, kG, motion);
+  const int spp = 48;
+  const double dt = T / spp;
+  std::vector<double> t, py, pz, fy, fz;
+  for (int i = 0; i <= 5 * spp; ++i) {
+    if (i >= 3 * spp) {
+      const TankLoads ld = sim.loads();
+      const Eigen::Vector3d f = ld.at(motion.at(sim.time()).a);
+      const TankDiagnostics d = sim.diagnostics();
+      t.push_back(sim.time());
+      py.push_back(d.momentum_B.x());
+      pz.push_back(d.momentum_B.y());
+      fy.push_back(f[0]);
+      fz.push_back(f[1]);
+    }
+    sim.step(dt);
+  }
+  const double weight = 1000.0 * kG * l * h;
+  double worst_y = 0, worst_z = 0, peak_y = 0, peak_z = 0;
+  for (std::size_t i = 1; i + 1 < t.size(); ++i) {
+    const double dpy = (py[i + 1] - py[i - 1]) / (2 * dt), dpz = (pz[i + 1] - pz[i - 1]) / (2 * dt);
+    peak_y = std::max(peak_y, std::abs(fy[i]));
+    peak_z = std::max(peak_z, std::abs(fz[i] + weight));
+    worst_y = std::max(worst_y, std::abs(fy[i] + dpy));
+    worst_z = std::max(worst_z, std::abs(fz[i] + dpz + weight));
+  }
+  std::printf(
+      "[ MEASURED ] momentum balance, sway A=%.3f T=%.2f, events %d: |F_y + dP_y/dt| max "
+      "%.2f %% of peak F_y %.3e N/m; |F_z + dP_z/dt + m g| max %.3e N/m (dynamic F_z peak "
+      "%.3e N/m)\n",
+      A, T, sim.flow().events().total(), 100 * worst_y / peak_y, peak_y, worst_z, peak_z);
+  EXPECT_LT(worst_y, 0.01 * peak_y);
+  EXPECT_LT(worst_z, 0.05 * peak_z + 1e-3 * weight);
+}
+
+TEST(TankFlow, ViolentResonantSloshingIsReportedNotFatal) {
+  // Sway at the first natural period with 3 cm amplitude: the potential-flow model reaches
+  // its limits (steep crests, roof contact). The run must continue, count the events, and
+  // keep the volume.
+  const double l = 1.73, h = 0.6;
+  TankConfig c = rectangularTank(l, h, 25);
+  c.height_m = 0.8;
+  const double T1 = 2 * kPi / naturalFrequency(1, l, h, kG);
+  PrescribedMotionConfig pm;
+  pm.sway.push_back({-0.03, T1, 0.0});
+  PrescribedTankSimulation sim(c, kG, PrescribedMotion(pm));
+  double max_eta = 0;
+  EXPECT_NO_THROW({
+    for (int i = 0; i < 12 * 24; ++i) {
+      sim.step(T1 / 24);
+      max_eta = std::max({max_eta, std::abs(sim.state().markers(1, 0) - h),
+                          std::abs(sim.state().markers(1, 24) - h)});
+    }
+  });
+  const TankEvents& ev = sim.flow().events();
+  const TankDiagnostics d = sim.diagnostics();
+  std::printf(
+      "[ MEASURED ] resonant sway A=0.03 m, 12 periods: max wall elevation %.3f m, events: "
+      "roof %d, wall %d, steep %d, overturning %d, stage clips %d, recoveries %d "
+      "(breaking %d), first at t = %.2f s; volume error %.2e\n",
+      max_eta, ev.roof_contact, ev.wall_crossing, ev.steep_crest, ev.overturning, ev.stage_clip,
+      ev.recoveries, ev.breaking_dissipation, ev.first_event_time_s, d.volume_error);
+  EXPECT_GT(ev.total(), 0);
+  EXPECT_GT(ev.first_event_time_s, 0.0);
+  EXPECT_LT(std::abs(d.volume_error), 0.01);
+  for (int i = 0; i < sim.state().markers.cols(); ++i)
+    EXPECT_TRUE(std::isfinite(sim.state().phi[i]));
+}
+
+TEST(TankFlow, ChamferedTankConvergesAndConservesVolume) {
+  // LNG-style lower chamfers: no closed-form frequency, so self-convergence: the first-mode
+  // period with 17 and 33 markers must agree to 0.1 %; volume kept to 1e-5.
+  const double l = 1.73, h = 0.6;
+  double periods[2];
+  int idx = 0;
+  for (int nodes : {17, 33}) {
+    TankConfig c = rectangularTank(l, h, nodes);
+    c.lower_chamfer.width_m = 0.25;
+    c.lower_chamfer.height_m = 0.25;
+    double dt;
+    PrescribedTankSimulation* sim = nullptr;
+    const auto wall = freeOscillation(c, 1, 1e-3, 2.2, 30, &dt, &sim);
+    std::unique_ptr<PrescribedTankSimulation> owner(sim);
+    periods[idx++] = measuredPeriod(wall, dt);
+    EXPECT_LT(std::abs(sim->diagnostics().volume_error), 1e-5);
+  }
+  const double T_rect = 2 * kPi / naturalFrequency(1, l, h, kG);
+  std::printf(
+      "[ MEASURED ] chamfered tank (0.25 m x 0.25 m): T1 = %.5f s (17 markers), %.5f s "
+      "(33), rectangular %.5f s\n",
+      periods[0], periods[1], T_rect);
+  EXPECT_NEAR(periods[0] / periods[1], 1.0, 1e-3);
+  EXPECT_GT(periods[1], T_rect);  // less liquid near the walls: a softer first mode
 }
 
 }  // namespace

@@ -142,16 +142,50 @@ void TankFlowImpl::layout(const TankState& st) {
   const double zb = cfg.sideWallBottom();
   const Eigen::Vector2d bl(-half + ch.width_m, 0.0), br(half - ch.width_m, 0.0);
   const Eigen::Vector2d wr(half, zb), wl(-half, zb);
-  const Eigen::Vector2d cr = st.markers.col(n_fs - 1), cl = st.markers.col(0);
-  setLine(seg.bottom, bl, br);
-  if (seg.chamfer_pos >= 0) setLine(seg.chamfer_pos, br, wr);
-  setLine(seg.wall_pos, wr, Eigen::Vector2d(half, cr.y()));
   for (int k = 0; k < n_fs; ++k) fs_nodes.col(k) = st.markers.col(n_fs - 1 - k);
   fs_nodes.col(0).x() = half;  // contact points exactly on the walls
   fs_nodes.col(n_fs - 1).x() = -half;
+  if (sanitiseFreeSurface()) ++events.stage_clip;
+  const Eigen::Vector2d cr = fs_nodes.col(0), cl = fs_nodes.col(n_fs - 1);
+  setLine(seg.bottom, bl, br);
+  if (seg.chamfer_pos >= 0) setLine(seg.chamfer_pos, br, wr);
+  setLine(seg.wall_pos, wr, cr);
   mesh.setSegmentNodes(seg.free_surface, fs_nodes);
-  setLine(seg.wall_neg, Eigen::Vector2d(-half, cl.y()), wl);
+  setLine(seg.wall_neg, cl, wl);
   if (seg.chamfer_neg >= 0) setLine(seg.chamfer_neg, wl, bl);
+}
+
+bool TankFlowImpl::sanitiseFreeSurface() {
+  // An RK stage may carry markers slightly outside the tank or out of order in violent flow
+  // (beyond potential flow; the step's constraint repair counts and fixes the state). The
+  // boundary given to the BEM must stay a simple closed curve, so the stage geometry — not
+  // the state — is clipped into the tank: inside the walls, below the roof, above the
+  // bottom, and strictly decreasing in y (BEM order runs from +y to −y).
+  const double half = 0.5 * cfg.breadth_m;
+  const double inset = 0.3 * cfg.breadth_m / (n_fs - 1), min_gap = 1e-3 * inset;
+  const double margin = 1e-3 * cfg.height_m;
+  const double z_lo = cfg.sideWallBottom() + margin, z_hi = cfg.height_m - margin;
+  bool clipped = false;
+  for (int k = 0; k < n_fs; ++k) {
+    double& y = fs_nodes(0, k);
+    double& z = fs_nodes(1, k);
+    const double z_top = (k == 0 || k == n_fs - 1) ? cfg.sideWallTop() - margin : z_hi;
+    if (k > 0 && k < n_fs - 1) {
+      // Room is always left for the remaining nodes: y_k >= −l/2 + (n−1−k)·min_gap.
+      const double y_max = std::min(half - inset, fs_nodes(0, k - 1) - min_gap);
+      const double y_min = std::min(-half + inset, y_max);
+      const double y_floor = -half + (n_fs - 1 - k) * min_gap;
+      if (y > y_max || y < y_min) {
+        y = std::max(std::clamp(y, y_min, y_max), y_floor);
+        clipped = true;
+      }
+    }
+    if (z > z_top || z < z_lo) {
+      z = std::clamp(z, z_lo, z_top);
+      clipped = true;
+    }
+  }
+  return clipped;
 }
 
 void TankFlowImpl::wallWeights(const TankFrame& frame) {
@@ -241,6 +275,15 @@ void TankFlowImpl::evaluate(const TankState& st, const TankFrame& frame, TankSta
     const Eigen::Vector2d x = fs_nodes.col(k), ve = frame.velocity(x);
     Eigen::Vector2d w = grad - ve;             // (T6)
     if (i == 0 || i == n_fs - 1) w.x() = 0.0;  // contact points slide on the walls
+    // Impact on the roof / top of a side wall (beyond potential flow): a marker at the
+    // ceiling cannot move further up, nor an interior one at a wall further into it (an
+    // inelastic, local clip of the Lagrangian velocity; the state repair counts the contact).
+    const bool contact = i == 0 || i == n_fs - 1;
+    const double ceiling = contact ? cfg.sideWallTop() : cfg.height_m;
+    if (x.y() >= ceiling - 2e-3 * cfg.height_m && w.y() > 0.0) w.y() = 0.0;
+    if (!contact && std::abs(x.x()) >= 0.5 * cfg.breadth_m - 0.3 * cfg.breadth_m / (n_fs - 1) &&
+        w.x() * x.x() > 0.0)
+      w.x() = 0.0;
     rate->markers.col(i) = w;
     rate->phi[i] = ve.dot(grad) - 0.5 * grad.squaredNorm() - g * (frame.earthHeight(x) - z_ref) +
                    w.dot(grad);  // (T7)

@@ -24,6 +24,7 @@ struct TankFlowImpl {
   static std::vector<BoundarySegmentSpec> buildSegments(const TankConfig& c, TankSegments* ids);
   void setLine(int segment, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
   void layout(const TankState& state);
+  bool sanitiseFreeSurface();
   void wallWeights(const TankFrame& frame);
   void evaluate(const TankState& state, const TankFrame& frame, TankStateRate* rate);
   TankLoads loads(const TankFrame& frame);
@@ -55,6 +56,7 @@ struct TankFlowImpl {
 
   TankEvents events;
   double initial_volume = 0.0;
+  double reference_fs_area = 0.0;  ///< ∫ z dy under the reference state's markers [m²]
   bool evaluated = false;
 };
 

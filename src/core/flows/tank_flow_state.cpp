@@ -11,6 +11,15 @@
 
 namespace svs {
 
+namespace {
+// Area under the free-surface polygon, ∫ z dy by the trapezoid rule over the markers [m²].
+double areaUnder(const Eigen::Matrix2Xd& x) {
+  double a = 0;
+  for (int i = 1; i < x.cols(); ++i) a += 0.5 * (x(1, i) + x(1, i - 1)) * (x(0, i) - x(0, i - 1));
+  return a;
+}
+}  // namespace
+
 TankFlow::TankFlow(const TankConfig& config, double gravity)
     : impl_(std::make_unique<TankFlowImpl>(config, gravity)) {}
 TankFlow::TankFlow(TankFlow&&) noexcept = default;
@@ -88,6 +97,7 @@ TankDiagnostics TankFlow::diagnostics(const TankState& s, const TankFrame& frame
         const double z = frame.earthHeight(x);
         d.volume_m2 += jw * x.x() * nrm.x();                                   // ∮ y n_y dS
         d.kinetic_energy_J_m += 0.5 * rho * jw * fphi.value(u) * fq.value(u);  // ½ρ∮Φ Φ_n
+        d.momentum_B += rho * jw * fphi.value(u) * nrm;                        // ρ∮Φ n
         d.potential_energy_J_m += rho * m.g * jw * 0.5 * z * z * frame.up().dot(nrm);
       }
     }
@@ -123,14 +133,81 @@ void TankFlow::setReferenceVolume(const TankState& s) {
     }
   }
   impl_->initial_volume = v;
+  impl_->reference_fs_area = areaUnder(s.markers);
 }
 
+namespace {
+// Even arc-length redistribution along the marker polyline (linear in x and Φ): no overshoot,
+// the fallback for repaired or badly spaced states.
+void regridPolyline(TankState* s) {
+  const int n = static_cast<int>(s->markers.cols());
+  std::vector<double> arc(static_cast<std::size_t>(n), 0.0);
+  for (int i = 1; i < n; ++i)
+    arc[static_cast<std::size_t>(i)] =
+        arc[static_cast<std::size_t>(i - 1)] + (s->markers.col(i) - s->markers.col(i - 1)).norm();
+  const double total = arc.back();
+  if (!(total > 0)) return;
+  Eigen::Matrix2Xd x = s->markers;
+  Eigen::VectorXd p = s->phi;
+  int j = 1;
+  for (int i = 1; i < n - 1; ++i) {
+    const double target = total * i / (n - 1);
+    while (j < n - 1 && arc[static_cast<std::size_t>(j)] < target) ++j;
+    const double a0 = arc[static_cast<std::size_t>(j - 1)], a1 = arc[static_cast<std::size_t>(j)];
+    const double u = a1 > a0 ? (target - a0) / (a1 - a0) : 0.0;
+    x.col(i) = (1 - u) * s->markers.col(j - 1) + u * s->markers.col(j);
+    p[i] = (1 - u) * s->phi[j - 1] + u * s->phi[j];
+  }
+  s->markers = x;
+  s->phi = p;
+}
+
+// True if the markers lie inside the tank box and strictly increase in y.
+bool wellFormed(const TankState& s, const TankConfig& c) {
+  const double half = 0.5 * c.breadth_m;
+  for (int i = 0; i < s.markers.cols(); ++i) {
+    const double y = s.markers(0, i), z = s.markers(1, i);
+    if (!std::isfinite(y) || !std::isfinite(z) || !std::isfinite(s.phi[i])) return false;
+    if (y < -half || y > half || z < 0.0 || z > c.height_m) return false;
+    if (i > 0 && !(y > s.markers(0, i - 1))) return false;
+  }
+  return true;
+}
+}  // namespace
+
 void TankFlow::regrid(TankState* s) const {
+  const TankState before = *s;
+  try {
+    regridSpline(s);
+  } catch (const std::exception&) {
+    *s = before;
+  }
+  // A spline through a folded or clustered surface can overshoot: fall back to the polyline.
+  if (!wellFormed(*s, impl_->cfg)) {
+    *s = before;
+    regridPolyline(s);
+  }
+}
+
+void TankFlow::regridSpline(TankState* s) const {
   const int n = impl_->n_fs;
+  // Fit through the distinct markers only: a repaired state may hold (near-)coincident ones.
+  const double tiny = 1e-9 * impl_->cfg.breadth_m;
+  Eigen::Matrix2Xd pts(2, n);
+  Eigen::VectorXd vals(n);
+  int m = 0;
+  for (int i = 0; i < n; ++i) {
+    if (m > 0 && (s->markers.col(i) - pts.col(m - 1)).norm() <= tiny) {
+      if (i == n - 1) pts.col(m - 1) = s->markers.col(i), vals[m - 1] = s->phi[i];
+      continue;
+    }
+    pts.col(m) = s->markers.col(i);
+    vals[m++] = s->phi[i];
+  }
   BsplineCurve curve(impl_->mesh.curve(impl_->seg.free_surface).config());
-  curve.interpolate(s->markers);
+  curve.interpolate(pts.leftCols(m));
   ScalarBspline f;
-  f.fit(curve, s->phi);
+  f.fit(curve, vals.head(m));
   const double total = curve.totalArcLength();
   const double u_begin = curve.parameterBegin(), u_end = curve.parameterEnd();
   Eigen::Matrix2Xd x(2, n);
@@ -163,34 +240,51 @@ bool TankFlow::enforceConstraints(TankState* s, double t) {
   const int n = m.n_fs;
   const double half = 0.5 * m.cfg.breadth_m;
   const double top = m.cfg.sideWallTop(), bottom = m.cfg.sideWallBottom();
-  const double eps = 1e-6 * m.cfg.height_m;
+  // Clipping margins: a contact stays 0.1 % of the tank height below the top of its wall; an
+  // interior marker pushed through a wall goes back to 30 % of a nominal spacing inside it
+  // (the regrid below restores even spacing).
+  const double margin = 1e-3 * m.cfg.height_m;
+  const double inset = 0.3 * m.cfg.breadth_m / (n - 1);
   const int before = ev.total();
-  // Contact points stay on the vertical side walls.
+  // A step that threw markers far outside the tank (or to non-finite values) has diverged:
+  // that is not repairable here; the caller redoes the step after recover().
+  for (int i = 0; i < n; ++i) {
+    const double y = s->markers(0, i), z = s->markers(1, i);
+    if (!std::isfinite(y) || !std::isfinite(z) || !std::isfinite(s->phi[i]) ||
+        std::abs(y) > 1.5 * half || z < -0.5 * m.cfg.height_m || z > 1.5 * m.cfg.height_m)
+      throw std::runtime_error("tank '" + m.cfg.name +
+                               "': free surface diverged at t = " + std::to_string(t) + " s");
+  }
+  std::vector<bool> clipped(static_cast<std::size_t>(n), false);
+  // Contact points stay on the vertical side walls (drift to round-off only).
   s->markers(0, 0) = -half;
   s->markers(0, n - 1) = half;
   for (int i : {0, n - 1}) {
-    if (s->markers(1, i) > top - eps) {
-      s->markers(1, i) = top - eps;
+    if (s->markers(1, i) > top - margin) {
+      s->markers(1, i) = top - margin;
+      clipped[static_cast<std::size_t>(i)] = true;
       ++ev.roof_contact;
-    } else if (s->markers(1, i) < bottom + eps) {
-      s->markers(1, i) = bottom + eps;
+    } else if (s->markers(1, i) < bottom + margin) {
+      s->markers(1, i) = bottom + margin;
+      clipped[static_cast<std::size_t>(i)] = true;
       ++ev.wall_crossing;
     }
   }
   for (int i = 1; i < n - 1; ++i) {
     double& y = s->markers(0, i);
-    if (y <= -half || y >= half) {
-      y = std::clamp(y, -half + eps, half - eps);
-      ++ev.wall_crossing;
+    if (y <= -half + inset || y >= half - inset) {
+      if (y <= -half || y >= half) ++ev.wall_crossing;
+      y = std::clamp(y, -half + inset, half - inset);
     }
-    if (s->markers(1, i) > m.cfg.height_m - eps) {
-      s->markers(1, i) = m.cfg.height_m - eps;
+    if (s->markers(1, i) > m.cfg.height_m - margin) {
+      s->markers(1, i) = m.cfg.height_m - margin;
+      clipped[static_cast<std::size_t>(i)] = true;
       ++ev.roof_contact;
     }
   }
   // Overturning (markers out of order in y): potential flow cannot continue through it. Smooth
-  // locally (three passes of a 3-point average of y, z and Φ around the fold), which keeps
-  // the run alive; the event is counted and reported.
+  // locally (three passes of a 1-2-1 average of y, z and Φ around the fold), which keeps the
+  // run alive; the event is counted and reported.
   for (int i = 1; i < n; ++i) {
     if (s->markers(0, i) <= s->markers(0, i - 1)) {
       ++ev.overturning;
@@ -212,13 +306,40 @@ bool TankFlow::enforceConstraints(TankState* s, double t) {
       break;
     }
   }
-  for (int i = 0; i < n; ++i)
-    if (!std::isfinite(s->markers(0, i)) || !std::isfinite(s->markers(1, i)) ||
-        !std::isfinite(s->phi[i]))
-      throw std::runtime_error("tank '" + m.cfg.name +
-                               "': non-finite free surface at t = " + std::to_string(t) + " s");
-  if (ev.total() > before && ev.first_event_time_s < 0) ev.first_event_time_s = t;
-  return ev.total() > before;
+  const bool repaired = ev.total() > before;
+  // Around a clipped marker (roof or wall impact) the surface folds into the corner within a
+  // few steps; two local 1-2-1 passes on z and Φ over ±4 markers keep it single-valued.
+  for (int pass = 0; pass < 2; ++pass) {
+    const Eigen::Matrix2Xd x = s->markers;
+    const Eigen::VectorXd p = s->phi;
+    for (int i = 0; i < n; ++i) {
+      if (!clipped[static_cast<std::size_t>(i)]) continue;
+      for (int j = std::max(1, i - 4); j <= std::min(n - 2, i + 4); ++j) {
+        s->markers(1, j) = 0.25 * x(1, j - 1) + 0.5 * x(1, j) + 0.25 * x(1, j + 1);
+        s->phi[j] = 0.25 * p[j - 1] + 0.5 * p[j] + 0.25 * p[j + 1];
+      }
+      // The contact itself follows its neighbour's Φ trend (one-sided 1-2-1 without the wall).
+      if (i == 0 || i == n - 1) {
+        const int j = i == 0 ? 1 : n - 2;
+        s->phi[i] = 0.5 * (p[i] + p[j]);
+      }
+    }
+  }
+  if (repaired) {
+    // Keep the volume: spread the clipped area as a uniform rise of the markers that were not
+    // clipped, then even out the spacing.
+    int free_markers = 0;
+    for (int i = 0; i < n; ++i) free_markers += clipped[static_cast<std::size_t>(i)] ? 0 : 1;
+    if (free_markers > 0) {
+      const double dz =
+          (m.reference_fs_area - areaUnder(s->markers)) / (2.0 * half) * n / free_markers;
+      for (int i = 0; i < n; ++i)
+        if (!clipped[static_cast<std::size_t>(i)]) s->markers(1, i) += dz;
+    }
+    regridPolyline(s);  // no spline overshoot right after a repair
+    if (ev.first_event_time_s < 0) ev.first_event_time_s = t;
+  }
+  return repaired;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -242,7 +363,55 @@ TankFrame PrescribedTankSimulation::frameAt(double t) const {
   return TankFrame(motion_.at(t), flow_.config().position_B);
 }
 
+void TankFlow::recover(TankState* s, double t, bool dissipate) {
+  const int n = impl_->n_fs;
+  if (dissipate) {
+    // Last resort, a crude breaking model: halve the free-surface deviation from its mean
+    // level and Φ's deviation from its mean (energy removed, volume kept); counted.
+    const double zm = s->markers.row(1).mean(), pm = s->phi.mean();
+    s->markers.row(1).array() = zm + 0.5 * (s->markers.row(1).array() - zm);
+    s->phi.array() = pm + 0.5 * (s->phi.array() - pm);
+    ++impl_->events.breaking_dissipation;
+  }
+  const Eigen::Matrix2Xd x = s->markers;
+  const Eigen::VectorXd p = s->phi;
+  for (int i = 1; i < n - 1; ++i) {
+    s->markers.col(i) = 0.25 * x.col(i - 1) + 0.5 * x.col(i) + 0.25 * x.col(i + 1);
+    s->phi[i] = 0.25 * p[i - 1] + 0.5 * p[i] + 0.25 * p[i + 1];
+  }
+  s->markers.row(1).array() +=
+      (impl_->reference_fs_area - areaUnder(s->markers)) / impl_->cfg.breadth_m;
+  ++impl_->events.recoveries;
+  if (impl_->events.first_event_time_s < 0) impl_->events.first_event_time_s = t;
+  enforceConstraints(s, t);
+  regridPolyline(s);
+}
+
 void PrescribedTankSimulation::step(double dt) {
+  // A failed step (violent flow beyond potential theory) is redone from its start after a
+  // recovery smoothing, with 2, 4, 8 sub-steps: fast wall jets need a smaller step.
+  const TankState start = state_;
+  const double t0 = t_;
+  const long steps0 = steps_;
+  for (int attempt = 0;; ++attempt) {
+    try {
+      const int sub = 1 << std::min(attempt, 3);
+      for (int i = 0; i < sub; ++i) tryStep(dt / sub);
+      steps_ = steps0 + 1;
+      return;
+    } catch (const std::exception& e) {  // BEM geometry or solve failure, divergence
+      state_ = start;
+      t_ = t0;
+      steps_ = steps0;
+      if (attempt == 4)
+        throw std::runtime_error("tank '" + flow_.config().name + "': step at t = " +
+                                 std::to_string(t_) + " s failed after 4 recoveries: " + e.what());
+      flow_.recover(&state_, t_, /*dissipate=*/attempt == 3);
+    }
+  }
+}
+
+void PrescribedTankSimulation::tryStep(double dt) {
   const bool porous = flow_.dissipationMu() > 0.0;
   const double c[4] = {0.0, 0.5, 0.5, 1.0};
   for (int k = 0; k < 4; ++k) {

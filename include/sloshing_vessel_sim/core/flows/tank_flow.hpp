@@ -56,10 +56,13 @@ struct TankDiagnostics {
   double volume_error = 0;          ///< (volume − initial) / initial [-]
   double kinetic_energy_J_m = 0;    ///< ½ρ∮Φ ∂Φ/∂n dS [J/m]
   double potential_energy_J_m = 0;  ///< ρ g ∫ Z dA [J/m]
-  double eta_wall_neg_m = 0;        ///< elevation above the calm level at the −y wall [m]
-  double eta_wall_pos_m = 0;        ///< at the +y wall [m]
-  double spacing_ratio = 1;         ///< max / min marker spacing [-]
-  double max_slope = 0;             ///< max |dz/dy| of the free surface [-]
+  /// Liquid momentum ρ∮Φ n dS, tank components [kg/s per m]. The liquid force on the tank is
+  /// −d/dt(momentum) + weight (in an inertial frame): an identity the tests use.
+  Eigen::Vector2d momentum_B = Eigen::Vector2d::Zero();
+  double eta_wall_neg_m = 0;  ///< elevation above the calm level at the −y wall [m]
+  double eta_wall_pos_m = 0;  ///< at the +y wall [m]
+  double spacing_ratio = 1;   ///< max / min marker spacing [-]
+  double max_slope = 0;       ///< max |dz/dy| of the free surface [-]
 };
 
 /// Events the potential-flow model cannot represent: detected, counted, handled locally.
@@ -68,8 +71,13 @@ struct TankEvents {
   int wall_crossing = 0;           ///< a marker left the tank and was put back on the wall
   int steep_crest = 0;             ///< free-surface slope beyond the steepness limit
   int overturning = 0;             ///< markers out of order in y (the crest overturns): smoothed
+  int stage_clip = 0;              ///< an RK stage's boundary had to be clipped into the tank
+  int recoveries = 0;              ///< a step failed (BEM geometry) and was redone after smoothing
+  int breaking_dissipation = 0;    ///< recoveries that also removed energy (breaking model)
   double first_event_time_s = -1;  ///< time of the first event of any kind, −1 if none
-  int total() const { return roof_contact + wall_crossing + steep_crest + overturning; }
+  int total() const {
+    return roof_contact + wall_crossing + steep_crest + overturning + stage_clip + recoveries;
+  }
 };
 
 class TankFlow {
@@ -120,10 +128,17 @@ class TankFlow {
   bool enforceConstraints(TankState* state, double t_s);
   const TankEvents& events() const;
 
+  /// Last resort after a failed step: smooths the whole free surface (one 1-2-1 pass on z and
+  /// Φ, volume kept), regrids, and counts a recovery at time t [s]. With `dissipate` it first
+  /// halves the surface's and Φ's deviations from their means (a crude breaking model that
+  /// removes energy; counted in TankEvents::breaking_dissipation).
+  void recover(TankState* state, double t_s, bool dissipate = false);
+
   /// Free-surface elevation above the calm level at tank-frame y (interpolated) [m].
   double elevationAt(const TankState& state, double y_m) const;
 
  private:
+  void regridSpline(TankState* state) const;
   std::unique_ptr<TankFlowImpl> impl_;
 };
 
@@ -134,7 +149,9 @@ class PrescribedTankSimulation {
   PrescribedTankSimulation(const TankConfig& config, double gravity_m_s2,
                            const PrescribedMotion& motion);
   void setState(const TankState& state, double t_s);
-  /// Advances by dt [s]; returns the number of BEM stages used (4).
+  /// Advances by dt [s]. A step whose BEM fails (violent flow beyond potential theory) is
+  /// redone from its start after TankFlow::recover(), up to 3 times; then it throws
+  /// std::runtime_error naming the tank and the time.
   void step(double dt_s);
   double time() const { return t_; }
   const TankState& state() const { return state_; }
@@ -145,6 +162,7 @@ class PrescribedTankSimulation {
 
  private:
   TankFrame frameAt(double t) const;
+  void tryStep(double dt_s);
   TankFlow flow_;
   PrescribedMotion motion_;
   TankState state_;
