@@ -98,13 +98,18 @@ set_target_properties(vessel_sim vessel_sim_node PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---------------------------------------------------------------------------------------------
-# Benchmarks (not part of the test run).
+# Benchmarks (not part of the test run). tank_convergence prints accuracy vs cost.
+add_executable(tank_convergence bench/tank_convergence.cpp)
+target_link_libraries(tank_convergence PRIVATE svs_core)
+target_compile_options(tank_convergence PRIVATE ${SVS_WARNINGS})
 if(SVS_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
-    add_executable(bench_waves bench/bench_waves.cpp)
-    target_link_libraries(bench_waves PRIVATE svs_core benchmark::benchmark)
-    target_compile_options(bench_waves PRIVATE ${SVS_WARNINGS})
+    foreach(bench bench_waves bench_tank)
+      add_executable(${bench} bench/${bench}.cpp)
+      target_link_libraries(${bench} PRIVATE svs_core benchmark::benchmark)
+      target_compile_options(${bench} PRIVATE ${SVS_WARNINGS})
+    endforeach()
   endif()
 endif()
 

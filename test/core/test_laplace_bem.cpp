@@ -369,7 +369,7 @@ TEST(LaplaceBem, RectangleTankManufacturedSolutions) {
   for (const auto& f : fields) {
     BemSolveReport rep;
     const Errors e = solveAndCompare(&pb, f, &rep);
-    std::printf("[rectangle cubic 24/16] %-22s  Phi err %.2e  q err %.2e  residual %.1e\n", f.name,
+    std::printf("[ MEASURED ] [rectangle cubic 24/16] %-22s  Phi err %.2e  q err %.2e  residual %.1e\n", f.name,
                 e.phi, e.q, rep.relative_residual);
     EXPECT_LT(e.phi, 2e-5) << f.name;
     EXPECT_LT(e.q, 2e-4) << f.name;
@@ -385,7 +385,7 @@ TEST(LaplaceBem, ChamferedTankManufacturedSolutions) {
     pb.assembleAndFactorise();
     for (const auto& f : fields) {
       const Errors e = solveAndCompare(&pb, f);
-      std::printf("[chamfered c_top=%.2f cubic n=20] %-22s  Phi err %.2e  q err %.2e\n", c_top,
+      std::printf("[ MEASURED ] [chamfered c_top=%.2f cubic n=20] %-22s  Phi err %.2e  q err %.2e\n", c_top,
                   f.name, e.phi, e.q);
       // The 45 degree contact corners of c_top > 0 are harder for q than right angles.
       EXPECT_LT(e.phi, 5e-5) << f.name;
@@ -411,17 +411,17 @@ TEST(LaplaceBem, ConvergenceOrderCubicBeatsLinear) {
                               {"cubic", 4, MixedCornerEquation::kCollocation},
                               {"cubic+compat", 4, MixedCornerEquation::kCompatibility}};
   for (const auto& f : fields) {
-    std::printf("\nConvergence, rectangle %.1f x %.1f, Phi = %s\n", l, h, f.name);
+    std::printf("[ MEASURED ] Convergence, rectangle %.1f x %.1f, Phi = %s\n", l, h, f.name);
     std::printf(
-        "  max rel. error of Phi on walls/bottom and q on the free surface; in brackets "
+        "[ MEASURED ]   max rel. error of Phi on walls/bottom and q on the free surface; in brackets "
         "the same without the 2 nodes next to each corner\n");
-    std::printf("  n/side | %-28s | %-28s | %-28s\n", "linear (order 2)   rate",
+    std::printf("[ MEASURED ]   n/side | %-28s | %-28s | %-28s\n", "linear (order 2)   rate",
                 "cubic (order 4)    rate", "cubic, compat. corner rate");
     double prev[3][2] = {{0}};
     double rate[3][2][3] = {{{0}}};  // [variant][all, interior][refinement]
     for (int i = 0; i < 4; ++i) {
       const int n = sizes[i];
-      std::printf("  %6d", n);
+      std::printf("[ MEASURED ]   %6d", n);
       for (int v = 0; v < 3; ++v) {
         LaplaceBemConfig cfg = configWithOrder(variants[v].order);
         cfg.mixed_corner = variants[v].corner;
@@ -442,7 +442,7 @@ TEST(LaplaceBem, ConvergenceOrderCubicBeatsLinear) {
       std::printf("\n");
     }
     std::printf(
-        "  interior rates (last two): linear %.2f %.2f, cubic %.2f %.2f, compat %.2f %.2f\n",
+        "[ MEASURED ]   interior rates (last two): linear %.2f %.2f, cubic %.2f %.2f, compat %.2f %.2f\n",
         rate[0][1][1], rate[0][1][2], rate[1][1][1], rate[1][1][2], rate[2][1][1], rate[2][1][2]);
     // Observed orders on the two finest refinements (16->32, 32->64).
     for (int i = 1; i < 3; ++i) {

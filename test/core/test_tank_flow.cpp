@@ -404,5 +404,37 @@ TEST(TankFlow, ChamferedTankConvergesAndConservesVolume) {
   EXPECT_GT(periods[1], T_rect);  // less liquid near the walls: a softer first mode
 }
 
+TEST(TankFlow, ChamferedTankDampingRatioIsCalibrated) {
+  // No closed form for a chamfered tank: μ is calibrated at construction by a free decay; an
+  // independent decay run (other amplitude, mode-1 projection, 6 periods) must measure ζ₁.
+  const double l = 1.73, h = 0.6, zeta = 0.02;
+  TankConfig c = rectangularTank(l, h, 17);
+  c.lower_chamfer.width_m = 0.25;
+  c.lower_chamfer.height_m = 0.25;
+  c.dissipation = DissipationMode::kDampingRatio;
+  c.damping_ratio = zeta;
+  PrescribedTankSimulation sim(c, kG, PrescribedMotion());
+  const double rect_mu = porousWallCoefficientForDampingRatio(zeta, l, h, kG);
+  const double k = kPi / l, a = 4e-3;
+  sim.setState(sim.flow().initialState([=](double y) { return a * std::cos(k * (y + 0.5 * l)); },
+                                       [](double) { return 0.0; }),
+               0.0);
+  const double T1 = 1.673;  // ChamferedTankConvergesAndConservesVolume
+  const int spp = 24;
+  std::vector<double> a1;
+  for (int i = 0; i <= 6 * spp; ++i) {
+    a1.push_back(modeOneAmplitude(sim.state(), l, h));
+    if (i < 6 * spp) sim.step(T1 / spp);
+  }
+  const auto peaks = absolutePeaks(a1, T1 / spp);
+  const double zeta_bem =
+      std::log(peaks.front().second / peaks.back().second) /
+      (2 * kPi / T1 * (peaks.back().first - peaks.front().first));
+  std::printf("[ MEASURED ] chamfered tank zeta_1 target %.4f: calibrated mu %.4e s/m (rectangular "
+              "formula %.4e), measured zeta %.5f (%+.2f %%)\n",
+              zeta, sim.flow().dissipationMu(), rect_mu, zeta_bem, 100 * (zeta_bem / zeta - 1));
+  EXPECT_NEAR(zeta_bem / zeta, 1.0, 0.05);
+}
+
 }  // namespace
 }  // namespace svs

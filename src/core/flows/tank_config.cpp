@@ -37,10 +37,6 @@ void TankConfig::validate(const std::string& p, ConfigErrors& e) const {
       break;
     case DissipationMode::kDampingRatio:
       e.requireInRange(p + ".dissipation.damping_ratio", damping_ratio, 0.0, 0.2, "");
-      if (lower_chamfer.present() || upper_chamfer.present())
-        e.add(p + ".dissipation.damping_ratio",
-              "is only defined for rectangular tanks (the formula of method.md §5); give "
-              "dissipation.mu for a chamfered tank");
       break;
   }
   for (std::size_t i = 0; i < probes_y_m.size(); ++i)

@@ -121,6 +121,9 @@ TankFlowImpl::TankFlowImpl(const TankConfig& c, double gravity)
     case DissipationMode::kDampingRatio:
       mu = porousWallCoefficientForDampingRatio(cfg.damping_ratio, cfg.breadth_m, cfg.fill_depth_m,
                                                 g);
+      // The formula is exact for a rectangle only: calibrate a chamfered tank by free decay.
+      if ((cfg.lower_chamfer.present() || cfg.upper_chamfer.present()) && cfg.damping_ratio > 0)
+        mu = calibratePorousCoefficient(cfg, g, mu);
       break;
   }
 }

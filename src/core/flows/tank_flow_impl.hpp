@@ -18,6 +18,11 @@ struct TankSegments {
   std::vector<int> walls;  ///< every Neumann segment, in boundary order
 };
 
+/// μ giving the target first-mode damping ratio `config.damping_ratio` for a non-rectangular
+/// tank: a free decay of the first mode (5 periods) with the trial μ0, whose measured ζ scales μ
+/// (ζ is linear in μ to first order). Defined in tank_flow_state.cpp.
+double calibratePorousCoefficient(const TankConfig& config, double gravity, double mu0);
+
 struct TankFlowImpl {
   TankFlowImpl(const TankConfig& config, double gravity);
 

@@ -22,7 +22,9 @@ struct ChamferConfig {
 enum class DissipationMode {
   kNone,          ///< inviscid walls
   kMu,            ///< porous-wall coefficient μ given [s/m] (method.md §5)
-  kDampingRatio,  ///< target first-mode damping ratio ζ₁; μ from the rectangular-tank formula
+  /// Target first-mode damping ratio ζ₁: μ from the rectangular-tank formula (method.md §5),
+  /// or, for a chamfered tank, calibrated by a short free-decay run at construction.
+  kDampingRatio,
 };
 
 /// Numerical resolution of a tank's BEM.
