@@ -5,6 +5,8 @@
 // clipping of the heeled tank, and an independently built Stokes–Joukowski potential.
 #include <gtest/gtest.h>
 
+#include "reference_gauss_legendre.hpp"
+
 #include <cmath>
 #include <complex>
 #include <functional>
@@ -21,33 +23,8 @@ using cplx = std::complex<double>;
 
 // ---- independent numerical tools -----------------------------------------------------------
 
-// Gauss–Legendre nodes/weights on [−1, 1] by Newton iteration on P_n (test-local).
-struct Gauss {
-  std::vector<double> x, w;
-  explicit Gauss(int n) : x(n), w(n) {
-    for (int i = 0; i < n; ++i) {
-      double z = std::cos(kPi * (i + 0.75) / (n + 0.5));
-      double dp = 0.0;
-      for (int it = 0; it < 100; ++it) {
-        double p0 = 1.0, p1 = z;
-        for (int k = 2; k <= n; ++k) {
-          const double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = n * (z * p1 - p0) / (z * z - 1.0);
-        const double dz = p1 / dp;
-        z -= dz;
-        if (std::abs(dz) < 1e-16) break;
-      }
-      x[i] = z;
-      w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
-    }
-  }
-};
-
 double integrate(const std::function<double(double)>& f, double a, double b, int panels) {
-  static const Gauss g(12);
+  static const test::ReferenceGaussLegendre g(12);
   const double h = (b - a) / panels;
   double s = 0.0;
   for (int p = 0; p < panels; ++p) {

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "reference_gauss_legendre.hpp"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -33,33 +35,8 @@ struct QuadResult {
   double F_abs;  // 4√g ∫ |integrand of F|: the conditioning scale of the cancellation
 };
 
-struct GaussLegendre20 {
-  std::array<double, 20> x{}, w{};
-  GaussLegendre20() {
-    const int n = 20;
-    for (int i = 0; i < n; ++i) {
-      double z = std::cos(kPi * (i + 0.75) / (n + 0.5));
-      double dp = 0.0;
-      for (int it = 0; it < 100; ++it) {
-        double p0 = 1.0, p1 = z;
-        for (int k = 2; k <= n; ++k) {
-          const double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = n * (z * p1 - p0) / (z * z - 1.0);
-        const double dz = p1 / dp;
-        z -= dz;
-        if (std::abs(dz) < 1e-16) break;
-      }
-      x[i] = z;
-      w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
-    }
-  }
-};
-
 QuadResult quadrature(double dy, double depth_sum, double t, double g = kG) {
-  static const GaussLegendre20 gl;
+  static const test::ReferenceGaussLegendre gl(20);
   const double A = -depth_sum, B = dy, a = std::sqrt(g) * t;
   const double U = std::sqrt(50.0 / A);
   const double max_rate = a + 2.0 * std::abs(B) * U + 2.0 * std::sqrt(A);
