@@ -48,7 +48,9 @@ add_library(svs_core
   src/core/bem/quadrature.cpp
   src/core/bem/transient_green_function.cpp
   src/core/body/planar_motion.cpp
+  src/core/body/rigid_body.cpp
   src/core/common/config_error.cpp
+  src/core/coupling/coupled_simulation.cpp
   src/core/diagnostics/record_statistics.cpp
   src/core/flows/linear_sloshing.cpp
   src/core/flows/tank_config.cpp
@@ -118,6 +120,7 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_core
     test/core/test_bspline_curve.cpp
+    test/core/test_coupled_simulation.cpp
     test/core/test_linear_sloshing.cpp
     test/core/test_record_statistics.cpp
     test/core/test_sea_state.cpp

@@ -105,6 +105,9 @@ TankFlowImpl::TankFlowImpl(const TankConfig& c, double gravity)
   p_d.setZero(nq);
   q_d.setZero(nq);
   pressure.setZero(nq);
+  p0_wall.setZero(nq);
+  p_work.setZero(nq);
+  for (int m = 0; m < 3; ++m) pm_wall[m].setZero(nq);
   const int nmax = model.maxNodesPerSegment();
   dphids.setZero(nmax);
   nodal.setZero(nmax);
@@ -312,18 +315,61 @@ void TankFlowImpl::evaluate(const TankState& st, const TankFrame& frame, TankSta
 // Φ_t problems and loads (T4), (T8)
 // ---------------------------------------------------------------------------------------------
 
-TankLoads TankFlowImpl::loads(const TankFrame& frame) {
-  if (!evaluated) throw std::logic_error("TankFlow::loads called before evaluate");
-  const double rho = cfg.liquid_density;
-  // Body-acceleration-free part: Dirichlet from p = 0, Neumann from (T2) at a = 0. The rate
-  // of the porous leakage, ∂q_d/∂t, is neglected (docs/tank_flow.md §Dissipation).
+void TankFlowImpl::freeSurfacePhiT(const TankFrame& frame, Eigen::VectorXd* phit_out) const {
+  // Dirichlet data of every Φ_t problem, from p = 0 in (T4); independent of the body
+  // accelerations.
   for (int k = 0; k < n_fs; ++k) {
     const int i = n_fs - 1 - k;
     const Eigen::Vector2d x = fs_nodes.col(k), grad = grad_fs.col(i);
-    phit[model.phiIndex(seg.free_surface, k)] =
+    (*phit_out)[model.phiIndex(seg.free_surface, k)] =
         frame.velocity(x).dot(grad) - 0.5 * grad.squaredNorm() - g * (frame.earthHeight(x) - z_ref);
-    for (int m = 0; m < 3; ++m) phit_mode[m][model.phiIndex(seg.free_surface, k)] = 0.0;
   }
+}
+
+void TankFlowImpl::wallPressureFromPhiT(const TankFrame& frame, const Eigen::VectorXd& phit_in,
+                                        Eigen::VectorXd* p_out) const {
+  const double rho = cfg.liquid_density;
+  for (int s : seg.walls)
+    for (int k = 0; k < model.numNodes(s); ++k) {
+      const int i = model.qIndex(s, k);
+      const Eigen::Vector2d x = x_wall.col(i), grad = grad_wall.col(i);
+      (*p_out)[i] = -rho * (phit_in[model.phiIndex(s, k)] - frame.velocity(x).dot(grad) +
+                            0.5 * grad.squaredNorm() + g * (frame.earthHeight(x) - z_ref));  // (T4)
+    }
+}
+
+Eigen::Vector3d TankFlowImpl::integrateWallPressure(const TankFrame& frame,
+                                                    const Eigen::VectorXd& p_nodes) const {
+  // (T8) in body axes, then the force to earth axes (the moment about o is frame-free).
+  Eigen::Vector3d fb = Eigen::Vector3d::Zero();
+  for (int s : seg.walls)
+    for (int k = 0; k < model.numNodes(s); ++k) {
+      const int i = model.qIndex(s, k);
+      fb += p_nodes[i] * Eigen::Vector3d(w_fy[i], w_fz[i], w_mx[i]);
+    }
+  const Eigen::Vector2d fe = frame.toEarth(fb.head<2>());
+  return Eigen::Vector3d(fe.x(), fe.y(), fb.z());
+}
+
+void TankFlowImpl::storePressure(const TankFrame& frame, const Eigen::VectorXd& p_nodes) {
+  const double rho = cfg.liquid_density;
+  for (int s : seg.walls)
+    for (int k = 0; k < model.numNodes(s); ++k) {
+      const int i = model.qIndex(s, k);
+      pressure[i] = p_nodes[i];
+      // Hydrodynamic part, for the next stage's porous leakage.
+      p_d[i] = p_nodes[i] + rho * g * (frame.earthHeight(x_wall.col(i)) - z_ref);
+    }
+}
+
+TankLoads TankFlowImpl::loads(const TankFrame& frame) {
+  if (!evaluated) throw std::logic_error("TankFlow::loads called before evaluate");
+  // Mode decomposition: Φ_t = Φ_t⁽⁰⁾ + Σ a_m Φ_t⁽ᵐ⁾. Φ_t⁽⁰⁾: Dirichlet from p = 0, Neumann from
+  // (T2) at zero body acceleration; Φ_t⁽ᵐ⁾: zero Dirichlet, Neumann ∂(dV_e/dt)/∂a_m · n. The
+  // rate of the porous leakage, ∂q_d/∂t, is neglected (docs/tank_flow.md §Dissipation).
+  freeSurfacePhiT(frame, &phit);
+  for (int m = 0; m < 3; ++m)
+    for (int k = 0; k < n_fs; ++k) phit_mode[m][model.phiIndex(seg.free_surface, k)] = 0.0;
   const Eigen::Vector2d a_vel = frame.accelerationAtZeroBodyAcceleration();
   for (int s : seg.walls)
     for (int k = 0; k < model.numNodes(s); ++k) {
@@ -336,37 +382,37 @@ TankLoads TankFlowImpl::loads(const TankFrame& frame) {
   for (int m = 0; m < 3; ++m) solveBoundaryValues(model, &data, phit_mode[m], qt_mode[m]);
 
   TankLoads out;
-  Eigen::Vector3d fb0 = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d fbk = Eigen::Matrix3d::Zero();  // column m: body-axes load per unit a_m
-  // Actual body accelerations of `frame` for the stored pressure: a = (ÿ, z̈, α̈).
-  const Eigen::Vector3d a = frame.bodyAccelerations();
+  wallPressureFromPhiT(frame, phit, &p0_wall);
+  out.f0 = integrateWallPressure(frame, p0_wall);
+  for (int m = 0; m < 3; ++m) {
+    for (int s : seg.walls)
+      for (int k = 0; k < model.numNodes(s); ++k)
+        pm_wall[m][model.qIndex(s, k)] = -cfg.liquid_density * phit_mode[m][model.phiIndex(s, k)];
+    out.df_da.col(m) = integrateWallPressure(frame, pm_wall[m]);
+  }
+  commitAcceleration(frame, frame.bodyAccelerations());
+  return out;
+}
+
+void TankFlowImpl::commitAcceleration(const TankFrame& frame, const Eigen::Vector3d& a) {
+  p_work = p0_wall + a[0] * pm_wall[0] + a[1] * pm_wall[1] + a[2] * pm_wall[2];
+  storePressure(frame, p_work);
+}
+
+Eigen::Vector3d TankFlowImpl::loadsAt(const TankFrame& frame) {
+  if (!evaluated) throw std::logic_error("TankFlow::loadsAt called before evaluate");
+  // One Φ_t problem with the full wall acceleration (T2) at the frame's body accelerations:
+  // the ISITIMFB iteration's solve.
+  freeSurfacePhiT(frame, &phit);
   for (int s : seg.walls)
     for (int k = 0; k < model.numNodes(s); ++k) {
       const int i = model.qIndex(s, k);
-      const int p = model.phiIndex(s, k);
-      const Eigen::Vector2d x = x_wall.col(i), grad = grad_wall.col(i);
-      const double z = frame.earthHeight(x) - z_ref;
-      const double p0 = -rho * (phit[p] - frame.velocity(x).dot(grad) + 0.5 * grad.squaredNorm() +
-                                g * z);  // (T4)
-      const Eigen::Vector3d w(w_fy[i], w_fz[i], w_mx[i]);
-      fb0 += p0 * w;
-      double pa = p0;
-      for (int m = 0; m < 3; ++m) {
-        const double pm = -rho * phit_mode[m][p];
-        fbk.col(m) += pm * w;
-        pa += pm * a[m];
-      }
-      pressure[i] = pa;
-      p_d[i] = pa + rho * g * z;  // hydrodynamic part, for the next stage's leakage
+      qt[i] = frame.acceleration(x_wall.col(i)).dot(n_wall.col(i));
     }
-  // Body axes → earth axes for the force; the moment about o is the same in both.
-  const auto toEarth = [&frame](const Eigen::Vector3d& f) {
-    const Eigen::Vector2d fe = frame.toEarth(f.head<2>());
-    return Eigen::Vector3d(fe.x(), fe.y(), f.z());
-  };
-  out.f0 = toEarth(fb0);
-  for (int m = 0; m < 3; ++m) out.df_da.col(m) = toEarth(fbk.col(m));
-  return out;
+  solveBoundaryValues(model, &data, phit, qt);
+  wallPressureFromPhiT(frame, phit, &p_work);
+  storePressure(frame, p_work);
+  return integrateWallPressure(frame, p_work);
 }
 
 }  // namespace svs

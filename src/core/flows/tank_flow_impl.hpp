@@ -33,6 +33,14 @@ struct TankFlowImpl {
   void wallWeights(const TankFrame& frame);
   void evaluate(const TankState& state, const TankFrame& frame, TankStateRate* rate);
   TankLoads loads(const TankFrame& frame);
+  Eigen::Vector3d loadsAt(const TankFrame& frame);
+  void commitAcceleration(const TankFrame& frame, const Eigen::Vector3d& a);
+  void freeSurfacePhiT(const TankFrame& frame, Eigen::VectorXd* phit_out) const;
+  void wallPressureFromPhiT(const TankFrame& frame, const Eigen::VectorXd& phit_in,
+                            Eigen::VectorXd* p_out) const;
+  Eigen::Vector3d integrateWallPressure(const TankFrame& frame,
+                                        const Eigen::VectorXd& p_nodes) const;
+  void storePressure(const TankFrame& frame, const Eigen::VectorXd& p_nodes);
 
   TankConfig cfg;
   double g;
@@ -54,6 +62,7 @@ struct TankFlowImpl {
   Eigen::Matrix2Xd x_wall, n_wall, grad_wall;
   Eigen::VectorXd w_area, w_fy, w_fz, w_mx;
   Eigen::VectorXd p_d, q_d, pressure;
+  Eigen::VectorXd p0_wall, pm_wall[3], p_work;  ///< mode-decomposition pressures per wall node
   // Scratch.
   Eigen::VectorXd dphids, nodal;
   Eigen::MatrixXd coef;

@@ -38,6 +38,10 @@ void TankFlow::evaluate(const TankState& state, const TankFrame& frame, TankStat
   impl_->evaluate(state, frame, rate);
 }
 TankLoads TankFlow::loads(const TankFrame& frame) { return impl_->loads(frame); }
+Eigen::Vector3d TankFlow::loadsAt(const TankFrame& frame) { return impl_->loadsAt(frame); }
+void TankFlow::commitAcceleration(const TankFrame& frame, const Eigen::Vector3d& a) {
+  impl_->commitAcceleration(frame, a);
+}
 
 TankState TankFlow::initialState(const std::function<double(double)>& eta,
                                  const std::function<double(double)>& phi) const {

@@ -109,6 +109,14 @@ class TankFlow {
   /// the next stage's porous-wall leakage and for output).
   TankLoads loads(const TankFrame& frame);
 
+  /// The coupler's choice of body accelerations for the last loads(): stores the wall
+  /// pressure at `a` (porous leakage of the next stage, output).
+  void commitAcceleration(const TankFrame& frame, const Eigen::Vector3d& a);
+
+  /// ISITIMFB's solve: the liquid load for the body accelerations of `frame` from ONE Φ_t
+  /// problem (same factorisation as the last evaluate()); also stores the wall pressure.
+  Eigen::Vector3d loadsAt(const TankFrame& frame);
+
   /// Wall pressure [Pa] at the wall nodes of the last loads() call, with their tank-frame
   /// positions (2 × n), in boundary order.
   const Eigen::VectorXd& wallPressure() const;

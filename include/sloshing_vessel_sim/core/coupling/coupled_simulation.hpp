@@ -1,0 +1,113 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+/// @file
+/// The body and its tanks advanced together (method.md §7): one RK4 step integrates the body
+/// state (q, v) and every tank's free surface; at every stage the body acceleration is found
+/// either by ISITIMFB (iterate: guess a, solve each tank's Φ_t problem with it, integrate the
+/// wall pressures, solve the equations of motion for a new a, Aitken-relax, repeat to a
+/// tolerance) or by mode decomposition (the tank loads are affine in a: one 3×3 solve).
+/// Loads that do not depend on the acceleration (moorings, damping, hydrostatics, waves,
+/// control) are added as functions of time, pose and velocity.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sloshing_vessel_sim/core/body/rigid_body.hpp"
+#include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
+
+namespace svs {
+
+enum class CouplingMethod { kIsitimfb, kModeDecomposition };
+
+/// A stage whose ISITIMFB iteration did not converge (reported, never silently accepted).
+class CouplingError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+bool parseCouplingMethod(const std::string& name, CouplingMethod* out);
+
+struct CouplingConfig {
+  CouplingMethod method = CouplingMethod::kModeDecomposition;
+  double tolerance = 1e-10;         ///< ISITIMFB: |Δa| ≤ tol·(|a| + g) [-], (0, 1e-2]
+  int max_iterations = 100;         ///< ISITIMFB iteration cap, [1, 10000]
+  double initial_relaxation = 0.5;  ///< ISITIMFB first Aitken factor [-], (0, 1]
+  bool cross_check = false;         ///< also solve by the other method, record the difference
+  void validate(const std::string& prefix, ConfigErrors& errors) const;
+};
+
+/// ISITIMFB / cross-check statistics since the start (or the last reset).
+struct CouplingStatistics {
+  long stages = 0;
+  long iterations = 0;                    ///< ISITIMFB iterations summed over stages
+  int max_iterations = 0;                 ///< most iterations in one stage
+  double max_residual = 0;                ///< largest final relative residual
+  double max_cross_check_difference = 0;  ///< max |a_isitimfb − a_md| / (|a| + g)
+  double meanIterations() const { return stages ? static_cast<double>(iterations) / stages : 0; }
+};
+
+/// A load on the body that does not depend on its acceleration: (F_y, F_z, M_o), earth axes,
+/// moment about the body origin, from time [s] and pose/velocity (motion.a is zero).
+using BodyLoad = std::function<Eigen::Vector3d(double t_s, const PlanarMotion& motion)>;
+
+class CoupledSimulation {
+ public:
+  /// @throws ConfigError on invalid body, tank or coupling parameters.
+  CoupledSimulation(const RigidBodyConfig& body, const std::vector<TankConfig>& tanks,
+                    double gravity_m_s2, const CouplingConfig& coupling);
+
+  /// Adds a named acceleration-independent load (reported separately by loadBreakdown()).
+  void addLoad(const std::string& name, BodyLoad load);
+  /// Body pose and velocity; the tanks restart calm (liquid at rest relative to the tank).
+  void setState(const Eigen::Vector3d& q, const Eigen::Vector3d& v, double t_s);
+
+  /// One RK4 step of dt [s]. A step whose tank BEM fails is redone after recovery (as in
+  /// PrescribedTankSimulation); a non-converged ISITIMFB stage throws std::runtime_error.
+  void step(double dt_s);
+
+  double time() const { return t_; }
+  const Eigen::Vector3d& pose() const { return q_; }      ///< (y_o, z_o, α)
+  const Eigen::Vector3d& velocity() const { return v_; }  ///< (ẏ_o, ż_o, α̇)
+  /// Acceleration found at the last stage evaluated.
+  const Eigen::Vector3d& acceleration() const { return a_; }
+  int numTanks() const { return static_cast<int>(tanks_.size()); }
+  TankFlow& tank(int k) { return tanks_[static_cast<std::size_t>(k)]; }
+  const TankState& tankState(int k) const { return tank_states_[static_cast<std::size_t>(k)]; }
+  const CouplingStatistics& statistics() const { return stats_; }
+
+  /// Every load on the body at the current state (one extra stage): each named load, each
+  /// tank ("tank.<name>"), and the weight; the acceleration they produce is stored.
+  std::vector<std::pair<std::string, Eigen::Vector3d>> loadBreakdown();
+
+ private:
+  struct Derivative {
+    Eigen::Vector3d dq, dv;
+    std::vector<TankStateRate> tanks;
+  };
+  // Evaluates every tank at (q, v, states), solves for a; fills d (tank rates, v, a).
+  void evaluate(double t, const Eigen::Vector3d& q, const Eigen::Vector3d& v,
+                const std::vector<TankState>& states, Derivative* d,
+                std::vector<Eigen::Vector3d>* tank_loads = nullptr);
+  Eigen::Vector3d solveModeDecomposition(const PlanarMotion& m, const Eigen::Vector3d& rhs,
+                                         std::vector<TankLoads>* affine);
+  Eigen::Vector3d solveIsitimfb(const PlanarMotion& m, const Eigen::Vector3d& rhs,
+                                const Eigen::Vector3d& guess);
+  void tryStep(double dt);
+
+  RigidBody body_;
+  double g_;
+  CouplingConfig coupling_;
+  std::vector<TankFlow> tanks_;
+  std::vector<std::pair<std::string, BodyLoad>> loads_;
+  Eigen::Vector3d q_ = Eigen::Vector3d::Zero(), v_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d a_ = Eigen::Vector3d::Zero();
+  std::vector<TankState> tank_states_;
+  double t_ = 0.0;
+  long steps_ = 0;
+  CouplingStatistics stats_;
+  Derivative k_[4];
+};
+
+}  // namespace svs

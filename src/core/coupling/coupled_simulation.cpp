@@ -1,0 +1,236 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+#include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <stdexcept>
+
+namespace svs {
+
+bool parseCouplingMethod(const std::string& name, CouplingMethod* out) {
+  if (name == "isitimfb")
+    *out = CouplingMethod::kIsitimfb;
+  else if (name == "mode_decomposition")
+    *out = CouplingMethod::kModeDecomposition;
+  else
+    return false;
+  return true;
+}
+
+void CouplingConfig::validate(const std::string& p, ConfigErrors& e) const {
+  e.requireAboveAtMost(p + ".tolerance", tolerance, 0.0, 1e-2, "");
+  e.requireIntInRange(p + ".max_iterations", max_iterations, 1, 10000);
+  e.requireAboveAtMost(p + ".initial_relaxation", initial_relaxation, 0.0, 1.0, "");
+}
+
+namespace {
+const RigidBodyConfig& checked(const RigidBodyConfig& b, const CouplingConfig& c) {
+  ConfigErrors e;
+  c.validate("coupling", e);
+  e.throwIfAny();
+  return b;
+}
+}  // namespace
+
+CoupledSimulation::CoupledSimulation(const RigidBodyConfig& body,
+                                     const std::vector<TankConfig>& tanks, double g,
+                                     const CouplingConfig& coupling)
+    : body_(checked(body, coupling), g), g_(g), coupling_(coupling) {
+  tanks_.reserve(tanks.size());
+  for (const TankConfig& t : tanks) tanks_.emplace_back(t, g);
+  setState(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.0);
+}
+
+void CoupledSimulation::addLoad(const std::string& name, BodyLoad load) {
+  loads_.emplace_back(name, std::move(load));
+}
+
+void CoupledSimulation::setState(const Eigen::Vector3d& q, const Eigen::Vector3d& v, double t) {
+  q_ = q;
+  v_ = v;
+  t_ = t;
+  steps_ = 0;
+  tank_states_.clear();
+  for (TankFlow& tk : tanks_) {
+    tank_states_.push_back(tk.calmState());
+    tk.setReferenceVolume(tank_states_.back());
+  }
+}
+
+Eigen::Vector3d CoupledSimulation::solveModeDecomposition(const PlanarMotion& m,
+                                                          const Eigen::Vector3d& rhs,
+                                                          std::vector<TankLoads>* affine) {
+  // (M − Σ D_k) a = rhs + Σ f0_k.
+  Eigen::Matrix3d A = body_.massMatrix(m.q[2]);
+  Eigen::Vector3d b = rhs;
+  for (const TankLoads& l : *affine) {
+    A -= l.df_da;
+    b += l.f0;
+  }
+  return A.partialPivLu().solve(b);
+}
+
+Eigen::Vector3d CoupledSimulation::solveIsitimfb(const PlanarMotion& m, const Eigen::Vector3d& rhs,
+                                                 const Eigen::Vector3d& guess) {
+  // Fixed point a = M⁻¹ (rhs + Σ f_k(a)), each f_k(a) from one Φ_t solve of tank k, with Aitken's
+  // dynamic relaxation (Irons & Tuck 1969; Küttler & Wall 2008).
+  const Eigen::PartialPivLU<Eigen::Matrix3d> M(body_.massMatrix(m.q[2]));
+  Eigen::Vector3d a = guess, r_prev = Eigen::Vector3d::Zero();
+  double omega = coupling_.initial_relaxation;
+  const auto residualOf = [&](const Eigen::Vector3d& x) {
+    PlanarMotion mm = m;
+    mm.a = x;
+    Eigen::Vector3d f = rhs;
+    for (std::size_t k = 0; k < tanks_.size(); ++k)
+      f += tanks_[k].loadsAt(TankFrame(mm, tanks_[k].config().position_B));
+    return Eigen::Vector3d(M.solve(f) - x);
+  };
+  for (int it = 1; it <= coupling_.max_iterations; ++it) {
+    const Eigen::Vector3d r = residualOf(a);
+    const double rel = r.norm() / (a.norm() + g_);
+    if (rel <= coupling_.tolerance || tanks_.empty()) {
+      a += r;  // the last evaluation's fixed-point update (exact if no tank)
+      stats_.iterations += it;
+      stats_.max_iterations = std::max(stats_.max_iterations, it);
+      stats_.max_residual = std::max(stats_.max_residual, rel);
+      if (!tanks_.empty()) residualOf(a);  // store the wall pressure at the accepted a
+      return a;
+    }
+    if (it > 1) {
+      const Eigen::Vector3d dr = r - r_prev;
+      const double den = dr.squaredNorm();
+      if (den > 0) omega = -omega * r_prev.dot(dr) / den;
+    }
+    a += omega * r;
+    r_prev = r;
+  }
+  throw CouplingError("ISITIMFB did not converge at t = " + std::to_string(t_) + " s in " +
+                      std::to_string(coupling_.max_iterations) +
+                      " iterations (coupling.tolerance " + formatValue(coupling_.tolerance) + ")");
+}
+
+void CoupledSimulation::evaluate(double t, const Eigen::Vector3d& q, const Eigen::Vector3d& v,
+                                 const std::vector<TankState>& states, Derivative* d,
+                                 std::vector<Eigen::Vector3d>* tank_loads) {
+  PlanarMotion m;
+  m.q = q;
+  m.v = v;
+  d->tanks.resize(tanks_.size());
+  for (std::size_t k = 0; k < tanks_.size(); ++k)
+    tanks_[k].evaluate(states[k], TankFrame(m, tanks_[k].config().position_B), &d->tanks[k]);
+  Eigen::Vector3d rhs = body_.inertialAndWeightLoad(q[2], v[2]);
+  for (const auto& l : loads_) rhs += l.second(t, m);
+
+  const bool md = coupling_.method == CouplingMethod::kModeDecomposition || coupling_.cross_check;
+  const bool it = coupling_.method == CouplingMethod::kIsitimfb || coupling_.cross_check;
+  std::vector<TankLoads> affine;
+  Eigen::Vector3d a_md = Eigen::Vector3d::Zero(), a_it = Eigen::Vector3d::Zero();
+  if (md) {
+    for (std::size_t k = 0; k < tanks_.size(); ++k)
+      affine.push_back(tanks_[k].loads(TankFrame(m, tanks_[k].config().position_B)));
+    a_md = solveModeDecomposition(m, rhs, &affine);
+  }
+  // ISITIMFB starts from the previous stage's acceleration (never from the mode-decomposition
+  // answer, so the cross-check is a real one).
+  if (it) a_it = solveIsitimfb(m, rhs, a_);
+  const Eigen::Vector3d a = coupling_.method == CouplingMethod::kIsitimfb ? a_it : a_md;
+  if (md && it)
+    stats_.max_cross_check_difference =
+        std::max(stats_.max_cross_check_difference, (a_it - a_md).norm() / (a.norm() + g_));
+  ++stats_.stages;
+  PlanarMotion ma = m;
+  ma.a = a;
+  for (std::size_t k = 0; k < tanks_.size(); ++k) {
+    const TankFrame frame(ma, tanks_[k].config().position_B);
+    if (coupling_.method == CouplingMethod::kModeDecomposition)
+      tanks_[k].commitAcceleration(frame, a);  // wall pressure at the accepted a
+    if (tank_loads) tank_loads->push_back(md ? affine[k].at(a) : tanks_[k].loadsAt(frame));
+  }
+  a_ = a;
+  d->dq = v;
+  d->dv = a;
+}
+
+void CoupledSimulation::tryStep(double dt) {
+  const double c[4] = {0.0, 0.5, 0.5, 1.0};
+  std::vector<TankState> stage(tank_states_.size());
+  for (int s = 0; s < 4; ++s) {
+    Eigen::Vector3d q = q_, v = v_;
+    const std::vector<TankState>* st = &tank_states_;
+    if (s > 0) {
+      q += c[s] * dt * k_[s - 1].dq;
+      v += c[s] * dt * k_[s - 1].dv;
+      for (std::size_t k = 0; k < stage.size(); ++k) {
+        stage[k].markers = tank_states_[k].markers + c[s] * dt * k_[s - 1].tanks[k].markers;
+        stage[k].phi = tank_states_[k].phi + c[s] * dt * k_[s - 1].tanks[k].phi;
+      }
+      st = &stage;
+    }
+    evaluate(t_ + c[s] * dt, q, v, *st, &k_[s]);
+  }
+  q_ += dt / 6.0 * (k_[0].dq + 2 * k_[1].dq + 2 * k_[2].dq + k_[3].dq);
+  v_ += dt / 6.0 * (k_[0].dv + 2 * k_[1].dv + 2 * k_[2].dv + k_[3].dv);
+  for (std::size_t k = 0; k < tank_states_.size(); ++k) {
+    TankState& s = tank_states_[k];
+    s.markers += dt / 6.0 *
+                 (k_[0].tanks[k].markers + 2 * k_[1].tanks[k].markers + 2 * k_[2].tanks[k].markers +
+                  k_[3].tanks[k].markers);
+    s.phi +=
+        dt / 6.0 *
+        (k_[0].tanks[k].phi + 2 * k_[1].tanks[k].phi + 2 * k_[2].tanks[k].phi + k_[3].tanks[k].phi);
+  }
+  t_ += dt;
+  ++steps_;
+  for (std::size_t k = 0; k < tank_states_.size(); ++k) {
+    tanks_[k].enforceConstraints(&tank_states_[k], t_);
+    if (steps_ % tanks_[k].config().numerics.regrid_interval == 0)
+      tanks_[k].regrid(&tank_states_[k]);
+  }
+}
+
+void CoupledSimulation::step(double dt) {
+  // Same recovery policy as PrescribedTankSimulation::step: redo a failed step from its start
+  // after smoothing the tanks' free surfaces, with 2, 4, 8 sub-steps. A non-converged ISITIMFB
+  // stage is an error, not a geometry failure: it is reported at once.
+  const Eigen::Vector3d q0 = q_, v0 = v_;
+  const std::vector<TankState> s0 = tank_states_;
+  const double t0 = t_;
+  const long n0 = steps_;
+  for (int attempt = 0;; ++attempt) {
+    try {
+      const int sub = 1 << std::min(attempt, 3);
+      for (int i = 0; i < sub; ++i) tryStep(dt / sub);
+      steps_ = n0 + 1;
+      return;
+    } catch (const CouplingError&) {
+      q_ = q0, v_ = v0, tank_states_ = s0, t_ = t0, steps_ = n0;
+      throw;
+    } catch (const std::exception&) {
+      q_ = q0;
+      v_ = v0;
+      tank_states_ = s0;
+      t_ = t0;
+      steps_ = n0;
+      if (attempt == 4 || tanks_.empty()) throw;
+      for (std::size_t k = 0; k < tanks_.size(); ++k)
+        tanks_[k].recover(&tank_states_[k], t_, attempt == 3);
+    }
+  }
+}
+
+std::vector<std::pair<std::string, Eigen::Vector3d>> CoupledSimulation::loadBreakdown() {
+  std::vector<std::pair<std::string, Eigen::Vector3d>> out;
+  Derivative d;
+  std::vector<Eigen::Vector3d> tank_loads;
+  evaluate(t_, q_, v_, tank_states_, &d, &tank_loads);
+  PlanarMotion m;
+  m.q = q_;
+  m.v = v_;
+  for (const auto& l : loads_) out.emplace_back(l.first, l.second(t_, m));
+  for (std::size_t k = 0; k < tanks_.size(); ++k)
+    out.emplace_back("tank." + tanks_[k].config().name, tank_loads[k]);
+  out.emplace_back("weight", body_.inertialAndWeightLoad(q_[2], 0.0));
+  return out;
+}
+
+}  // namespace svs
