@@ -58,6 +58,7 @@ add_library(svs_core
   src/core/flows/tank_flow_state.cpp
   src/core/geometry/bspline_curve.cpp
   src/core/simulation/scenario_config.cpp
+  src/core/simulation/vessel_params.cpp
   src/core/waves/incident_wave_field.cpp
   src/core/waves/sea_state.cpp
   src/core/waves/sea_state_params.cpp
@@ -71,7 +72,7 @@ set_target_properties(svs_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Offline tooling: YAML scenarios and the command-line runner (no ROS).
 add_library(svs_tools
-  src/tools/wave_run.cpp
+  src/tools/scenario_run.cpp
   src/tools/yaml_param_source.cpp)
 target_link_libraries(svs_tools PUBLIC svs_core yaml-cpp)
 target_compile_options(svs_tools PRIVATE ${SVS_WARNINGS})

@@ -1,4 +1,6 @@
-# Default scenario: a model-scale sea for the tank l = 1.73 m (the project's reference case).
+# Default scenario: a model-scale barge section carrying the reference tank (l = 1.73 m,
+# h = 0.6 m), swayed at the wave period T = 1.3 s. Until the outer flow exists (issue 4) the
+# body motion is prescribed; the incident sea is recorded at the wave probes.
 # Shared by the offline runner (`vessel_sim run config/default.yaml`) and the ROS node
 # (loaded into the node's private namespace). SI units, radians, earth frame E (docs/notation.md).
 # Every key: meaning [unit] (allowed range). Unknown keys are rejected.
@@ -6,14 +8,37 @@
 gravity: 9.80665            # gravitational acceleration [m/s^2] ([1, 30])
 
 simulation:
-  duration: 600.0           # length of an offline run [s] ((0, 1e6]); the node runs until stopped
-  time_step: 0.02           # solver time step [s] ((0, 1])
+  duration: 60.0            # length of an offline run [s] ((0, 1e6]); the node runs until stopped
+  time_step: 0.05           # solver time step [s] ((0, 1]); T/26 at the wave period
 
 output:
   wave_probes_y: [0.0, 0.865]  # earth-frame y of incident-wave gauges [m] (|y| <= 1e4, at most 64)
+  interval: 0.05            # time between output rows [s] ([time_step, 1e4])
+
+body:
+  motion: prescribed        # free | prescribed
+  prescribed:               # x(t) = sum amplitude cos(2 pi t / period + phase), SI units, rad
+    sway: [{amplitude: -0.01, period: 1.3, phase: 0.0}]   # [m], [s], [rad]
+    heave: []
+    roll: []
+    ramp_time: 2.6          # half-cosine start-up of the prescribed motion [s] ([0, 1e4])
+  mass: 2000.0              # dry mass per unit length [kg/m] ((0, 1e8]) (free motion)
+  cog: [0.0, 0.0]           # centre of gravity in the body frame [m]
+  roll_inertia: 500.0       # roll inertia about the CoG [kg m^2/m] ((0, 1e12])
+
+tanks:
+  - name: tank1             # unique name, used in output columns
+    position: [0.0, -0.3]   # body-frame position of the tank's bottom centre [m]
+    breadth: 1.73           # inner breadth [m] ((0, 200])
+    height: 1.0             # inner height [m] ((0, 200])
+    fill_depth: 0.6         # calm liquid depth [m] (the free surface must meet the side walls)
+    liquid_density: 1000.0  # [kg/m^3] ([1, 20000])
+    dissipation: {damping_ratio: 0.01}   # {mu: [s/m]} or {damping_ratio: zeta_1 [-]} ([0, 0.2])
+    probes_y: [0.0]         # wave gauges, tank-frame y from the centreline [m]
+    numerics: {free_surface_nodes: 21}   # markers on the free surface ([9, 401])
 
 waves:
-  type: irregular           # calm | regular | irregular
+  type: regular             # calm | regular | irregular
   direction: 1              # +1: waves travel towards +y (come from starboard), -1: towards -y
   ramp_time: 10.0           # half-cosine start-up and cross-fade time [s] ([0, 1e4])
   # regular (type: regular)

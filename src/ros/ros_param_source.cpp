@@ -3,14 +3,10 @@
 
 #include <algorithm>
 #include <limits>
+#include <sstream>
 
 namespace svs_ros {
 namespace {
-
-std::string rosName(std::string key) {
-  std::replace(key.begin(), key.end(), '.', '/');
-  return key;
-}
 
 bool asNumber(XmlRpc::XmlRpcValue& v, double* out) {
   if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
@@ -40,9 +36,61 @@ std::string describe(XmlRpc::XmlRpcValue& v) {
 }  // namespace
 
 bool RosParamSource::fetch(const std::string& key, XmlRpc::XmlRpcValue* value) {
-  if (!nh_.getParam(rosName(key), *value)) return false;
+  // Walk the dotted key: mapping levels are parameter namespaces; a numeric part indexes a
+  // list (a list of mappings, e.g. tanks, is one XmlRpc array parameter).
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  std::string name;
+  std::size_t i = 0;
+  for (; i < parts.size(); ++i) {
+    const bool numeric = parts[i].find_first_not_of("0123456789") == std::string::npos;
+    if (numeric) break;
+    name += (name.empty() ? "" : "/") + parts[i];
+  }
+  XmlRpc::XmlRpcValue v;
+  if (!nh_.getParam(name, v)) return false;
+  for (; i < parts.size(); ++i) {
+    const bool numeric =
+        !parts[i].empty() && parts[i].find_first_not_of("0123456789") == std::string::npos;
+    if (numeric && v.getType() == XmlRpc::XmlRpcValue::TypeArray) {
+      const int idx = std::stoi(parts[i]);
+      if (idx >= v.size()) return false;
+      XmlRpc::XmlRpcValue next = v[idx];
+      v = next;
+    } else if (v.getType() == XmlRpc::XmlRpcValue::TypeStruct && v.hasMember(parts[i])) {
+      XmlRpc::XmlRpcValue next = v[parts[i]];
+      v = next;
+    } else {
+      return false;
+    }
+  }
+  *value = v;
   used_.insert(key);
   return true;
+}
+
+int RosParamSource::listSize(const std::string& key) {
+  XmlRpc::XmlRpcValue v;
+  if (!fetch(key, &v)) return 0;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray) {
+    errors_.add(key, "expected a list, got " + describe(v));
+    return -1;
+  }
+  return v.size();
+}
+
+void RosParamSource::collectLeaves(XmlRpc::XmlRpcValue& v, const std::string& prefix,
+                                   std::vector<std::string>* out) {
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeStruct) {
+    for (auto it = v.begin(); it != v.end(); ++it)
+      collectLeaves(it->second, prefix + "." + it->first, out);
+  } else if (v.getType() == XmlRpc::XmlRpcValue::TypeArray && v.size() > 0 &&
+             v[0].getType() == XmlRpc::XmlRpcValue::TypeStruct) {
+    for (int i = 0; i < v.size(); ++i) collectLeaves(v[i], prefix + "." + std::to_string(i), out);
+  } else {
+    out->push_back(prefix);
+  }
 }
 
 bool RosParamSource::has(const std::string& key) {
@@ -143,7 +191,14 @@ std::vector<std::string> RosParamSource::unusedKeys() const {
     if (full.compare(0, ns.size(), ns) != 0) continue;
     std::string key = full.substr(ns.size());
     std::replace(key.begin(), key.end(), '/', '.');
-    if (!used_.count(key)) unused.push_back(key);
+    XmlRpc::XmlRpcValue v;
+    std::vector<std::string> leaves;
+    if (nh_.getParam(full, v))
+      collectLeaves(v, key, &leaves);
+    else
+      leaves.push_back(key);
+    for (const auto& leaf : leaves)
+      if (!used_.count(leaf)) unused.push_back(leaf);
   }
   return unused;
 }

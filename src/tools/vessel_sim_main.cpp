@@ -14,7 +14,7 @@
 
 #include "sloshing_vessel_sim/core/common/config_error.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
-#include "sloshing_vessel_sim/tools/wave_run.hpp"
+#include "sloshing_vessel_sim/tools/scenario_run.hpp"
 #include "sloshing_vessel_sim/tools/yaml_param_source.hpp"
 
 namespace {
@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   try {
-    return svs::runWaveScenario(scenario, args.out_dir, std::cout, std::cerr, isatty(2) != 0);
+    return svs::runScenario(scenario, args.out_dir, std::cout, std::cerr, isatty(2) != 0);
   } catch (const std::exception& e) {
     std::cerr << "vessel_sim: run failed: " << e.what() << "\n";
     return 1;

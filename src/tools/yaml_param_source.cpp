@@ -49,8 +49,17 @@ YAML::Node YamlParamSource::find(const std::string& key) const {
   // YAML::Node assignment rebinds in yaml-cpp only through reset(); walk with clones.
   YAML::Node node = YAML::Clone(root_);
   for (const auto& part : splitKey(key)) {
-    if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    YAML::Node child = node[part];
+    YAML::Node child;
+    if (node.IsMap()) {
+      child = node[part];
+    } else if (node.IsSequence() && !part.empty() &&
+               part.find_first_not_of("0123456789") == std::string::npos) {
+      const std::size_t i = std::stoul(part);
+      if (i >= node.size()) return YAML::Node(YAML::NodeType::Undefined);
+      child = node[i];
+    } else {
+      return YAML::Node(YAML::NodeType::Undefined);
+    }
     if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
     node.reset(child);
   }
@@ -185,6 +194,16 @@ std::vector<std::vector<double>> YamlParamSource::getTable(const std::string& ke
   return out;
 }
 
+int YamlParamSource::listSize(const std::string& key) {
+  if (!has(key)) return 0;
+  const YAML::Node n = find(key);
+  if (!n.IsSequence()) {
+    errors_.add(key, "expected a list, got " + describe(n));
+    return -1;
+  }
+  return static_cast<int>(n.size());
+}
+
 void YamlParamSource::collectLeaves(const YAML::Node& node, const std::string& prefix,
                                     std::vector<std::string>* out) const {
   if (node.IsMap()) {
@@ -192,6 +211,10 @@ void YamlParamSource::collectLeaves(const YAML::Node& node, const std::string& p
       const std::string k = kv.first.as<std::string>();
       collectLeaves(kv.second, prefix.empty() ? k : prefix + "." + k, out);
     }
+  } else if (node.IsSequence() && node.size() > 0 && node[0].IsMap()) {
+    // A list of mappings (tanks, motion terms): its entries' fields are keys of their own.
+    for (std::size_t i = 0; i < node.size(); ++i)
+      collectLeaves(node[i], prefix + "." + std::to_string(i), out);
   } else if (!prefix.empty()) {
     out->push_back(prefix);
   }

@@ -35,10 +35,16 @@ std::string tempDir(const std::string& name) {
 TEST(ScenarioYaml, ShippedDefaultLoads) {
   auto p = YamlParamSource::fromFile(SVS_SOURCE_DIR "/config/default.yaml");
   const ScenarioConfig c = loadScenarioConfig(p);
-  EXPECT_EQ(c.waves.type, SeaStateType::kIrregular);
-  EXPECT_EQ(c.waves.spectrum.type, SpectrumType::kJonswap);
-  EXPECT_DOUBLE_EQ(c.waves.spectrum.hs_m, 0.04);
+  EXPECT_EQ(c.waves.type, SeaStateType::kRegular);
+  EXPECT_DOUBLE_EQ(c.waves.height_m, 0.04);
   EXPECT_EQ(c.wave_probes_y_m.size(), 2u);
+  ASSERT_EQ(c.vessel.tanks.size(), 1u);
+  EXPECT_EQ(c.vessel.tanks[0].name, "tank1");
+  EXPECT_DOUBLE_EQ(c.vessel.tanks[0].fill_depth_m, 0.6);
+  EXPECT_EQ(c.vessel.tanks[0].dissipation, DissipationMode::kDampingRatio);
+  EXPECT_EQ(c.vessel.body.motion, BodyMotionMode::kPrescribed);
+  ASSERT_EQ(c.vessel.body.prescribed.sway.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.vessel.body.prescribed.sway[0].period_s, 1.3);
 }
 
 TEST(ScenarioYaml, EveryErrorIsListedWithKeyValueAndRange) {
@@ -81,6 +87,7 @@ TEST(ScenarioYaml, OverridesApplyAndAreValidated) {
   EXPECT_EQ(c.wave_probes_y_m, (std::vector<double>{1.0, 2.0, 3.0}));
 
   auto q = YamlParamSource::fromFile(SVS_SOURCE_DIR "/config/default.yaml");
+  q.applyOverride("waves.type=irregular");
   q.applyOverride("waves.gamma=0.5");
   q.applyOverride("nonsense");
   try {
@@ -88,6 +95,28 @@ TEST(ScenarioYaml, OverridesApplyAndAreValidated) {
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.errors().size(), 2u) << e.what();
+  }
+}
+
+TEST(ScenarioYaml, TankAndBodyErrorsAreListed) {
+  auto p = YamlParamSource::fromString(R"(
+body: {motion: floating, prescribed: {sway: [{amplitude: 0.01, period: -1}]}}
+tanks:
+  - {name: a, breadth: 1.0, height: 1.0, fill_depth: 1.2, breadht: 2}
+  - {name: a, breadth: 1.0, height: 1.0, fill_depth: 0.4, dissipation: {mu: 0.1, damping_ratio: 0.01}}
+)");
+  try {
+    loadScenarioConfig(p);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string all = e.what();
+    for (const char* msg :
+         {"body.motion: value 'floating' is not one of free | prescribed",
+          "body.prescribed.sway[0].period: value -1 is outside the allowed range (0, 10000] s",
+          "tanks.0.fill_depth: value 1.2 is outside the allowed range",
+          "tanks.1.dissipation: give either mu or damping_ratio, not both",
+          "tanks.1.name: value 'a' is used by tanks.0 already", "tanks.0.breadht: unknown key"})
+      EXPECT_NE(all.find(msg), std::string::npos) << msg << "\n" << all;
   }
 }
 
@@ -109,22 +138,27 @@ TEST(RunnerCli, SameScenarioAndSeedReproduceIdenticalCsv) {
   const std::string dir = tempDir("repro");
   for (const char* run : {"a", "b"}) {
     const std::string cmd = std::string(SVS_VESSEL_SIM) +
-                            " run " SVS_SOURCE_DIR "/config/default.yaml --duration 30 --out " +
+                            " run " SVS_SOURCE_DIR
+                            "/config/default.yaml --duration 3 --set waves.type=irregular --out " +
                             dir + "/" + run + " >/dev/null 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
   }
   const std::string a = readFile(dir + "/a/timeseries.csv"),
                     b = readFile(dir + "/b/timeseries.csv");
   EXPECT_GT(a.size(), 1000u);
-  EXPECT_EQ(a, b);
-  EXPECT_EQ(a.substr(0, a.find('\n')), "t,wave.probe0.eta,wave.probe1.eta");
+  EXPECT_TRUE(a == b);
+  EXPECT_EQ(a.substr(0, a.find('\n')),
+            "t,sway,heave,roll,wave.probe0.eta,wave.probe1.eta,force.tank.tank1.fy,"
+            "force.tank.tank1.fz,force.tank.tank1.mx,tank.tank1.eta_wall_neg,"
+            "tank.tank1.eta_wall_pos,tank.tank1.probe0.eta");
   // A different seed gives a different sea.
   const std::string cmd = std::string(SVS_VESSEL_SIM) +
                           " run " SVS_SOURCE_DIR
-                          "/config/default.yaml --duration 30 --set waves.seed=2 --out " +
+                          "/config/default.yaml --duration 3 --set waves.type=irregular "
+                          "--set waves.seed=2 --out " +
                           dir + "/c >/dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
-  EXPECT_NE(readFile(dir + "/c/timeseries.csv"), a);
+  EXPECT_TRUE(readFile(dir + "/c/timeseries.csv") != a);
 }
 
 TEST(RunnerCli, CheckValidatesOnly) {

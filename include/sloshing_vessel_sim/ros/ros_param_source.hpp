@@ -25,11 +25,14 @@ class RosParamSource : public svs::ParamSource {
   bool getBool(const std::string& key, bool fallback) override;
   std::string getString(const std::string& key, const std::string& fallback) override;
   std::vector<double> getList(const std::string& key) override;
+  int listSize(const std::string& key) override;
   std::vector<std::vector<double>> getTable(const std::string& key) override;
   std::vector<std::string> unusedKeys() const override;
 
  private:
   bool fetch(const std::string& key, XmlRpc::XmlRpcValue* value);
+  static void collectLeaves(XmlRpc::XmlRpcValue& v, const std::string& prefix,
+                            std::vector<std::string>* out);
   ros::NodeHandle nh_;
   std::set<std::string> used_;
 };

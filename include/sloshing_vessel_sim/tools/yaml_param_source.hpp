@@ -31,6 +31,7 @@ class YamlParamSource : public ParamSource {
   std::string getString(const std::string& key, const std::string& fallback) override;
   std::vector<std::vector<double>> getTable(const std::string& key) override;
   std::vector<double> getList(const std::string& key) override;
+  int listSize(const std::string& key) override;
   std::vector<std::string> unusedKeys() const override;
 
  private:

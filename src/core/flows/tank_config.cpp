@@ -6,13 +6,14 @@
 namespace svs {
 
 void TankConfig::validate(const std::string& p, ConfigErrors& e) const {
+  const std::size_t before = e.messages().size();
   if (name.empty()) e.add(p + ".name", "must not be empty");
   e.requireInRange(p + ".position[0]", position_B.x(), -1e3, 1e3, "m");
   e.requireInRange(p + ".position[1]", position_B.y(), -1e3, 1e3, "m");
   e.requireAboveAtMost(p + ".breadth", breadth_m, 0.0, 200.0, "m");
   e.requireAboveAtMost(p + ".height", height_m, 0.0, 200.0, "m");
   e.requireInRange(p + ".liquid_density", liquid_density, 1.0, 20000.0, "kg/m^3");
-  if (!e.empty()) return;  // the checks below need a sane box
+  if (e.messages().size() > before) return;  // the checks below need a sane box
   for (const auto* c : {&lower_chamfer, &upper_chamfer}) {
     const std::string k = p + (c == &lower_chamfer ? ".chamfers.lower" : ".chamfers.upper");
     e.requireInRange(k + ".width", c->width_m, 0.0, 0.45 * breadth_m, "m");

@@ -1,6 +1,7 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sloshing_vessel_sim/core/waves/sea_state_params.hpp"
@@ -14,6 +15,8 @@ void ScenarioConfig::validate(ConfigErrors& errors) const {
   if (wave_probes_y_m.size() > 64)
     errors.add("output.wave_probes_y", "has " + std::to_string(wave_probes_y_m.size()) +
                                            " entries; at most 64 are allowed");
+  if (std::isfinite(time_step_s) && time_step_s > 0)
+    errors.requireInRange("output.interval", output_interval_s, time_step_s, 1e4, "s");
   for (std::size_t i = 0; i < wave_probes_y_m.size(); ++i)
     errors.requireInRange("output.wave_probes_y[" + std::to_string(i) + "]", wave_probes_y_m[i],
                           -1e4, 1e4, "m");
@@ -26,9 +29,12 @@ ScenarioConfig loadScenarioConfig(ParamSource& p) {
   c.duration_s = p.getDouble("simulation.duration", c.duration_s);
   c.time_step_s = p.getDouble("simulation.time_step", c.time_step_s);
   if (p.has("output.wave_probes_y")) c.wave_probes_y_m = p.getList("output.wave_probes_y");
+  c.output_interval_s =
+      p.getDouble("output.interval", c.time_step_s > 0 ? std::max(c.time_step_s, 0.05) : 0.05);
   SeaStateConfig wave_defaults;
   wave_defaults.gravity_m_s2 = c.gravity_m_s2;
   c.waves = loadSeaStateConfig(p, "waves", wave_defaults, errors);
+  c.vessel = loadVesselScenario(p, c.gravity_m_s2, errors);
   c.validate(errors);
   for (const auto& key : p.unusedKeys())
     errors.add(key, "unknown key (misspelt, or not used by this version)");

@@ -6,7 +6,8 @@
 /// server; both expose the same keys through this interface, so there is one schema and
 /// one loader per module (e.g. loadSeaStateConfig) instead of two diverging parsers.
 /// Implementations record type errors in a ConfigErrors and remember which keys were read,
-/// so that unknown (misspelt) keys can be reported.
+/// so that unknown (misspelt) keys can be reported. Keys are dotted paths; a list of
+/// mappings is indexed by a number part: "tanks.0.breadth".
 #pragma once
 
 #include <set>
@@ -31,6 +32,9 @@ class ParamSource {
   virtual long long getInt(const std::string& key, long long fallback) = 0;
   virtual bool getBool(const std::string& key, bool fallback) = 0;
   virtual std::string getString(const std::string& key, const std::string& fallback) = 0;
+  /// Number of entries of a list of mappings (e.g. `tanks`); 0 if absent, −1 (and an error
+  /// recorded) if the key is not a list. Entry i's fields are addressed as "key.i.field".
+  virtual int listSize(const std::string& key) = 0;
   /// A list of numbers, e.g. [0.0, 1.5]; empty if absent.
   virtual std::vector<double> getList(const std::string& key) = 0;
   /// A list of rows of numbers, e.g. [[omega, S], ...]; empty if absent.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sloshing_vessel_sim/core/common/param_source.hpp"
+#include "sloshing_vessel_sim/core/simulation/vessel_params.hpp"
 #include "sloshing_vessel_sim/core/waves/sea_state.hpp"
 
 namespace svs {
@@ -18,7 +19,9 @@ struct ScenarioConfig {
   double duration_s = 600.0;                    ///< `simulation.duration` [s], (0, 1e6]
   double time_step_s = 0.02;                    ///< `simulation.time_step` [s], (0, 1]
   std::vector<double> wave_probes_y_m = {0.0};  ///< `output.wave_probes_y` earth y [m]
+  double output_interval_s = 0.05;              ///< `output.interval` [s], [time_step, 1e4]
   SeaStateConfig waves;                         ///< `waves.*`
+  VesselScenario vessel;                        ///< `body.*`, `mooring.*`, `tanks[]`, ...
 
   void validate(ConfigErrors& errors) const;
 };

@@ -1,0 +1,168 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+#include "sloshing_vessel_sim/core/simulation/vessel_params.hpp"
+
+#include <cmath>
+
+namespace svs {
+namespace {
+
+std::vector<HarmonicTerm> loadTerms(ParamSource& p, const std::string& key) {
+  std::vector<HarmonicTerm> out;
+  const int n = p.listSize(key);
+  for (int i = 0; i < n; ++i) {
+    const std::string k = key + "." + std::to_string(i);
+    HarmonicTerm h;
+    h.amplitude = p.getDouble(k + ".amplitude", h.amplitude);
+    h.period_s = p.getDouble(k + ".period", h.period_s);
+    h.phase_rad = p.getDouble(k + ".phase", h.phase_rad);
+    out.push_back(h);
+  }
+  return out;
+}
+
+Eigen::Vector2d loadPoint(ParamSource& p, const std::string& key, const Eigen::Vector2d& fallback,
+                          ConfigErrors& errors) {
+  if (!p.has(key)) return fallback;
+  const std::vector<double> v = p.getList(key);
+  if (v.size() != 2) {
+    errors.add(key, "expected [y, z] (2 numbers, m), got " + std::to_string(v.size()) + " values");
+    return fallback;
+  }
+  return Eigen::Vector2d(v[0], v[1]);
+}
+
+TankConfig loadTank(ParamSource& p, const std::string& k, int index, ConfigErrors& errors) {
+  TankConfig t;
+  t.name = p.getString(k + ".name", "tank" + std::to_string(index));
+  t.position_B = loadPoint(p, k + ".position", t.position_B, errors);
+  t.breadth_m = p.getDouble(k + ".breadth", t.breadth_m);
+  t.height_m = p.getDouble(k + ".height", t.height_m);
+  t.fill_depth_m = p.getDouble(k + ".fill_depth", t.fill_depth_m);
+  t.liquid_density = p.getDouble(k + ".liquid_density", t.liquid_density);
+  t.lower_chamfer.width_m = p.getDouble(k + ".chamfers.lower.width", 0.0);
+  t.lower_chamfer.height_m = p.getDouble(k + ".chamfers.lower.height", 0.0);
+  t.upper_chamfer.width_m = p.getDouble(k + ".chamfers.upper.width", 0.0);
+  t.upper_chamfer.height_m = p.getDouble(k + ".chamfers.upper.height", 0.0);
+  const bool has_mu = p.has(k + ".dissipation.mu");
+  const bool has_zeta = p.has(k + ".dissipation.damping_ratio");
+  if (has_mu && has_zeta)
+    errors.add(k + ".dissipation", "give either mu or damping_ratio, not both");
+  if (has_mu) {
+    t.dissipation = DissipationMode::kMu;
+    t.mu_s_m = p.getDouble(k + ".dissipation.mu", 0.0);
+  } else if (has_zeta) {
+    t.dissipation = DissipationMode::kDampingRatio;
+    t.damping_ratio = p.getDouble(k + ".dissipation.damping_ratio", 0.0);
+  }
+  if (p.has(k + ".probes_y")) t.probes_y_m = p.getList(k + ".probes_y");
+  TankNumerics& n = t.numerics;
+  n.free_surface_nodes =
+      static_cast<int>(p.getInt(k + ".numerics.free_surface_nodes", n.free_surface_nodes));
+  n.wall_spacing_factor = p.getDouble(k + ".numerics.wall_spacing_factor", n.wall_spacing_factor);
+  n.regrid_interval =
+      static_cast<int>(p.getInt(k + ".numerics.regrid_interval", n.regrid_interval));
+  n.bspline_order = static_cast<int>(p.getInt(k + ".numerics.bspline_order", n.bspline_order));
+  t.validate(k, errors);
+  return t;
+}
+
+}  // namespace
+
+Eigen::Vector3d MooringConfig::load(const Eigen::Vector3d& q, const Eigen::Vector3d& v) const {
+  return Eigen::Vector3d(-sway_stiffness * q[0] - sway_damping * v[0],
+                         -heave_stiffness * q[1] - heave_damping * v[1],
+                         -roll_stiffness * q[2] - roll_damping * v[2]);
+}
+
+VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors) {
+  VesselScenario s;
+  BodyScenario& b = s.body;
+  const std::string motion = p.getString("body.motion", "prescribed");
+  if (motion == "free")
+    b.motion = BodyMotionMode::kFree;
+  else if (motion == "prescribed")
+    b.motion = BodyMotionMode::kPrescribed;
+  else
+    errors.add("body.motion", "value '" + motion + "' is not one of free | prescribed");
+  b.prescribed.sway = loadTerms(p, "body.prescribed.sway");
+  b.prescribed.heave = loadTerms(p, "body.prescribed.heave");
+  b.prescribed.roll = loadTerms(p, "body.prescribed.roll");
+  b.prescribed.ramp_time_s = p.getDouble("body.prescribed.ramp_time", 0.0);
+  b.prescribed.validate("body.prescribed", errors);
+  b.initial =
+      Eigen::Vector3d(p.getDouble("body.initial.sway", 0.0), p.getDouble("body.initial.heave", 0.0),
+                      p.getDouble("body.initial.roll", 0.0));
+  for (int i = 0; i < 3; ++i)
+    errors.requireInRange(std::string("body.initial.") + (i == 0   ? "sway"
+                                                          : i == 1 ? "heave"
+                                                                   : "roll"),
+                          b.initial[i], i == 2 ? -1.5 : -1e3, i == 2 ? 1.5 : 1e3,
+                          i == 2 ? "rad" : "m");
+  b.rigid.mass_kg_m = p.getDouble("body.mass", b.rigid.mass_kg_m);
+  b.rigid.cog_B = loadPoint(p, "body.cog", b.rigid.cog_B, errors);
+  b.rigid.roll_inertia_kg_m = p.getDouble("body.roll_inertia", b.rigid.roll_inertia_kg_m);
+  b.rigid.validate("body", errors);
+  b.roll_linear_damping = p.getDouble("body.damping.roll_linear", 0.0);
+  b.roll_quadratic_damping = p.getDouble("body.damping.roll_quadratic", 0.0);
+  errors.requireInRange("body.damping.roll_linear", b.roll_linear_damping, 0.0, 1e12, "N m s/m");
+  errors.requireInRange("body.damping.roll_quadratic", b.roll_quadratic_damping, 0.0, 1e12,
+                        "N m s^2/m");
+
+  MooringConfig& m = s.mooring;
+  const std::pair<const char*, double*> springs[] = {
+      {"sway_stiffness", &m.sway_stiffness},   {"sway_damping", &m.sway_damping},
+      {"heave_stiffness", &m.heave_stiffness}, {"heave_damping", &m.heave_damping},
+      {"roll_stiffness", &m.roll_stiffness},   {"roll_damping", &m.roll_damping}};
+  for (const auto& sp : springs) {
+    const std::string key = std::string("mooring.") + sp.first;
+    *sp.second = p.getDouble(key, 0.0);
+    errors.requireInRange(key, *sp.second, 0.0, 1e12, "");
+  }
+  s.constant_wrench = Eigen::Vector3d(p.getDouble("control.constant_wrench.fy", 0.0),
+                                      p.getDouble("control.constant_wrench.fz", 0.0),
+                                      p.getDouble("control.constant_wrench.mx", 0.0));
+  for (int i = 0; i < 3; ++i)
+    errors.requireInRange(std::string("control.constant_wrench.") + (i == 0   ? "fy"
+                                                                     : i == 1 ? "fz"
+                                                                              : "mx"),
+                          s.constant_wrench[i], -1e12, 1e12, i == 2 ? "N m/m" : "N/m");
+
+  const std::string method = p.getString("coupling.method", "mode_decomposition");
+  if (!parseCouplingMethod(method, &s.coupling.method))
+    errors.add("coupling.method",
+               "value '" + method + "' is not one of mode_decomposition | isitimfb");
+  s.coupling.tolerance = p.getDouble("coupling.tolerance", s.coupling.tolerance);
+  s.coupling.max_iterations =
+      static_cast<int>(p.getInt("coupling.max_iterations", s.coupling.max_iterations));
+  s.coupling.cross_check = p.getBool("coupling.cross_check", s.coupling.cross_check);
+  s.coupling.validate("coupling", errors);
+
+  s.outer_flow_enabled = p.getBool("outer_flow.enabled", false);
+  s.outer_flow_memory = p.getString("outer_flow.memory", s.outer_flow_memory);
+  if (s.outer_flow_memory != "mean_position" && s.outer_flow_memory != "exact")
+    errors.add("outer_flow.memory",
+               "value '" + s.outer_flow_memory + "' is not one of mean_position | exact");
+  // Honest limits of this version (the outer flow and hull hydrostatics come with issue 4).
+  if (s.outer_flow_enabled)
+    errors.add("outer_flow.enabled",
+               "true is not available in this version (the outer flow is not built yet); use "
+               "false");
+  if (b.motion == BodyMotionMode::kFree && !s.outer_flow_enabled && s.mooring.heave_stiffness <= 0)
+    errors.add("body.motion",
+               "'free' without the outer flow needs mooring.heave_stiffness > 0 (nothing else "
+               "holds the body up in this version); or use 'prescribed'");
+
+  const int n = p.listSize("tanks");
+  for (int i = 0; i < n; ++i)
+    s.tanks.push_back(loadTank(p, "tanks." + std::to_string(i), i, errors));
+  for (std::size_t i = 0; i < s.tanks.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (s.tanks[i].name == s.tanks[j].name)
+        errors.add("tanks." + std::to_string(i) + ".name",
+                   "value '" + s.tanks[i].name + "' is used by tanks." + std::to_string(j) +
+                       " already; names must be unique");
+  (void)g;
+  return s;
+}
+
+}  // namespace svs
