@@ -57,6 +57,9 @@ add_library(svs_core
   src/core/flows/tank_flow.cpp
   src/core/flows/tank_flow_state.cpp
   src/core/geometry/bspline_curve.cpp
+  src/core/hull/hull_section.cpp
+  src/core/hull/hydrostatics.cpp
+  src/core/hull/wetted_surface.cpp
   src/core/simulation/scenario_config.cpp
   src/core/simulation/vessel_params.cpp
   src/core/waves/incident_wave_field.cpp
@@ -122,6 +125,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_core
     test/core/test_bspline_curve.cpp
     test/core/test_coupled_simulation.cpp
+    test/core/test_hydrostatics.cpp
     test/core/test_linear_sloshing.cpp
     test/core/test_record_statistics.cpp
     test/core/test_sea_state.cpp
