@@ -8,6 +8,8 @@
 
 #include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
 #include "sloshing_vessel_sim/core/flows/linear_sloshing.hpp"
+#include "sloshing_vessel_sim/core/hull/hydrostatics.hpp"
+#include "sloshing_vessel_sim/core/hull/wetted_surface.hpp"
 
 namespace svs {
 namespace {
@@ -212,6 +214,55 @@ TEST(CoupledSimulation, IsitimfbAgreesWithModeDecompositionForALightBody) {
   EXPECT_NEAR(it.amplitude / md.amplitude, 1.0, 1e-6);
   EXPECT_LT(st.max_cross_check_difference, 1e-8);
   EXPECT_NEAR(md.amplitude / md.linear, 1.0, 0.05);
+}
+
+TEST(CoupledSimulation, SteadyHeelIncludesTheTankFreeSurfaceEffect) {
+  // A floating box (B = 4 m, T = 1 m) with the reference tank inside, nonlinear hydrostatics on
+  // the instantaneous wetted surface, a steady heeling moment ramped in, damped to rest.
+  // Independent prediction (method.md §8, small angle): M0 = [ρg∇(z_B + BM) − m_s g z_G − K] α,
+  // K = ρ_l g [l³/12 + l h (z_c + h/2)] the liquid's quasi-static moment (its l³/12 part is the
+  // free-surface GM reduction ρ_l l³/(12ρ∇)).
+  const double rho = 1025.0, B = 4.0, T = 1.0, l = 1.73, h = 0.6, zc = -0.8, zg = -0.3;
+  HullConfig hc;
+  hc.type = HullType::kBox;
+  hc.breadth_m = B;
+  hc.draught_m = T;
+  hc.depth_m = 2.0;
+  const HullSection hull(hc);
+  TankConfig t;
+  t.breadth_m = l;
+  t.height_m = 1.2;
+  t.fill_depth_m = h;
+  t.position_B = Eigen::Vector2d(0.0, zc);
+  t.numerics.free_surface_nodes = 17;
+  const double ml = 1000.0 * l * h, ms = rho * B * T - ml;
+  RigidBodyConfig b;
+  b.mass_kg_m = ms;
+  b.cog_B = Eigen::Vector2d(0.0, zg);
+  b.roll_inertia_kg_m = ms * 1.5 * 1.5;
+  CoupledSimulation sim(b, {t}, kG, CouplingConfig());
+  sim.addLoad("hydrostatics", [&hull, rho](double, const PlanarMotion& m) {
+    return hydrostaticLoad(computeWettedSurface(hull, m.q), rho, kG);
+  });
+  const double M0 = 300.0, ramp = 20.0;
+  sim.addLoad("damping and moment", [=](double tt, const PlanarMotion& m) {
+    const double r = tt < ramp ? 0.5 * (1 - std::cos(kPi * tt / ramp)) : 1.0;
+    return Eigen::Vector3d(-3000.0 * m.v[0], -8000.0 * m.v[1], -6000.0 * m.v[2] + r * M0);
+  });
+  while (sim.time() < 45.0) sim.step(0.05);
+  const double vol = B * T;
+  const double K = 1000.0 * kG * (l * l * l / 12 + l * h * (zc + h / 2));
+  const double c_hyd = rho * kG * vol * (-T / 2 + B * B / (12 * T));
+  const double alpha_ref = M0 / (c_hyd - ms * kG * zg - K);
+  const double alpha_frozen = M0 / (c_hyd - ms * kG * zg - 1000.0 * kG * l * h * (zc + h / 2));
+  std::printf(
+      "[ MEASURED ] steady heel under %.0f N m/m: %.5f deg (BEM), %.5f deg (hydrostatic "
+      "theory with free-surface effect), %.5f deg (frozen liquid); rel. error %.2e; "
+      "roll rate %.1e rad/s\n",
+      M0, sim.pose()[2] * 180 / kPi, alpha_ref * 180 / kPi, alpha_frozen * 180 / kPi,
+      sim.pose()[2] / alpha_ref - 1, sim.velocity()[2]);
+  EXPECT_NEAR(sim.pose()[2] / alpha_ref, 1.0, 0.01);
+  EXPECT_GT(std::abs(alpha_ref / alpha_frozen - 1), 0.05);  // the effect is resolved
 }
 
 }  // namespace
