@@ -1,7 +1,10 @@
 #include "sloshing_vessel_sim/core/bem/laplace_bem.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -13,6 +16,8 @@ namespace svs {
 namespace {
 
 constexpr double kInvTwoPi = 0.15915494309189533577;  // 1 / (2 pi)
+constexpr double kMinNormal = std::numeric_limits<double>::min();
+constexpr double kMaxFinite = std::numeric_limits<double>::max();
 
 template <typename T>
 void requireRange(bool ok, const char* field, T value, const char* range) {
@@ -24,83 +29,270 @@ void requireRange(bool ok, const char* field, T value, const char* range) {
   }
 }
 
+// Power-form span polynomials (docs/bem.md §10): on span e = [a, b] with u = c + h tau,
+// c = (a + b) / 2, h = (b - a) / 2, tau in [-1, 1], each of the k basis functions and the curve
+// are polynomials of degree k - 1 in tau. Their coefficients come from interpolation at k
+// Chebyshev points (inverse Vandermonde, well conditioned for k <= 8), after which a point of the
+// span (basis values, position, tangent) costs a few Horner steps instead of the Cox-de Boor
+// recurrence with its divisions.
+struct ChebyshevVandermonde {
+  double tau[kMaxBsplineOrder];
+  Eigen::Matrix<double, kMaxBsplineOrder, kMaxBsplineOrder> inv;
+};
+
+const ChebyshevVandermonde& chebyshevVandermonde(int k) {
+  static const std::array<ChebyshevVandermonde, kMaxBsplineOrder + 1> table = [] {
+    std::array<ChebyshevVandermonde, kMaxBsplineOrder + 1> t{};
+    for (int kk = 1; kk <= kMaxBsplineOrder; ++kk) {
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxBsplineOrder, kMaxBsplineOrder>
+          v(kk, kk);
+      for (int i = 0; i < kk; ++i) {
+        t[kk].tau[i] = std::cos(3.14159265358979323846 * (2 * i + 1) / (2.0 * kk));
+        double p = 1.0;
+        for (int m = 0; m < kk; ++m, p *= t[kk].tau[i]) v(i, m) = p;
+      }
+      t[kk].inv.setZero();
+      t[kk].inv.topLeftCorner(kk, kk) = v.inverse();
+    }
+    return t;
+  }();
+  return table[k];
+}
+
+// One span as seen by the integrators.
+struct SpanView {
+  const double* poly = nullptr;  // k*k basis coefficients, then 2k curve coefficients
+  int k = 0;                     // order
+  double centre = 0.0;           // parameter of tau = 0
+  double half = 0.0;             // (b - a) / 2
+  int first = 0;                 // first coefficient index of the span within its segment
+};
+
+// Basis values, position, unit outward normal and speed |dx/du| at parameter u.
+inline void evalSpan(const SpanView& sv, double u, double* basis, double* y, double* z,
+                     double* ny, double* nz, double* speed) {
+  const double tau = (u - sv.centre) / sv.half;
+  const int k = sv.k;
+  for (int j = 0; j < k; ++j) {
+    const double* c = sv.poly + j * k;
+    double v = c[k - 1];
+    for (int m = k - 2; m >= 0; --m) v = v * tau + c[m];
+    basis[j] = v;
+  }
+  const double* py = sv.poly + k * k;
+  const double* pz = py + k;
+  double vy = py[k - 1], vz = pz[k - 1], dy = 0.0, dz = 0.0;
+  for (int m = k - 2; m >= 0; --m) {
+    dy = dy * tau + vy;
+    vy = vy * tau + py[m];
+    dz = dz * tau + vz;
+    vz = vz * tau + pz[m];
+  }
+  const double dnorm = std::sqrt(dy * dy + dz * dz);  // |dx/dtau|
+  *y = vy;
+  *z = vz;
+  *ny = dz / dnorm;
+  *nz = -dy / dnorm;
+  *speed = dnorm / sv.half;
+}
+
+inline void evalSpanPoint(const SpanView& sv, double u, double* y, double* z) {
+  const double tau = (u - sv.centre) / sv.half;
+  const int k = sv.k;
+  const double* py = sv.poly + k * k;
+  const double* pz = py + k;
+  double vy = py[k - 1], vz = pz[k - 1];
+  for (int m = k - 2; m >= 0; --m) {
+    vy = vy * tau + py[m];
+    vz = vz * tau + pz[m];
+  }
+  *y = vy;
+  *z = vz;
+}
+
+// Natural logarithm for positive normal finite x, written so that the compiler can inline and
+// vectorise it (the libm call is not vectorised without -ffast-math). Algorithm and constants of
+// FreeBSD/musl e_log.c (Sun fdlibm): x = 2^k (1 + f), sqrt(2)/2 <= 1 + f < sqrt(2),
+// log(1 + f) = f - f^2/2 + s (f^2/2 + R(s^2)), s = f / (2 + f); error < 1 ulp.
+#if defined(__GNUC__)
+#define SVS_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define SVS_ALWAYS_INLINE inline
+#endif
+
+SVS_ALWAYS_INLINE double logPositive(double x) {
+  constexpr double ln2_hi = 6.93147180369123816490e-01;
+  constexpr double ln2_lo = 1.90821492927058770002e-10;
+  constexpr double lg1 = 6.666666666666735130e-01;
+  constexpr double lg2 = 3.999999999940941908e-01;
+  constexpr double lg3 = 2.857142874366239149e-01;
+  constexpr double lg4 = 2.222219843214978396e-01;
+  constexpr double lg5 = 1.818357216161805012e-01;
+  constexpr double lg6 = 1.531383769920937332e-01;
+  constexpr double lg7 = 1.479819860511658591e-01;
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof(bits));
+  std::uint64_t hx = (bits >> 32) + (0x3ff00000u - 0x3fe6a09eu);
+  const int k = static_cast<int>(hx >> 20) - 0x3ff;
+  hx = (hx & 0x000fffffu) + 0x3fe6a09eu;
+  bits = (hx << 32) | (bits & 0xffffffffu);
+  double m;
+  std::memcpy(&m, &bits, sizeof(m));
+  const double f = m - 1.0;
+  const double hfsq = 0.5 * f * f;
+  const double s = f / (2.0 + f);
+  const double z = s * s;
+  const double w = z * z;
+  const double t1 = w * (lg2 + w * (lg4 + w * lg6));
+  const double t2 = z * (lg1 + w * (lg3 + w * (lg5 + w * lg7)));
+  const double dk = k;
+  return s * (hfsq + (t1 + t2)) + dk * ln2_lo - hfsq + f + dk * ln2_hi;
+}
+
 // Everything the panel integrators need for one collocation point (docs/bem.md §4).
 struct RowContext {
-  Eigen::Vector2d x;
-  int row = 0;
-  int coef_offset = 0;  // first B-spline coefficient of the segment being integrated
-  Eigen::MatrixXd* h_coef_t = nullptr;
-  Eigen::MatrixXd* g_coef_t = nullptr;
+  double x = 0.0, z = 0.0;  // collocation point
+  double* row_g = nullptr;  // coefficient-space row accumulators (numQ)
+  double* row_h = nullptr;
   const LaplaceBemConfig* config = nullptr;
+  const QuadratureRule* gl = nullptr;    // gauss_points
+  const QuadratureRule* glog = nullptr;  // log_gauss_points
   BemAssemblyReport* report = nullptr;
 };
 
-// Adds w * B_j * kernel for the basis functions of one quadrature point. Kernels (eq. 2):
-//   G = -(1/2pi) ln r,  dG/dn_y = -(1/2pi) (r . n) / r^2,  r = y - x.
-inline void accumulateRegular(const RowContext& ctx, const Eigen::Vector2d& y,
-                              const Eigen::Vector2d& n, double w_jac, const double* basis,
-                              int first, int count) {
-  const Eigen::Vector2d r = y - ctx.x;
-  const double r2 = r.squaredNorm();
-  const double g = -kInvTwoPi * 0.5 * std::log(r2) * w_jac;
-  const double h = -kInvTwoPi * r.dot(n) / r2 * w_jac;
-  double* gcol = ctx.g_coef_t->col(ctx.row).data() + ctx.coef_offset + first;
-  double* hcol = ctx.h_coef_t->col(ctx.row).data() + ctx.coef_offset + first;
-  for (int j = 0; j < count; ++j) {
-    gcol[j] += g * basis[j];
-    hcol[j] += h * basis[j];
+// Regular Gauss rule on one (sub)panel given as structure of arrays (y, z, n_y, n_z, w; then the
+// basis values point-major, B[q * k + j]), n points, k basis functions; adds to the row
+// accumulators g[j], h[j] (already offset to the span's first coefficient). Kernels (eq. 2):
+// G = -(1/2pi) ln r, dG/dn_y = -(1/2pi) (r.n)/r^2. Every loop has independent iterations (no
+// reassociation needed), so the compiler vectorises them; N, K fixed for the common cases.
+template <int N, int K>
+SVS_ALWAYS_INLINE void accumulateFixed(double x, double z, const double* blk, int n_rt, int k_rt, double* g,
+                            double* h) {
+  const int n = N > 0 ? N : n_rt;
+  const int k = K > 0 ? K : k_rt;
+  const double* Y = blk;
+  const double* Z = blk + n;
+  const double* NY = blk + 2 * n;
+  const double* NZ = blk + 3 * n;
+  const double* W = blk + 4 * n;
+  const double* B = blk + 5 * n;
+  double gk[kMaxQuadraturePoints];
+  double hk[kMaxQuadraturePoints];
+  double r2[kMaxQuadraturePoints];
+  bool plain = true;
+  for (int q = 0; q < n; ++q) {
+    const double dy = Y[q] - x;
+    const double dz = Z[q] - z;
+    r2[q] = dy * dy + dz * dz;
+    hk[q] = (dy * NY[q] + dz * NZ[q]) / r2[q] * W[q];
+    plain &= (r2[q] >= kMinNormal) & (r2[q] <= kMaxFinite);
+  }
+  if (plain) {
+    for (int q = 0; q < n; ++q) gk[q] = logPositive(r2[q]) * W[q];
+  } else {
+    for (int q = 0; q < n; ++q) gk[q] = std::log(r2[q]) * W[q];
+  }
+  double sg[kMaxBsplineOrder] = {};
+  double sh[kMaxBsplineOrder] = {};
+  for (int q = 0; q < n; ++q) {
+    const double* bq = B + q * k;
+    for (int j = 0; j < k; ++j) {
+      sg[j] += gk[q] * bq[j];
+      sh[j] += hk[q] * bq[j];
+    }
+  }
+  for (int j = 0; j < k; ++j) {
+    g[j] += -0.5 * kInvTwoPi * sg[j];
+    h[j] += -kInvTwoPi * sh[j];
   }
 }
 
-// Position, unit outward normal and speed |dx/du| at u in span e.
-inline void evalGeometry(const BsplineCurve& curve, int e, double u, BsplineBasisValues* bv,
-                         Eigen::Vector2d* y, Eigen::Vector2d* n, double* speed) {
-  curve.basisInSpan(e, u, 1, bv);
-  Eigen::Vector2d dy = Eigen::Vector2d::Zero();
-  y->setZero();
-  const auto& cp = curve.controlPoints();
-  for (int j = 0; j < bv->count; ++j) {
-    *y += bv->d[0][j] * cp.col(bv->first + j);
-    dy += bv->d[1][j] * cp.col(bv->first + j);
+template <int K>
+inline void accumulateOrder(double x, double z, const double* blk, int n, int k, double* g,
+                            double* h) {
+  switch (n) {
+    case 4: return accumulateFixed<4, K>(x, z, blk, n, k, g, h);
+    case 5: return accumulateFixed<5, K>(x, z, blk, n, k, g, h);
+    case 6: return accumulateFixed<6, K>(x, z, blk, n, k, g, h);
+    case 7: return accumulateFixed<7, K>(x, z, blk, n, k, g, h);
+    case 8: return accumulateFixed<8, K>(x, z, blk, n, k, g, h);
+    default: return accumulateFixed<0, K>(x, z, blk, n, k, g, h);
   }
-  *speed = dy.norm();
-  *n = Eigen::Vector2d(dy.y(), -dy.x()) / *speed;
 }
+
+inline void accumulateBlock(const RowContext& ctx, const double* blk, int n, int k, double* g,
+                            double* h) {
+  switch (k) {
+    case 4: return accumulateOrder<4>(ctx.x, ctx.z, blk, n, k, g, h);
+    case 2: return accumulateOrder<2>(ctx.x, ctx.z, blk, n, k, g, h);
+    default: return accumulateFixed<0, 0>(ctx.x, ctx.z, blk, n, k, g, h);
+  }
+}
+
+// Fills a structure-of-arrays block with the Gauss points of parameter piece [a, b] of a span;
+// returns the piece length and the squared distance of its points to the collocation point.
+inline void fillBlock(const SpanView& sv, const QuadratureRule& gl, double a, double b,
+                      double* blk, double* length) {
+  const int n = gl.size();
+  double basis[kMaxBsplineOrder];
+  double len = 0.0;
+  for (int q = 0; q < n; ++q) {
+    double speed = 0.0;
+    evalSpan(sv, a + (b - a) * gl.nodes[q], basis, &blk[q], &blk[n + q], &blk[2 * n + q],
+             &blk[3 * n + q], &speed);
+    const double w = gl.weights[q] * (b - a) * speed;
+    blk[4 * n + q] = w;
+    len += w;
+    for (int j = 0; j < sv.k; ++j) blk[5 * n + q * sv.k + j] = basis[j];
+  }
+  *length = len;
+}
+
+// Bisection pieces of depth 1..kCachedDepth are shared by all collocation points that need them:
+// their Gauss blocks are cached per span (piece (depth, index) at slot 2^depth - 2 + index).
+constexpr int kCachedDepth = 3;
+constexpr int kCachedPieces = (1 << (kCachedDepth + 1)) - 2;
+
+int pieceStride(int ng, int max_order) { return (5 + max_order) * ng + 5; }
 
 // Near-singular panels (docs/bem.md §4.3): bisect [a, b] in the parameter until the distance
 // from x to the piece is at least near_singular_ratio times its length, then apply the regular
 // Gauss rule on each piece. The distance is measured to the Gauss points and the end points.
-void integrateAdaptive(const BsplineCurve& curve, int e, double a, double b, int depth,
-                       const RowContext& ctx) {
-  const QuadratureRule& gl = gaussLegendre(ctx.config->gauss_points);
+void integrateAdaptive(LaplaceBemData* d, const SpanView& sv, int sp, double a, double b,
+                       int depth, int index, const RowContext& ctx, double* g, double* h) {
+  const QuadratureRule& gl = *ctx.gl;
   const int ng = gl.size();
-  Eigen::Vector2d ys[kMaxQuadraturePoints];
-  Eigen::Vector2d ns[kMaxQuadraturePoints];
-  double wj[kMaxQuadraturePoints];
-  BsplineBasisValues bvs[kMaxQuadraturePoints];
-  double length = 0.0;
-  double dist = std::numeric_limits<double>::infinity();
-  for (int g = 0; g < ng; ++g) {
-    double speed = 0.0;
-    evalGeometry(curve, e, a + (b - a) * gl.nodes[g], &bvs[g], &ys[g], &ns[g], &speed);
-    wj[g] = gl.weights[g] * (b - a) * speed;
-    length += wj[g];
-    dist = std::min(dist, (ys[g] - ctx.x).norm());
+  double local[(5 + kMaxBsplineOrder) * kMaxQuadraturePoints + 5];
+  double* blk = local;
+  const int bsize = (5 + d->piece_max_order) * ng;
+  bool fill = true;
+  if (depth <= kCachedDepth) {
+    const std::size_t slot =
+        static_cast<std::size_t>(sp) * kCachedPieces + (1 << depth) - 2 + index;
+    blk = d->piece_cache.data() + slot * pieceStride(ng, d->piece_max_order);
+    fill = !d->piece_valid[slot];
+    d->piece_valid[slot] = 1;
   }
-  const Eigen::Vector2d ya = curve.point(a);
-  const Eigen::Vector2d yb = curve.point(b);
-  dist = std::min({dist, (ya - ctx.x).norm(), (yb - ctx.x).norm()});
-  if (dist < ctx.config->near_singular_ratio * length &&
-      depth < ctx.config->max_subdivision_depth) {
+  double* extra = blk + bsize;  // length, y_a, z_a, y_b, z_b
+  if (fill) {
+    fillBlock(sv, gl, a, b, blk, &extra[0]);
+    evalSpanPoint(sv, a, &extra[1], &extra[2]);
+    evalSpanPoint(sv, b, &extra[3], &extra[4]);
+  }
+  const auto d2 = [&](double py, double pz) {
+    return (py - ctx.x) * (py - ctx.x) + (pz - ctx.z) * (pz - ctx.z);
+  };
+  double dist2 = std::min(d2(extra[1], extra[2]), d2(extra[3], extra[4]));
+  for (int q = 0; q < ng; ++q) dist2 = std::min(dist2, d2(blk[q], blk[ng + q]));
+  const double near = ctx.config->near_singular_ratio * extra[0];
+  if (dist2 < near * near && depth < ctx.config->max_subdivision_depth) {
     const double m = 0.5 * (a + b);
-    integrateAdaptive(curve, e, a, m, depth + 1, ctx);
-    integrateAdaptive(curve, e, m, b, depth + 1, ctx);
+    integrateAdaptive(d, sv, sp, a, m, depth + 1, 2 * index, ctx, g, h);
+    integrateAdaptive(d, sv, sp, m, b, depth + 1, 2 * index + 1, ctx, g, h);
     return;
   }
   ctx.report->max_depth_reached = std::max(ctx.report->max_depth_reached, depth);
-  for (int g = 0; g < ng; ++g) {
-    accumulateRegular(ctx, ys[g], ns[g], wj[g], bvs[g].d[0].data(), bvs[g].first, bvs[g].count);
-  }
+  accumulateBlock(ctx, blk, ng, sv.k, g, h);
 }
 
 // Panel piece from u_s (where x = curve(u_s) sits) to u_o (docs/bem.md §4.2). With
@@ -109,36 +301,42 @@ void integrateAdaptive(const BsplineCurve& curve, int e, double a, double b, int
 // the first integrand is smooth (r / xi -> L |dx/du(u_s)|), done by Gauss-Legendre; the second by
 // the Gauss-log rule (weight -ln xi). The double-layer kernel (r . n)/r^2 is bounded on a smooth
 // panel (-> curvature / 2), so Gauss-Legendre suffices; its free term comes from the rigid mode.
-void integrateSingularPiece(const BsplineCurve& curve, int e, double u_s, double u_o,
-                            const RowContext& ctx) {
+// On a straight span (exactly collinear control points) r . n vanishes identically and the
+// double-layer part is skipped.
+void integrateSingularPiece(const SpanView& sv, bool straight, double u_s, double u_o,
+                            const RowContext& ctx, double* g, double* h) {
   const double span = u_o - u_s;
   const double len = std::abs(span);
-  const QuadratureRule& gl = gaussLegendre(ctx.config->gauss_points);
-  const QuadratureRule& glog = gaussLog(ctx.config->log_gauss_points);
-  BsplineBasisValues bv;
-  Eigen::Vector2d y;
-  Eigen::Vector2d n;
-  double speed = 0.0;
-  double* gcol = ctx.g_coef_t->col(ctx.row).data() + ctx.coef_offset;
-  double* hcol = ctx.h_coef_t->col(ctx.row).data() + ctx.coef_offset;
-  for (int g = 0; g < gl.size(); ++g) {
-    const double xi = gl.nodes[g];
-    evalGeometry(curve, e, u_s + span * xi, &bv, &y, &n, &speed);
-    const Eigen::Vector2d r = y - ctx.x;
-    const double rn = r.norm();
-    const double w = gl.weights[g] * len * speed;
-    const double gk = -kInvTwoPi * std::log(rn / xi) * w;
-    const double hk = -kInvTwoPi * r.dot(n) / (rn * rn) * w;
-    for (int j = 0; j < bv.count; ++j) {
-      gcol[bv.first + j] += gk * bv.d[0][j];
-      hcol[bv.first + j] += hk * bv.d[0][j];
+  const QuadratureRule& gl = *ctx.gl;
+  const QuadratureRule& glog = *ctx.glog;
+  double basis[kMaxBsplineOrder];
+  double y, z, ny, nz, speed;
+  double sg[kMaxBsplineOrder] = {};
+  double sh[kMaxBsplineOrder] = {};
+  const int k = sv.k;
+  for (int q = 0; q < gl.size(); ++q) {
+    const double xi = gl.nodes[q];
+    evalSpan(sv, u_s + span * xi, basis, &y, &z, &ny, &nz, &speed);
+    const double dy = y - ctx.x;
+    const double dz = z - ctx.z;
+    const double r2 = dy * dy + dz * dz;
+    const double w = gl.weights[q] * len * speed;
+    const double gk = std::log(std::sqrt(r2) / xi) * w;
+    const double hk = straight ? 0.0 : (dy * ny + dz * nz) / r2 * w;
+    for (int j = 0; j < k; ++j) {
+      sg[j] += gk * basis[j];
+      sh[j] += hk * basis[j];
     }
   }
-  for (int g = 0; g < glog.size(); ++g) {
-    evalGeometry(curve, e, u_s + span * glog.nodes[g], &bv, &y, &n, &speed);
+  for (int q = 0; q < glog.size(); ++q) {
+    evalSpan(sv, u_s + span * glog.nodes[q], basis, &y, &z, &ny, &nz, &speed);
     // int_0^1 f ln xi dxi = -sum w_log f(xi_log); G carries -(1/2pi).
-    const double gk = kInvTwoPi * glog.weights[g] * len * speed;
-    for (int j = 0; j < bv.count; ++j) gcol[bv.first + j] += gk * bv.d[0][j];
+    const double gk = -glog.weights[q] * len * speed;
+    for (int j = 0; j < k; ++j) sg[j] += gk * basis[j];
+  }
+  for (int j = 0; j < k; ++j) {
+    g[j] += -kInvTwoPi * sg[j];
+    h[j] += -kInvTwoPi * sh[j];
   }
   ++ctx.report->singular_panels;
 }
@@ -158,6 +356,8 @@ void LaplaceBemConfig::validate() const {
                near_singular_ratio, "[0.25, 20]");
   requireRange(max_subdivision_depth >= 0 && max_subdivision_depth <= 30, "max_subdivision_depth",
                max_subdivision_depth, "[0, 30]");
+  requireRange(far_field_tolerance >= 0.0 && far_field_tolerance <= 1e-6, "far_field_tolerance",
+               far_field_tolerance, "[0, 1e-6]");
   requireRange(closure_tolerance > 0.0 && closure_tolerance <= 1e-2, "closure_tolerance",
                closure_tolerance, "(0, 1e-2]");
 }
@@ -168,6 +368,7 @@ std::string LaplaceBemConfig::print() const {
      << ", log_gauss_points: " << log_gauss_points
      << ", near_singular_ratio: " << near_singular_ratio
      << ", max_subdivision_depth: " << max_subdivision_depth
+     << ", far_field_tolerance: " << far_field_tolerance
      << ", closure_tolerance: " << closure_tolerance << ", compute_residual: " << compute_residual
      << ", estimate_condition_number: " << estimate_condition_number << "}";
   return os.str();
@@ -247,23 +448,67 @@ BoundaryMesh makeBoundaryMesh(const LaplaceBemModel& model) {
 }
 
 LaplaceBemData::LaplaceBemData(const LaplaceBemModel& model) {
+  const LaplaceBemConfig& cfg = model.config();
   const int np = model.numPhi();
   const int nq = model.numQ();
+  const int ng = cfg.gauss_points;
   H.setZero(np, np);
   G.setZero(np, nq);
   A.setZero(np, np);
   lu = Eigen::PartialPivLU<Eigen::MatrixXd>(np);
-  h_coef_t.setZero(nq, np);
-  g_coef_t.setZero(nq, np);
-  product.setZero(model.maxNodesPerSegment(), np);
+  h_coef.setZero(np, nq);
+  row_g.setZero(nq);
+  row_h.setZero(nq);
   int spans = 0;
+  int max_order = 1;
   for (int s = 0; s < model.numSegments(); ++s) {
     span_offset.push_back(spans);
     spans += model.numSpans(s);
+    for (int e = 0; e < model.numSpans(s); ++e) span_segment.push_back(s);
+    max_order = std::max(max_order, model.segmentOrder(s));
   }
-  panel_points.setZero(5, spans * model.config().gauss_points);
-  panel_basis.setZero(kMaxBsplineOrder, spans * model.config().gauss_points);
-  span_info.setZero(5, spans);
+  span_info.setZero(9, spans);
+  span_poly.setZero(max_order * (max_order + 2), spans);
+  // Gauss levels n = min_level_points .. gauss_points per span, each a (5 + k) x n block.
+  min_level_points = cfg.far_field_tolerance > 0.0 ? std::max(2, ng - 6) : ng;
+  level_offset.assign(static_cast<std::size_t>(spans) * (ng + 1), -1);
+  level_valid.assign(static_cast<std::size_t>(spans) * (ng + 1), 0);
+  int total = 0;
+  for (int sp = 0; sp < spans; ++sp) {
+    for (int n = min_level_points; n <= ng; ++n) {
+      level_offset[static_cast<std::size_t>(sp) * (ng + 1) + n] = total;
+      total += (5 + max_order) * n;
+    }
+  }
+  level_cache.assign(total, 0.0);
+  piece_max_order = max_order;
+  piece_cache.assign(static_cast<std::size_t>(spans) * kCachedPieces * pieceStride(ng, max_order),
+                     0.0);
+  piece_valid.assign(static_cast<std::size_t>(spans) * kCachedPieces, 0);
+  // Far-field thresholds (docs/bem.md §10): error bound 4 * 16^-n * D^-(2n - p) <= tolerance,
+  // D = centre distance / span length; never below D = 2.5 (the calibrated range).
+  level_threshold.assign(static_cast<std::size_t>(model.numSegments()) * (ng + 1),
+                         std::numeric_limits<double>::infinity());
+  for (int s = 0; s < model.numSegments(); ++s) {
+    const int p = model.segmentOrder(s) - 1;
+    for (int n = min_level_points; n <= ng; ++n) {
+      double& t = level_threshold[static_cast<std::size_t>(s) * (ng + 1) + n];
+      if (n == ng) {
+        t = 0.0;
+      } else if (2 * n - p > 0) {
+        t = std::max(2.5, std::pow(4.0 * std::pow(16.0, -n) / cfg.far_field_tolerance,
+                                   1.0 / (2 * n - p)));
+        t *= t;  // stored squared
+      }
+    }
+  }
+  for (int s = 0; s < model.numSegments(); ++s) {
+    cached_nodes.emplace_back(Eigen::Matrix2Xd::Zero(2, model.numNodes(s)));
+    self_g.emplace_back(Eigen::MatrixXd::Zero(model.numNodes(s) - 1, model.numNodes(s)));
+    self_h.emplace_back(Eigen::MatrixXd::Zero(model.numNodes(s) - 1, model.numNodes(s)));
+  }
+  segment_cached.assign(model.numSegments(), 0);
+  self_report.assign(model.numSegments(), {0, 0, 0});
   free_term.setZero(np);
   corner_a.assign(model.mixedCorners().size(), 0.0);
   corner_b.assign(model.mixedCorners().size(), 0.0);
@@ -312,31 +557,107 @@ void checkMesh(const LaplaceBemModel& model, const BoundaryMesh& mesh, BemAssemb
   }
 }
 
-// Regular Gauss points of every span, shared by all collocation points.
-void cachePanelPoints(const LaplaceBemModel& model, const BoundaryMesh& mesh,
-                      LaplaceBemData* data) {
-  const QuadratureRule& gl = gaussLegendre(model.config().gauss_points);
-  const int ng = gl.size();
+// A span is treated as straight for the far-field Gauss order when the normal turns by less
+// than 0.1 rad over its Gauss points, and as exactly straight (r . n = 0 on it for a point on it)
+// below round-off.
+constexpr double kFarStraightSin = 0.1;
+constexpr double kExactStraightSin = 1e-12;
+
+SpanView spanView(const LaplaceBemData& d, const BsplineCurve& curve, int sp, int e) {
+  SpanView sv;
+  sv.poly = d.span_poly.col(sp).data();
+  sv.k = curve.order();
+  const double a = curve.spanBegin(e);
+  const double b = curve.spanEnd(e);
+  sv.centre = 0.5 * (a + b);
+  sv.half = 0.5 * (b - a);
+  sv.first = e;
+  return sv;
+}
+
+// Gauss block with n points of span sp (computed on first use in this assembly).
+const double* levelBlock(LaplaceBemData* d, const SpanView& sv, double a, double b, int sp,
+                         int n, int ng) {
+  const std::size_t idx = static_cast<std::size_t>(sp) * (ng + 1) + n;
+  double* blk = d->level_cache.data() + d->level_offset[idx];
+  if (!d->level_valid[idx]) {
+    double length = 0.0;
+    fillBlock(sv, gaussLegendre(n), a, b, blk, &length);
+    d->level_valid[idx] = 1;
+  }
+  return blk;
+}
+
+// Power-form polynomials, full-rule Gauss points and bounding circle of every span, shared by
+// all collocation points.
+void prepareSpans(const LaplaceBemModel& model, const BoundaryMesh& mesh, LaplaceBemData* data) {
+  const int ng = model.config().gauss_points;
   BsplineBasisValues bv;
-  Eigen::Vector2d y;
-  Eigen::Vector2d n;
-  double speed = 0.0;
   for (int s = 0; s < model.numSegments(); ++s) {
     const BsplineCurve& curve = mesh.curve(s);
+    // A segment whose nodes are bitwise those of the previous assembly has the same fit, so its
+    // span data, Gauss blocks and self-influence block are still valid (e.g. the tank bottom).
+    Eigen::Matrix2Xd& cached = data->cached_nodes[s];
+    const bool unchanged =
+        data->segment_cached[s] &&
+        std::memcmp(cached.data(), curve.nodes().data(), sizeof(double) * cached.size()) == 0;
+    if (unchanged) continue;
+    data->segment_cached[s] = 0;
+    cached = curve.nodes();  // same size: no allocation
     for (int e = 0; e < curve.numSpans(); ++e) {
-      const int span = data->span_offset[s] + e;
+      const std::size_t sp = static_cast<std::size_t>(data->span_offset[s] + e);
+      std::fill_n(data->level_valid.begin() + sp * (ng + 1), ng + 1, 0);
+      std::fill_n(data->piece_valid.begin() + sp * kCachedPieces, kCachedPieces, 0);
+    }
+    const int k = curve.order();
+    const ChebyshevVandermonde& cv = chebyshevVandermonde(k);
+    const Eigen::Matrix2Xd& cp = curve.controlPoints();
+    for (int e = 0; e < curve.numSpans(); ++e) {
+      const int sp = data->span_offset[s] + e;
+      const SpanView sv = spanView(*data, curve, sp, e);
+      double* poly = data->span_poly.col(sp).data();
+      double vals[kMaxBsplineOrder][kMaxBsplineOrder];
+      for (int i = 0; i < k; ++i) {
+        curve.basisInSpan(e, sv.centre + sv.half * cv.tau[i], 0, &bv);
+        for (int j = 0; j < k; ++j) vals[i][j] = bv.d[0][j];
+      }
+      for (int j = 0; j < k; ++j) {
+        for (int m = 0; m < k; ++m) {
+          double c = 0.0;
+          for (int i = 0; i < k; ++i) c += cv.inv(m, i) * vals[i][j];
+          poly[j * k + m] = c;
+        }
+      }
+      for (int m = 0; m < k; ++m) {
+        double py = 0.0, pz = 0.0;
+        for (int j = 0; j < k; ++j) {
+          py += cp(0, e + j) * poly[j * k + m];
+          pz += cp(1, e + j) * poly[j * k + m];
+        }
+        poly[k * k + m] = py;
+        poly[k * k + k + m] = pz;
+      }
       const double a = curve.spanBegin(e);
       const double b = curve.spanEnd(e);
+      const double* blk = levelBlock(data, sv, a, b, sp, ng, ng);
       double length = 0.0;
-      for (int g = 0; g < ng; ++g) {
-        const int col = span * ng + g;
-        evalGeometry(curve, e, a + (b - a) * gl.nodes[g], &bv, &y, &n, &speed);
-        const double wj = gl.weights[g] * (b - a) * speed;
-        data->panel_points.col(col) << y, n, wj;
-        for (int j = 0; j < bv.count; ++j) data->panel_basis(j, col) = bv.d[0][j];
-        length += wj;
+      for (int q = 0; q < ng; ++q) length += blk[4 * ng + q];
+      double ya, za, yb, zb;
+      evalSpanPoint(sv, a, &ya, &za);
+      evalSpanPoint(sv, b, &yb, &zb);
+      const double yc = poly[k * k];
+      const double zc = poly[k * k + k];
+      const auto d2 = [&](double py, double pz) {
+        return (py - yc) * (py - yc) + (pz - zc) * (pz - zc);
+      };
+      double r2 = std::max(d2(ya, za), d2(yb, zb));
+      double turn = 0.0;
+      for (int q = 0; q < ng; ++q) {
+        r2 = std::max(r2, d2(blk[q], blk[ng + q]));
+        turn = std::max(turn, std::abs(blk[2 * ng] * blk[3 * ng + q] -
+                                       blk[3 * ng] * blk[2 * ng + q]));
       }
-      data->span_info.col(span) << length, curve.point(a), curve.point(b);
+      data->span_info.col(sp) << length, ya, za, yb, zb, yc, zc, std::sqrt(r2), turn;
     }
   }
 }
@@ -349,81 +670,139 @@ BemAssemblyReport assembleInfluenceMatrices(const LaplaceBemModel& model, const 
   checkMesh(model, mesh, &report);
   data->assembled = false;
   data->factorised = false;
-  cachePanelPoints(model, mesh, data);
-  data->h_coef_t.setZero();
-  data->g_coef_t.setZero();
+  prepareSpans(model, mesh, data);
+  for (int s = 0; s < model.numSegments(); ++s) {
+    auto& c = data->self_report[s];
+    if (data->segment_cached[s]) {
+      report.singular_panels += c[0];
+      report.near_singular_panels += c[1];
+      report.max_depth_reached = std::max(report.max_depth_reached, c[2]);
+    } else {
+      c = {0, 0, 0};
+    }
+  }
 
   const LaplaceBemConfig& cfg = model.config();
   const int ns = model.numSegments();
   const int ng = cfg.gauss_points;
+  const bool far_levels = data->min_level_points < ng;
   RowContext ctx;
-  ctx.h_coef_t = &data->h_coef_t;
-  ctx.g_coef_t = &data->g_coef_t;
+  ctx.row_g = data->row_g.data();
+  ctx.row_h = data->row_h.data();
   ctx.config = &cfg;
+  ctx.gl = &gaussLegendre(ng);
+  ctx.glog = &gaussLog(cfg.log_gauss_points);
   ctx.report = &report;
 
   for (int s = 0; s < ns; ++s) {
     const int prev = (s + ns - 1) % ns;
     for (int k = 0; k + 1 < model.numNodes(s); ++k) {
-      ctx.row = model.phiIndex(s, k);
-      ctx.x = mesh.curve(s).nodes().col(k);
+      const int row = model.phiIndex(s, k);
+      ctx.x = mesh.curve(s).nodes()(0, k);
+      ctx.z = mesh.curve(s).nodes()(1, k);
+      data->row_g.setZero();
+      data->row_h.setZero();
       // Where x lies on the boundary: node k of s, and for a corner also the end of prev.
       const int on_segment[2] = {s, k == 0 ? prev : -1};
       const double on_param[2] = {mesh.curve(s).nodeParameters()(k),
                                   mesh.curve(prev).parameterEnd()};
       for (int s2 = 0; s2 < ns; ++s2) {
         const BsplineCurve& curve = mesh.curve(s2);
-        ctx.coef_offset = model.qOffset(s2);
+        const int off = model.qOffset(s2);
+        const int nn = model.numNodes(s2);
+        if (s2 == s && data->segment_cached[s]) {
+          // Unchanged segment: its own contribution to its own rows is reused bitwise.
+          data->row_g.segment(off, nn) = data->self_g[s].row(k).transpose();
+          data->row_h.segment(off, nn) = data->self_h[s].row(k).transpose();
+          continue;
+        }
+        const BemAssemblyReport before = report;
+        const int order = curve.order();
+        const double* thresholds = data->level_threshold.data() + static_cast<std::size_t>(s2) * (ng + 1);
         const double ptol = 1e-12 * (curve.parameterEnd() - curve.parameterBegin());
         for (int e = 0; e < curve.numSpans(); ++e) {
           const double a = curve.spanBegin(e);
           const double b = curve.spanEnd(e);
+          const int sp = data->span_offset[s2] + e;
+          const SpanView sv = spanView(*data, curve, sp, e);
+          const auto info = data->span_info.col(sp);
+          double* g = ctx.row_g + off + e;  // span e carries B_e .. B_{e+p}
+          double* h = ctx.row_h + off + e;
           bool singular = false;
           for (int m = 0; m < 2; ++m) {
             if (on_segment[m] != s2) continue;
             const double us = on_param[m];
             if (us < a - ptol || us > b + ptol) continue;
             singular = true;
+            const bool straight = info(8) <= kExactStraightSin;
             const double uc = std::clamp(us, a, b);
-            if (uc - a > ptol) integrateSingularPiece(curve, e, uc, a, ctx);
-            if (b - uc > ptol) integrateSingularPiece(curve, e, uc, b, ctx);
+            if (uc - a > ptol) integrateSingularPiece(sv, straight, uc, a, ctx, g, h);
+            if (b - uc > ptol) integrateSingularPiece(sv, straight, uc, b, ctx, g, h);
           }
           if (singular) continue;
-          const int span = data->span_offset[s2] + e;
-          const auto info = data->span_info.col(span);
-          double dist =
-              std::min((info.segment<2>(1) - ctx.x).norm(), (info.segment<2>(3) - ctx.x).norm());
-          for (int g = 0; g < ng; ++g) {
-            dist = std::min(dist, (data->panel_points.col(span * ng + g).head<2>() - ctx.x).norm());
+          const double length = info(0);
+          const double dyc = ctx.x - info(5);
+          const double dzc = ctx.z - info(6);
+          const double d2c = dyc * dyc + dzc * dzc;
+          const double near = cfg.near_singular_ratio * length;
+          const double bound = near + info(7);
+          int n = ng;
+          if (d2c < bound * bound) {
+            // Possibly near-singular: exact test on the end points and Gauss points.
+            const double* blk = levelBlock(data, sv, a, b, sp, ng, ng);
+            const auto d2 = [&](double py, double pz) {
+              return (py - ctx.x) * (py - ctx.x) + (pz - ctx.z) * (pz - ctx.z);
+            };
+            double dist2 = std::min(d2(info(1), info(2)), d2(info(3), info(4)));
+            for (int q = 0; q < ng; ++q) dist2 = std::min(dist2, d2(blk[q], blk[ng + q]));
+            if (dist2 < near * near) {
+              ++report.near_singular_panels;
+              if (cfg.max_subdivision_depth > 0) {
+                const double mid = 0.5 * (a + b);
+                integrateAdaptive(data, sv, sp, a, mid, 1, 0, ctx, g, h);
+                integrateAdaptive(data, sv, sp, mid, b, 1, 1, ctx, g, h);
+              } else {
+                accumulateBlock(ctx, blk, ng, order, g, h);
+              }
+              continue;
+            }
+          } else if (far_levels && info(8) <= kFarStraightSin) {
+            // Squared thresholds: no square root or division per (point, span) pair.
+            const double ratio2 = d2c;
+            const double l2 = length * length;
+            for (int m = data->min_level_points; m < ng; ++m) {
+              if (ratio2 >= thresholds[m] * l2) {
+                n = m;
+                break;
+              }
+            }
           }
-          if (dist < cfg.near_singular_ratio * info(0)) {
-            ++report.near_singular_panels;
-            integrateAdaptive(curve, e, a, b, 0, ctx);
-            continue;
-          }
-          const int first = e;  // span e carries B_e .. B_{e+p}
-          const int count = curve.order();
-          for (int g = 0; g < ng; ++g) {
-            const auto pt = data->panel_points.col(span * ng + g);
-            accumulateRegular(ctx, pt.head<2>(), pt.segment<2>(2), pt(4),
-                              data->panel_basis.col(span * ng + g).data(), first, count);
-          }
+          accumulateBlock(ctx, levelBlock(data, sv, a, b, sp, n, ng), n, order, g, h);
+        }
+        if (s2 == s) {
+          data->self_g[s].row(k) = data->row_g.segment(off, nn).transpose();
+          data->self_h[s].row(k) = data->row_h.segment(off, nn).transpose();
+          auto& c = data->self_report[s];
+          c[0] += report.singular_panels - before.singular_panels;
+          c[1] += report.near_singular_panels - before.near_singular_panels;
+          c[2] = std::max(c[2], report.max_depth_reached);
         }
       }
+      data->G.row(row) = data->row_g.transpose();
+      data->h_coef.row(row) = data->row_h.transpose();
     }
   }
 
-  // Coefficients -> nodal values: c = C v on each segment, so H_nodal = H_coef C (eq. 6).
+  // Coefficients -> nodal values: c = C v on each segment, so H_nodal = H_coef C (eq. 6),
+  // computed in place with the banded LU of the collocation matrix.
   data->H.setZero();
   for (int s = 0; s < ns; ++s) {
     const int n = model.numNodes(s);
     const int off = model.qOffset(s);
-    const Eigen::MatrixXd& c = mesh.curve(s).cardinalMatrix();
-    auto prod = data->product.topRows(n);
-    prod.noalias() = c.transpose() * data->g_coef_t.middleRows(off, n);
-    data->G.middleCols(off, n) = prod.transpose();
-    prod.noalias() = c.transpose() * data->h_coef_t.middleRows(off, n);
-    for (int k = 0; k < n; ++k) data->H.col(model.phiIndex(s, k)) += prod.row(k).transpose();
+    const BsplineCurve& curve = mesh.curve(s);
+    curve.multiplyByCardinal(data->G.middleCols(off, n));
+    curve.multiplyByCardinal(data->h_coef.middleCols(off, n));
+    for (int k = 0; k < n; ++k) data->H.col(model.phiIndex(s, k)) += data->h_coef.col(off + k);
   }
   // Rigid mode (eq. 7): Phi = 1, q = 0 solves the BIE, so each row of H sums to zero. This sets
   // the free term c(x) plus the principal value on the diagonal, at smooth points and corners.
@@ -466,6 +845,7 @@ BemAssemblyReport assembleInfluenceMatrices(const LaplaceBemModel& model, const 
       }
     }
   }
+  for (int s = 0; s < ns; ++s) data->segment_cached[s] = 1;
   data->assembled = true;
   return report;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -53,6 +54,16 @@ void BsplineCurve::interpolate(const Eigen::Ref<const Eigen::Matrix2Xd>& nodes) 
   if (!nodes.allFinite()) {
     throw std::invalid_argument("BsplineCurve::interpolate: a node coordinate is not finite");
   }
+  if (fitted_ && n == nodes_.cols()) {
+    // Bitwise identical nodes (e.g. a tank bottom that does not move): the fit is unchanged.
+    bool same = true;
+    for (int i = 0; i < n && same; ++i) {
+      const double xy[2] = {nodes(0, i), nodes(1, i)};
+      same = std::memcmp(xy, nodes_.col(i).data(), sizeof(xy)) == 0;
+    }
+    if (same) return;
+  }
+  fitted_ = false;
   order_ = std::min(config_.order, n);
   // Same-size resizes are no-ops in Eigen: refitting with the same n allocates nothing.
   nodes_.resize(2, n);
@@ -72,6 +83,8 @@ void BsplineCurve::interpolate(const Eigen::Ref<const Eigen::Matrix2Xd>& nodes) 
   }
   buildKnots();
   factoriseCollocation();
+  fitted_ = true;
+  ++fit_count_;
 }
 
 void BsplineCurve::buildKnots() {
@@ -141,7 +154,7 @@ void BsplineCurve::basisInSpan(int span, double u, int num_derivatives,
     for (int j = 0; j <= p; ++j) out->d[k][j] = 0.0;
   }
   const int nk = std::min(nd, p);
-  double a[2][kMaxBsplineOrder];
+  double a[2][kMaxBsplineOrder] = {};
   for (int r = 0; r <= p; ++r) {
     int s1 = 0;
     int s2 = 1;
@@ -202,20 +215,22 @@ void BsplineCurve::factoriseCollocation() {
       }
     }
   }
-  // C = A^{-1}, column by column: forward (unit lower) then backward (upper) substitution.
-  cardinal_.setIdentity(n, n);
-  for (int c = 0; c < n; ++c) {
-    for (int i = c + 1; i < n; ++i) {
-      double s = 0.0;
-      for (int j = std::max(c, i - lower); j < i; ++j) s += collocation_(i, j) * cardinal_(j, c);
-      cardinal_(i, c) -= s;
+  band_lower_ = lower;
+  band_upper_ = upper;
+  // C = A^{-1} = U^{-1} L^{-1} with contiguous column operations (vectorised):
+  // (1) V = U^{-1}, upper triangular, from V U = I, column i from columns j < i;
+  // (2) C L = V, column i from columns j > i (unit lower L), in place.
+  cardinal_.setZero(n, n);
+  for (int i = 0; i < n; ++i) {
+    cardinal_(i, i) = 1.0;
+    for (int j = std::max(0, i - upper); j < i; ++j) {
+      cardinal_.col(i).head(j + 1) -= collocation_(j, i) * cardinal_.col(j).head(j + 1);
     }
-    for (int i = n - 1; i >= 0; --i) {
-      double s = cardinal_(i, c);
-      for (int j = i + 1; j <= std::min(n - 1, i + upper); ++j) {
-        s -= collocation_(i, j) * cardinal_(j, c);
-      }
-      cardinal_(i, c) = s / collocation_(i, i);
+    cardinal_.col(i).head(i + 1) /= collocation_(i, i);
+  }
+  for (int i = n - 2; i >= 0; --i) {
+    for (int j = i + 1; j <= std::min(n - 1, i + lower); ++j) {
+      cardinal_.col(i) -= collocation_(j, i) * cardinal_.col(j);
     }
   }
   control_points_.resize(2, n);
@@ -229,6 +244,23 @@ void BsplineCurve::factoriseCollocation() {
     const double inv_speed = 1.0 / dx.norm();
     for (int j = 0; j < b.count; ++j) {
       node_ds_.row(i) += (b.d[1][j] * inv_speed) * cardinal_.row(b.first + j);
+    }
+  }
+}
+
+void BsplineCurve::multiplyByCardinal(Eigen::Ref<Eigen::MatrixXd> block) const {
+  // Y = B C = B A^{-1}  <=>  Y L U = B: (1) Z U = B (Z = Y L), columns ascending;
+  // (2) Y L = Z, columns descending (L unit lower). In place, column axpys.
+  const int n = numNodes();
+  for (int i = 0; i < n; ++i) {
+    for (int j = std::max(0, i - band_upper_); j < i; ++j) {
+      block.col(i) -= collocation_(j, i) * block.col(j);
+    }
+    block.col(i) /= collocation_(i, i);
+  }
+  for (int i = n - 2; i >= 0; --i) {
+    for (int j = i + 1; j <= std::min(n - 1, i + band_lower_); ++j) {
+      block.col(i) -= collocation_(j, i) * block.col(j);
     }
   }
 }

@@ -21,6 +21,7 @@
 // model.phiIndex(s, k) and model.qIndex(s, k) to address node k of segment s.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,14 @@ struct LaplaceBemConfig {
   double near_singular_ratio = 2.0;
   /// [-] Maximum bisection depth for near-singular panels. Range [0, 30].
   int max_subdivision_depth = 12;
+  /// [-] Distance-adaptive Gauss order on regular panels (docs/bem.md §10): a nearly straight
+  /// span (normal turning < 0.1 rad) of length L whose centre is at distance d from the
+  /// collocation point gets the fewest points n in [max(2, gauss_points - 6), gauss_points]
+  /// whose error bound 4 * 16^-n * (d/L)^-(2n-p) (p = degree; measured on straight panels,
+  /// absolute, in units of the panel's own G and H scale) is below this tolerance. The default
+  /// keeps the quadrature error below that of the near panels with gauss_points points.
+  /// 0 = always gauss_points (the behaviour before). Range [0, 1e-6].
+  double far_field_tolerance = 1e-13;
   /// [-] Allowed gap between consecutive segments, relative to the mesh length scale.
   /// Range (0, 1e-2].
   double closure_tolerance = 1e-9;
@@ -151,17 +160,47 @@ struct LaplaceBemData {
   Eigen::VectorXd free_term;
 
   // Assembly scratch.
-  // Coefficient-space influence matrices, stored transposed (numQ x numPhi) so that one
-  // collocation point writes one contiguous column.
+  // Former transposed coefficient-space matrices, product buffer and AoS Gauss-point cache: no
+  // longer used by the assembly (left empty, kept for source compatibility; docs/bem.md §10).
   Eigen::MatrixXd h_coef_t;
   Eigen::MatrixXd g_coef_t;
-  Eigen::MatrixXd product;  ///< maxNodesPerSegment x numPhi
-  /// Regular Gauss points of every span: rows (y, z, n_y, n_z, weight * |dx/du|).
+  Eigen::MatrixXd product;
   Eigen::Matrix<double, 5, Eigen::Dynamic> panel_points;
   Eigen::Matrix<double, kMaxBsplineOrder, Eigen::Dynamic> panel_basis;
-  /// Per span: (length, y_begin, z_begin, y_end, z_end).
-  Eigen::Matrix<double, 5, Eigen::Dynamic> span_info;
+  /// Coefficient-space double-layer matrix (numPhi x numQ); the single-layer one is integrated
+  /// directly into G and mapped to nodal values in place.
+  Eigen::MatrixXd h_coef;
+  /// One collocation row in coefficient space (numQ each), contiguous accumulators.
+  Eigen::VectorXd row_g, row_h;
+  /// Per span: (length, y_begin, z_begin, y_end, z_end, y_centre, z_centre, radius, turning)
+  /// with radius the bounding-circle radius about the centre and turning the largest
+  /// |n_0 x n_q| over its Gauss points (0 on a straight span).
+  Eigen::Matrix<double, 9, Eigen::Dynamic> span_info;
   std::vector<int> span_offset;  ///< first span of each segment
+  std::vector<int> span_segment;  ///< segment of each span
+  /// Per span: power-form coefficients in tau in [-1, 1] (u = centre + half tau) of the k basis
+  /// functions (k*k) and of the curve (2k), so a point costs a few Horner steps.
+  Eigen::MatrixXd span_poly;
+  /// Per span and Gauss level (n points): structure-of-arrays blocks (y, z, n_y, n_z, w, then
+  /// the basis values point-major), filled on first use; level_valid marks the filled ones.
+  std::vector<double> level_cache;
+  std::vector<int> level_offset;
+  std::vector<unsigned char> level_valid;
+  int min_level_points = 0;
+  /// Per span: Gauss blocks of the near-singular bisection pieces of depth 1..3 (shared by all
+  /// collocation points), filled on first use in an assembly.
+  std::vector<double> piece_cache;
+  std::vector<unsigned char> piece_valid;
+  int piece_max_order = 0;
+  /// Per segment: nodes of the previous assembly; if bitwise unchanged (segment_cached), the
+  /// segment's span data and its self-influence block (its rows x its coefficients, coefficient
+  /// space, self_g / self_h, with the report counts self_report) are reused.
+  std::vector<Eigen::Matrix2Xd> cached_nodes;
+  std::vector<unsigned char> segment_cached;
+  std::vector<Eigen::MatrixXd> self_g, self_h;
+  std::vector<std::array<int, 3>> self_report;
+  /// Per segment and n: (smallest d/L at which n points meet far_field_tolerance)^2, inf if never.
+  std::vector<double> level_threshold;
 
   /// Per mixed corner (kCompatibility): q_D = a dPhi/ds_wall + b q_wall, a = n_D . t_wall,
   /// b = n_D . n_wall (geometry of the current assembly).

@@ -56,7 +56,8 @@ struct BsplineBasisValues {
 /// n pointing OUT of the fluid, the convention of docs/method.md §3.
 ///
 /// interpolate() reuses all storage when called again with the same number of nodes, so refitting
-/// a moving free surface allocates nothing.
+/// a moving free surface allocates nothing; called again with bitwise identical nodes it returns
+/// at once (the fit is a pure function of the nodes).
 class BsplineCurve {
  public:
   explicit BsplineCurve(const BsplineCurveConfig& config = BsplineCurveConfig());
@@ -88,6 +89,13 @@ class BsplineCurve {
   /// D (n x n): (D v)_i = d/ds of the interpolant of v at node i (s = arc length). Used for the
   /// tangential derivative of Phi at the nodes (MEL free-surface update).
   const Eigen::MatrixXd& nodeArcDerivativeMatrix() const { return node_ds_; }
+  /// Overwrites `block` (any number of rows, numNodes() columns) with block * C, computed with the
+  /// banded LU of the collocation matrix (C = A^-1) in O(n * bandwidth) per row instead of the
+  /// O(n^2) of a product with the dense C. Equal to block * cardinalMatrix() up to round-off.
+  /// Allocates nothing; column operations on contiguous columns (vectorised).
+  void multiplyByCardinal(Eigen::Ref<Eigen::MatrixXd> block) const;
+  /// Counts the fits actually computed (refits with bitwise identical nodes are skipped).
+  long fitCount() const { return fit_count_; }
 
   /// Basis functions non-zero on `span`, evaluated at u, derivatives up to `num_derivatives` (<=2).
   void basisInSpan(int span, double u, int num_derivatives, BsplineBasisValues* out) const;
@@ -116,6 +124,10 @@ class BsplineCurve {
   Eigen::MatrixXd cardinal_;
   Eigen::MatrixXd node_ds_;
   Eigen::Matrix2Xd control_points_;
+  int band_lower_ = 0;  // bandwidths of the collocation matrix
+  int band_upper_ = 0;
+  bool fitted_ = false;  // the members above hold a complete fit of nodes_
+  long fit_count_ = 0;
 };
 
 /// Scalar field f(u) = sum_j c_j B_j(u) on a BsplineCurve, interpolating nodal values. This is how
