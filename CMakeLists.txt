@@ -53,6 +53,7 @@ add_library(svs_core
   src/core/coupling/coupled_simulation.cpp
   src/core/diagnostics/record_statistics.cpp
   src/core/flows/linear_sloshing.cpp
+  src/core/flows/outer_flow.cpp
   src/core/flows/tank_config.cpp
   src/core/flows/tank_flow.cpp
   src/core/flows/tank_flow_state.cpp
@@ -76,8 +77,10 @@ set_target_properties(svs_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Offline tooling: YAML scenarios and the command-line runner (no ROS).
 add_library(svs_tools
   src/tools/scenario_run.cpp
+  src/tools/sweep.cpp
   src/tools/yaml_param_source.cpp)
-target_link_libraries(svs_tools PUBLIC svs_core yaml-cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(svs_tools PUBLIC svs_core yaml-cpp Threads::Threads)
 target_compile_options(svs_tools PRIVATE ${SVS_WARNINGS})
 
 add_executable(vessel_sim src/tools/vessel_sim_main.cpp)
@@ -127,6 +130,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_coupled_simulation.cpp
     test/core/test_hydrostatics.cpp
     test/core/test_linear_sloshing.cpp
+    test/core/test_outer_flow.cpp
     test/core/test_record_statistics.cpp
     test/core/test_sea_state.cpp
     test/core/test_tank_flow.cpp

@@ -3,6 +3,8 @@
 //
 //   vessel_sim run SCENARIO.yaml [--duration S] [--out DIR] [--set dotted.key=value]...
 //   vessel_sim check SCENARIO.yaml [--set dotted.key=value]...
+//   vessel_sim sweep SCENARIO.yaml --param dotted.key (--values a,b,c | --range start:stop:count)
+//                    [--jobs N] [--out DIR] [--duration S] [--set dotted.key=value]...
 //
 // Exit codes: 0 success, 1 runtime failure, 2 bad usage or invalid scenario.
 #include <unistd.h>
@@ -15,6 +17,7 @@
 #include "sloshing_vessel_sim/core/common/config_error.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
 #include "sloshing_vessel_sim/tools/scenario_run.hpp"
+#include "sloshing_vessel_sim/tools/sweep.hpp"
 #include "sloshing_vessel_sim/tools/yaml_param_source.hpp"
 
 namespace {
@@ -22,10 +25,15 @@ namespace {
 constexpr const char* kUsage =
     "usage:\n"
     "  vessel_sim run SCENARIO.yaml [--duration S] [--out DIR] [--set dotted.key=value]...\n"
-    "  vessel_sim check SCENARIO.yaml [--set dotted.key=value]...\n";
+    "  vessel_sim check SCENARIO.yaml [--set dotted.key=value]...\n"
+    "  vessel_sim sweep SCENARIO.yaml --param dotted.key (--values a,b,c | --range "
+    "start:stop:count)\n"
+    "                   [--jobs N] [--out DIR] [--duration S] [--set dotted.key=value]...\n";
 
 struct Args {
   std::string command, scenario, out_dir = "out";
+  std::string param, values, range;
+  int jobs = 0;
   std::vector<std::string> overrides;
   bool ok = true;
   std::string error;
@@ -45,17 +53,37 @@ Args parseArgs(int argc, char** argv) {
     const bool has_value = i + 1 < argc;
     if (flag == "--set" && has_value) {
       a.overrides.push_back(argv[++i]);
-    } else if (flag == "--duration" && has_value && a.command == "run") {
+    } else if (flag == "--duration" && has_value && a.command != "check") {
       a.overrides.push_back(std::string("simulation.duration=") + argv[++i]);
-    } else if (flag == "--out" && has_value && a.command == "run") {
+    } else if (flag == "--out" && has_value && a.command != "check") {
       a.out_dir = argv[++i];
+    } else if (flag == "--param" && has_value && a.command == "sweep") {
+      a.param = argv[++i];
+    } else if (flag == "--values" && has_value && a.command == "sweep") {
+      a.values = argv[++i];
+    } else if (flag == "--range" && has_value && a.command == "sweep") {
+      a.range = argv[++i];
+    } else if (flag == "--jobs" && has_value && a.command == "sweep") {
+      const std::string v = argv[++i];
+      a.jobs = v.find_first_not_of("0123456789") == std::string::npos && !v.empty() && v.size() < 5
+                   ? std::stoi(v)
+                   : -1;
+      if (a.jobs < 1) {
+        a.ok = false;
+        a.error = "--jobs '" + v + "' must be a whole number in [1, 9999]";
+        return a;
+      }
     } else {
       a.ok = false;
       a.error = "unexpected or incomplete argument '" + flag + "'";
       return a;
     }
   }
-  if (a.command != "run" && a.command != "check") {
+  if (a.command == "sweep" && a.param.empty()) {
+    a.ok = false;
+    a.error = "sweep needs --param dotted.key";
+  }
+  if (a.command != "run" && a.command != "check" && a.command != "sweep") {
     a.ok = false;
     a.error = "unknown command '" + a.command + "'";
   }
@@ -69,6 +97,25 @@ int main(int argc, char** argv) {
   if (!args.ok) {
     std::cerr << "vessel_sim: " << args.error << "\n" << kUsage;
     return 2;
+  }
+  if (args.command == "sweep") {
+    svs::SweepRequest req;
+    req.scenario_path = args.scenario;
+    req.overrides = args.overrides;
+    req.param = args.param;
+    req.jobs = args.jobs;
+    req.out_dir = args.out_dir == "out" ? "out/sweep" : args.out_dir;
+    std::string error;
+    if (!svs::parseSweepValues(args.values, args.range, &req.values, &error)) {
+      std::cerr << "vessel_sim: " << error << "\n" << kUsage;
+      return 2;
+    }
+    try {
+      return svs::runSweep(req, std::cout, std::cerr);
+    } catch (const std::exception& e) {
+      std::cerr << "vessel_sim: sweep failed: " << e.what() << "\n";
+      return 1;
+    }
   }
   svs::ScenarioConfig scenario;
   try {

@@ -83,13 +83,37 @@ void YamlParamSource::applyOverride(const std::string& assignment) {
   if (!root_.IsMap()) root_ = YAML::Node(YAML::NodeType::Map);
   YAML::Node node = root_;
   const auto parts = splitKey(key);
+  const auto isIndex = [](const std::string& part) {
+    return !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+  };
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (node.IsSequence() && isIndex(parts[i])) {  // an entry of a list of mappings
+      const std::size_t k = std::stoul(parts[i]);
+      if (k >= node.size()) {
+        errors_.add("--set " + key, "index " + parts[i] + " is beyond the list's " +
+                                        std::to_string(node.size()) + " entries");
+        return;
+      }
+      YAML::Node child = node[k];
+      node.reset(child);
+      continue;
+    }
     YAML::Node child = node[parts[i]];
-    if (!child.IsDefined() || !child.IsMap()) {
+    if (!child.IsDefined() || !(child.IsMap() || (child.IsSequence() && isIndex(parts[i + 1])))) {
       node[parts[i]] = YAML::Node(YAML::NodeType::Map);
       child = node[parts[i]];
     }
     node.reset(child);
+  }
+  if (node.IsSequence() && isIndex(parts.back())) {
+    const std::size_t k = std::stoul(parts.back());
+    if (k >= node.size()) {
+      errors_.add("--set " + key, "index " + parts.back() + " is beyond the list's " +
+                                      std::to_string(node.size()) + " entries");
+      return;
+    }
+    node[k] = value;
+    return;
   }
   node[parts.back()] = value;
 }

@@ -161,6 +161,45 @@ TEST(RunnerCli, SameScenarioAndSeedReproduceIdenticalCsv) {
   EXPECT_TRUE(readFile(dir + "/c/timeseries.csv") != a);
 }
 
+TEST(RunnerCli, SweepFitsTheSteadyHarmonicOfEveryColumn) {
+  const std::string dir = tempDir("sweep");
+  const std::string base =
+      std::string(SVS_VESSEL_SIM) +
+      " sweep " SVS_SOURCE_DIR
+      "/config/default.yaml --param body.prescribed.sway.0.period --duration 12 ";
+  ASSERT_EQ(std::system(
+                (base + "--values 1.2,1.5 --jobs 2 --out " + dir + "/ok >/dev/null 2>&1").c_str()),
+            0);
+  const std::string rao = readFile(dir + "/ok/rao.csv");
+  std::stringstream ss(rao);
+  std::string header, row;
+  std::getline(ss, header);
+  EXPECT_EQ(header.rfind("body.prescribed.sway.0.period,omega,sway.amp,sway.phase,", 0), 0u)
+      << header;
+  int rows = 0;
+  while (std::getline(ss, row)) {
+    // The prescribed sway is −0.01 cos ωt after the ramp: the fit must return 0.01 and phase π.
+    std::stringstream rs(row);
+    std::string v;
+    std::vector<double> x;
+    while (std::getline(rs, v, ',')) x.push_back(std::stod(v));
+    ASSERT_GE(x.size(), 4u);
+    EXPECT_NEAR(x[2], 0.01, 1e-9) << row;
+    EXPECT_NEAR(std::abs(x[3]), M_PI, 1e-6) << row;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2);
+  // A bad value stops the sweep before anything runs, naming the case.
+  const int rc =
+      std::system((base + "--values 1.2,-1 --out " + dir + "/bad 2>" + dir + "/err.txt").c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_NE(readFile(dir + "/err.txt")
+                .find("body.prescribed.sway.0.period = -1: body.prescribed.sway[0].period"),
+            std::string::npos)
+      << readFile(dir + "/err.txt");
+  EXPECT_FALSE(exists(dir + "/bad"));
+}
+
 TEST(RunnerCli, CheckValidatesOnly) {
   const std::string cmd =
       std::string(SVS_VESSEL_SIM) + " check " SVS_SOURCE_DIR "/config/default.yaml >/dev/null 2>&1";

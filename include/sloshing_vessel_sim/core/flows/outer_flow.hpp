@@ -1,0 +1,201 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+/// @file
+/// Time-domain radiation / diffraction of a 2-D section in deep water, `mean_position` memory
+/// mode (method.md §4; derivation, signs and measured results in docs/outer_flow.md).
+///
+/// Only the mean wetted contour S_0 is discretised. With the transient Green function
+/// G = δ(t−τ)[ln r − ln r₁] + H(t−τ) F (transient_green_function.hpp) and normals n pointing
+/// OUT OF THE FLUID (into the body, notation.md), Green's theorem in space-time gives for P on
+/// S_0 (docs/outer_flow.md §2, eq. (O.3)):
+///
+///   π x(P,t) − ∫_{S0} [x ∂G0/∂n_Q − G0 b] dS_Q = ∫₀ᵗ dτ ∫_{S0} [x ∂F/∂n_Q − F b](τ) dS_Q,
+///
+/// G0 = ln r − ln r₁, for any pair (x, b) = (φ_S, ∂φ_S/∂n) starting from rest. Because the
+/// problem is linear and time-invariant, the same equation holds for (x, b) = (φ_S,t, ∂φ_S,t/∂n)
+/// with the SAME kernels; the stepper solves that one, so the pressure p = −ρ φ_S,t needs no
+/// numerical time differentiation and the force splits exactly as
+///
+///   f(t_{n+1}) = f_mem − A_step · a(t_{n+1}),                                  (O.10)
+///
+/// f_mem from the history (and the prescribed incident-wave data), A_step the discrete
+/// instantaneous (≈ infinite-frequency) added mass. The coupler's "f = f0 + A·a" is
+/// f0 = f_mem, A = −A_step.
+///
+/// Generalised modes k = (sway, heave, roll) about the body origin (= earth origin at rest):
+/// n_k = (n_y, n_z, y n_z − z n_y), velocity V·n = Σ ẋ_k n_k, force f_k = ∫ p n_k dS
+/// (the force ON the body: n out of the fluid points into the body).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sloshing_vessel_sim/core/bem/transient_green_function.hpp"
+#include "sloshing_vessel_sim/core/common/config_error.hpp"
+
+namespace svs {
+
+/// Numerical and physical parameters of the outer (sea-side) flow.
+struct OuterFlowConfig {
+  double time_step_s = 0.05;        ///< Δt [s], (0, 10]; the model's kernels are for this Δt
+  double memory_length_s = 20.0;    ///< T_mem [s], [Δt, 1e5]: lags k Δt ≤ T_mem kept exactly
+  double max_panel_length_m = 0.1;  ///< contour segments split into panels ≤ this [m], (0, 1e3]
+  /// Blend of uniform (0) and cosine (1) node spacing on each contour segment, [0, 1]:
+  /// clusters panels towards corners and the waterline.
+  double panel_clustering = 0.5;
+  int space_gauss_points = 4;  ///< Gauss–Legendre points per panel for F, [1, 16]
+  /// Gauss points per half hat-interval in the lag integral for lags ≤ fine_kernel_time_s,
+  /// [1, 8]; beyond, the hat-weighted integral is sampled at the lag (error O(Δt³ F'')).
+  int time_gauss_points = 3;
+  double fine_kernel_time_s = 2.0;  ///< [s], [0, 1e5]
+  /// Carry the spatially uniform −4/t part of F beyond T_mem exactly (one scalar per past
+  /// step; docs/outer_flow.md §4). Without it heave loses the slowly decaying net-source
+  /// memory (the 1/t tail of F).
+  bool uniform_tail = true;
+  double density_kgpm3 = 1025.0;                                   ///< ρ [kg/m³], [1, 20000]
+  double gravity_mps2 = TransientGreenFunction::kStandardGravity;  ///< g [m/s²], [0.1, 100]
+
+  /// Appends one message per bad field, keys `prefix`.field.
+  void validate(const std::string& prefix, ConfigErrors& errors) const;
+};
+
+/// Straight panels on the mean wetted contour, earth frame. The contour runs from one
+/// waterline point to the other with the fluid on the LEFT of the travel direction (y right,
+/// z up); for a box B × T the nodes are
+/// (B/2, 0) → (B/2, −T) → (−B/2, −T) → (−B/2, 0) (clockwise seen with y right, z up), and the
+/// out-of-fluid normal is n = (t_z, −t_y) for the unit tangent t.
+/// The panel representation is kept in this one struct (geometry → quadrature → assembly) so
+/// a B-spline panel set can later provide the same quantities.
+struct OuterPanels {
+  Eigen::Matrix2Xd start_E;   ///< panel start points [m]
+  Eigen::Matrix2Xd end_E;     ///< panel end points [m]
+  Eigen::Matrix2Xd centre_E;  ///< collocation points (panel midpoints) [m]
+  Eigen::Matrix2Xd normal_E;  ///< unit normals out of the fluid (into the body)
+  Eigen::VectorXd length_m;   ///< panel lengths [m]
+  /// Generalised normals n_k at the centres, one row per panel: (n_y, n_z, y n_z − z n_y).
+  Eigen::MatrixX3d modes;
+  int size() const { return static_cast<int>(length_m.size()); }
+};
+
+/// Builds panels from the mean wetted contour (earth frame, see OuterPanels for orientation).
+/// @throws ConfigError if the contour has < 2 nodes, its ends are not at z = 0 (|z| ≤ 1e-9 m),
+///         a node is above z = 0, a segment is degenerate, or the orientation is reversed.
+OuterPanels makeOuterPanels(const std::vector<Eigen::Vector2d>& contour_E,
+                            const OuterFlowConfig& config);
+
+/// Rankine integrals over one straight panel [a, b] with unit normal n (out of the fluid):
+/// source = ∫ ln|P−Q| dS_Q, dipole = ∫ ∂ln|P−Q|/∂n_Q dS_Q (= 0 for P on the panel itself,
+/// the principal value). Exact formulas (docs/outer_flow.md §3).
+struct RankinePanelIntegrals {
+  double source = 0.0;
+  double dipole = 0.0;
+};
+RankinePanelIntegrals integrateRankinePanel(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                                            const Eigen::Vector2d& b, const Eigen::Vector2d& n,
+                                            bool p_on_panel);
+
+/// Constant part of the mean-position problem: panels, Rankine matrices, factorisation and the
+/// precomputed convolution (memory) kernels. Immutable after construction; share it between
+/// steppers with a shared_ptr.
+class OuterFlowModel {
+ public:
+  /// @throws ConfigError for an invalid config or contour (all errors listed at once).
+  OuterFlowModel(const OuterFlowConfig& config, const std::vector<Eigen::Vector2d>& contour_E);
+
+  const OuterFlowConfig& config() const { return config_; }
+  const OuterPanels& panels() const { return panels_; }
+  int panelCount() const { return panels_.size(); }
+  /// Number K of lags kept exactly (K Δt ≤ T_mem).
+  int memorySteps() const { return memory_steps_; }
+
+  /// Rankine (impulsive) matrices: lhs = πI − D0, source = S0 with D0_ij = ∫_j ∂G0/∂n_Q,
+  /// S0_ij = ∫_j G0, G0 = ln r − ln r₁ (the φ = 0 on z = 0 problem).
+  const Eigen::MatrixXd& rankineLhs() const { return rankine_lhs_; }
+  const Eigen::MatrixXd& rankineSource() const { return rankine_source_; }
+  /// Infinite-frequency added mass from the Rankine-only problem, A∞ = −ρ Nᵀ W (πI−D0)⁻¹ S0 N
+  /// [kg/m, kg, kg m²/m]; positive definite.
+  const Eigen::Matrix3d& infiniteFrequencyAddedMass() const { return added_mass_inf_; }
+  /// The discrete instantaneous added mass used by the stepper (A∞ plus the lag-0 memory
+  /// weights, → A∞ as Δt → 0).
+  const Eigen::Matrix3d& stepAddedMass() const { return added_mass_step_; }
+
+  /// Lag-k weights (k = 0 … K) of the memory terms: W^D_k = ∫ hat_k ∫_j ∂F/∂n_Q,
+  /// W^S_k = ∫ hat_k ∫_j F, [N × N] blocks.
+  Eigen::Ref<const Eigen::MatrixXd> dipoleKernel(int k) const;
+  Eigen::Ref<const Eigen::MatrixXd> sourceKernel(int k) const;
+
+  /// Wall-clock seconds spent building the kernels (information).
+  double setupSeconds() const { return setup_seconds_; }
+
+ private:
+  friend class OuterFlowStepper;
+  void assembleRankine();
+  void assembleKernels();
+
+  OuterFlowConfig config_;
+  OuterPanels panels_;
+  TransientGreenFunction green_;
+  int memory_steps_ = 0;
+  Eigen::MatrixXd rankine_lhs_, rankine_source_;
+  Eigen::MatrixXd dipole_kernels_;                ///< [W^D_0 | W^D_1 | … | W^D_K], N × N(K+1)
+  Eigen::MatrixXd source_kernels_;                ///< [W^S_0 | … | W^S_K]
+  Eigen::PartialPivLU<Eigen::MatrixXd> step_lu_;  ///< of πI − D0 − W^D_0
+  Eigen::MatrixXd step_source_;                   ///< S0 + W^S_0
+  Eigen::MatrixXd pressure_to_force_;             ///< 3 × N: ρ Nᵀ W (πI − D0 − W^D_0)⁻¹
+  Eigen::Matrix3d added_mass_inf_ = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d added_mass_step_ = Eigen::Matrix3d::Zero();
+  double setup_seconds_ = 0.0;
+};
+
+/// Force at the next step split as f = memory_force − added_mass · a (O.10).
+struct OuterForceSplit {
+  Eigen::Vector3d memory_force = Eigen::Vector3d::Zero();  ///< f_mem [N/m, N/m, N m/m]
+  Eigen::Matrix3d added_mass = Eigen::Matrix3d::Zero();    ///< A_step
+};
+
+/// Time stepper of the mean-position problem for (φ_S,t, ∂φ_S,t/∂n), starting from rest at
+/// t = 0. One step: predict() (cheap, optional) → advance(a). The history (2K slots) is
+/// preallocated; per step only size-N temporaries and one scalar push (uniform tail). Cost
+/// 2 N² K multiply-adds per step. Fed with velocities instead of accelerations, the same
+/// stepper returns φ_S (the equation is the same, docs/outer_flow.md §2).
+/// Known limitation: irregular frequencies of S_0 ring undamped (docs §5.3).
+class OuterFlowStepper {
+ public:
+  explicit OuterFlowStepper(std::shared_ptr<const OuterFlowModel> model);
+
+  /// Time of the last completed step [s] (0 before the first advance()).
+  double time() const { return steps_ * model_->config_.time_step_s; }
+  int steps() const { return steps_; }
+
+  /// Force split at t + Δt for prescribed extra normal data d (per panel) of ∂φ_S,t/∂n at
+  /// t + Δt, e.g. d = −∂²φ_I/∂n∂t for diffraction (nullptr = radiation only).
+  OuterForceSplit predict(const Eigen::VectorXd* extra_normal = nullptr) const;
+
+  /// Advances to t + Δt with body acceleration a = (ÿ, z̈, α̈) at t + Δt; ∂φ_S,t/∂n = N a + d.
+  /// Returns the hydrodynamic force/moment f = −ρ ∫ φ_S,t n_k dS on S_0 about the origin.
+  Eigen::Vector3d advance(const Eigen::Vector3d& accel,
+                          const Eigen::VectorXd* extra_normal = nullptr);
+
+  /// φ_S,t and ∂φ_S,t/∂n on the panels at time() [m²/s², m/s²].
+  const Eigen::VectorXd& phiT() const { return x_now_; }
+  const Eigen::VectorXd& normalPhiT() const { return b_now_; }
+
+  /// Back to rest at t = 0.
+  void reset();
+
+ private:
+  void updateMemoryRhs();
+
+  std::shared_ptr<const OuterFlowModel> model_;
+  int steps_ = 0;
+  int head_ = 0;                  ///< ring position of the newest history slot
+  Eigen::VectorXd x_hist_;        ///< doubled ring of x, 2K slots of N
+  Eigen::VectorXd b_hist_;        ///< doubled ring of b
+  std::vector<double> net_flux_;  ///< Q_m = Σ_j L_j b_{m,j}, all steps (uniform tail)
+  Eigen::VectorXd memory_rhs_;    ///< Σ_{k≥1} (W^D_k x_{n+1−k} − W^S_k b_{n+1−k}) + tail
+  Eigen::VectorXd x_now_, b_now_, rhs_;
+};
+
+}  // namespace svs

@@ -1,0 +1,196 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+#include "sloshing_vessel_sim/tools/sweep.hpp"
+
+#include <Eigen/Cholesky>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "sloshing_vessel_sim/core/common/config_error.hpp"
+#include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
+#include "sloshing_vessel_sim/tools/scenario_run.hpp"
+#include "sloshing_vessel_sim/tools/yaml_param_source.hpp"
+
+namespace svs {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+
+ScenarioConfig loadCase(const SweepRequest& r, const std::string& value) {
+  auto params = YamlParamSource::fromFile(r.scenario_path);
+  for (const auto& o : r.overrides) params.applyOverride(o);
+  params.applyOverride(r.param + "=" + value);
+  return loadScenarioConfig(params);
+}
+
+// The forcing frequency of a case: the swept value if it is a period, else the first prescribed
+// motion term's period, else the regular wave period. 0 if there is none.
+double forcingOmega(const SweepRequest& r, const std::string& value, const ScenarioConfig& sc) {
+  const std::string& p = r.param;
+  if (p.size() >= 6 && p.compare(p.size() - 6, 6, "period") == 0) return kTwoPi / std::stod(value);
+  const PrescribedMotionConfig& pm = sc.vessel.body.prescribed;
+  for (const auto* terms : {&pm.sway, &pm.heave, &pm.roll})
+    if (!terms->empty()) return kTwoPi / terms->front().period_s;
+  if (sc.waves.type == SeaStateType::kRegular) return kTwoPi / sc.waves.period_s;
+  return 0.0;
+}
+
+struct Csv {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> columns;
+};
+
+Csv readCsv(const std::string& path) {
+  Csv c;
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error("empty " + path);
+  std::stringstream hs(line);
+  for (std::string name; std::getline(hs, name, ',');) c.names.push_back(name);
+  c.columns.resize(c.names.size());
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::size_t k = 0;
+    for (std::string v; std::getline(ls, v, ',') && k < c.columns.size(); ++k)
+      c.columns[k].push_back(std::stod(v));
+  }
+  return c;
+}
+
+}  // namespace
+
+bool parseSweepValues(const std::string& list, const std::string& range,
+                      std::vector<std::string>* values, std::string* error) {
+  values->clear();
+  if (!list.empty() == !range.empty()) {
+    *error = "give exactly one of --values a,b,c or --range start:stop:count";
+    return false;
+  }
+  if (!list.empty()) {
+    std::stringstream ss(list);
+    for (std::string v; std::getline(ss, v, ',');)
+      if (!v.empty()) values->push_back(v);
+    if (values->empty()) *error = "--values is empty";
+    return !values->empty();
+  }
+  double a = 0, b = 0;
+  int n = 0;
+  char c1 = 0, c2 = 0;
+  std::stringstream ss(range);
+  if (!(ss >> a >> c1 >> b >> c2 >> n) || c1 != ':' || c2 != ':' || !ss.eof() || n < 2 ||
+      n > 10000 || !std::isfinite(a) || !std::isfinite(b)) {
+    *error =
+        "--range '" + range + "' must be start:stop:count with finite ends and count in [2, 10000]";
+    return false;
+  }
+  for (int i = 0; i < n; ++i) {
+    std::ostringstream v;
+    v << std::setprecision(12) << a + (b - a) * i / (n - 1);
+    values->push_back(v.str());
+  }
+  return true;
+}
+
+int runSweep(const SweepRequest& r, std::ostream& out, std::ostream& status) {
+  // 1. Validate every case before writing anything.
+  std::vector<ScenarioConfig> cases;
+  std::vector<std::string> errors;
+  for (const auto& v : r.values) {
+    try {
+      cases.push_back(loadCase(r, v));
+    } catch (const ConfigError& e) {
+      for (const auto& m : e.errors()) errors.push_back(r.param + " = " + v + ": " + m);
+    }
+  }
+  if (!errors.empty()) {
+    status << ConfigError(errors).what() << "\n";
+    return 2;
+  }
+  std::filesystem::create_directories(r.out_dir);
+
+  // 2. Run the cases on a small pool of threads (each case owns all of its solver state).
+  const int jobs = r.jobs > 0 ? r.jobs : std::max(1u, std::thread::hardware_concurrency());
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> done{0};
+  std::mutex io;
+  std::vector<std::string> failures(cases.size());
+  const auto worker = [&]() {
+    for (std::size_t i = next++; i < cases.size(); i = next++) {
+      std::ostringstream sink, quiet;
+      try {
+        runScenario(cases[i], r.out_dir + "/case_" + std::to_string(i), sink, quiet, false);
+      } catch (const std::exception& e) {
+        failures[i] = e.what();
+      }
+      std::lock_guard<std::mutex> lock(io);
+      status << "  case " << ++done << "/" << cases.size() << ": " << r.param << " = "
+             << r.values[i] << (failures[i].empty() ? "" : "  FAILED: " + failures[i]) << "\n";
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::min<int>(jobs, static_cast<int>(cases.size())); ++j)
+    pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+
+  // 3. Harmonic fit of every column over the last fit_periods periods of each case.
+  std::ofstream rao(r.out_dir + "/rao.csv.tmp");
+  bool header = false;
+  int failed = 0;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (!failures[i].empty()) {
+      ++failed;
+      continue;
+    }
+    const double w = forcingOmega(r, r.values[i], cases[i]);
+    const Csv c = readCsv(r.out_dir + "/case_" + std::to_string(i) + "/timeseries.csv");
+    if (!header) {
+      rao << r.param << ",omega";
+      for (std::size_t k = 1; k < c.names.size(); ++k)
+        rao << "," << c.names[k] << ".amp," << c.names[k] << ".phase";
+      rao << "\n";
+      header = true;
+    }
+    rao << std::setprecision(10) << r.values[i] << "," << w;
+    const std::vector<double>& t = c.columns[0];
+    const double t_from = w > 0 ? t.back() - r.fit_periods * kTwoPi / w : t.front();
+    // What drives the response: the prescribed motion, or (free body) the waves.
+    const double ramp_end = cases[i].vessel.body.motion == BodyMotionMode::kPrescribed
+                                ? cases[i].vessel.body.prescribed.ramp_time_s
+                                : cases[i].waves.ramp_time_s;
+    if (t_from < ramp_end)
+      status << "warning: case " << i << " (" << r.param << " = " << r.values[i]
+             << "): the fit window starts at t = " << t_from << " s, inside the start-up ramp "
+             << "(ends at " << ramp_end
+             << " s); the amplitudes are not steady: increase --duration\n";
+    for (std::size_t k = 1; k < c.names.size(); ++k) {
+      // x ≈ m + A cos ωt + B sin ωt by least squares (normal equations, 3 × 3).
+      Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d b = Eigen::Vector3d::Zero();
+      for (std::size_t j = 0; j < t.size(); ++j) {
+        if (t[j] < t_from) continue;
+        const Eigen::Vector3d f(1.0, std::cos(w * t[j]), std::sin(w * t[j]));
+        M += f * f.transpose();
+        b += f * c.columns[k][j];
+      }
+      const Eigen::Vector3d x =
+          w > 0 ? Eigen::Vector3d(M.ldlt().solve(b)) : Eigen::Vector3d::Zero();
+      // x = amp cos(ωt + phase): A = amp cos phase, B = −amp sin phase.
+      rao << "," << std::hypot(x[1], x[2]) << "," << std::atan2(-x[2], x[1]);
+    }
+    rao << "\n";
+  }
+  rao.close();
+  std::filesystem::rename(r.out_dir + "/rao.csv.tmp", r.out_dir + "/rao.csv");
+  out << "sweep of " << r.param << " over " << cases.size() << " cases (" << failed
+      << " failed) on " << jobs << " threads; wrote " << r.out_dir << "/rao.csv\n";
+  return failed ? 1 : 0;
+}
+
+}  // namespace svs
