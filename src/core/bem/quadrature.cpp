@@ -119,4 +119,14 @@ const QuadratureRule& gaussLegendre(int n) {
 
 const QuadratureRule& gaussLog(int n) { return cachedRule<makeGaussLog>(n, "gaussLog"); }
 
+void gaussLegendreSymmetric(int n, std::vector<double>* x, std::vector<double>* w) {
+  const QuadratureRule& r = gaussLegendre(n);
+  x->resize(r.nodes.size());
+  w->resize(r.nodes.size());
+  for (std::size_t i = 0; i < r.nodes.size(); ++i) {
+    (*x)[i] = 2.0 * r.nodes[i] - 1.0;
+    (*w)[i] = 2.0 * r.weights[i];
+  }
+}
+
 }  // namespace svs

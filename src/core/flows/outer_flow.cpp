@@ -3,6 +3,8 @@
 // memory kernels (model) and the time stepper.
 #include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
 
+#include "sloshing_vessel_sim/core/bem/quadrature.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
@@ -13,30 +15,6 @@ namespace svs {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-/// n-point Gauss–Legendre nodes/weights on [−1, 1] (Newton on P_n).
-void gaussLegendre(int n, std::vector<double>& x, std::vector<double>& w) {
-  x.assign(n, 0.0);
-  w.assign(n, 0.0);
-  for (int i = 0; i < n; ++i) {
-    double z = std::cos(kPi * (i + 0.75) / (n + 0.5));
-    double dp = 1.0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1.0, p1 = z;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (z * p1 - p0) / (z * z - 1.0);
-      const double dz = p1 / dp;
-      z -= dz;
-      if (std::abs(dz) < 1e-16) break;
-    }
-    x[i] = z;
-    w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
-  }
-}
 
 /// ∫_{k−1}^{k+1} hat(u − k)/u du = (k+1) ln((k+1)/k) − (k−1) ln(k/(k−1)), k ≥ 2: the lag-k
 /// weight of the uniform −4/t part of F (times −4 L_j).
@@ -203,8 +181,8 @@ void OuterFlowModel::assembleKernels() {
   const int ng = config_.space_gauss_points;
   const double dt = config_.time_step_s;
   std::vector<double> gx, gw, tx, tw;
-  gaussLegendre(ng, gx, gw);
-  gaussLegendre(config_.time_gauss_points, tx, tw);
+  gaussLegendreSymmetric(ng, &gx, &gw);
+  gaussLegendreSymmetric(config_.time_gauss_points, &tx, &tw);
 
   // Source quadrature points: for panel j, node g at index j*ng + g.
   const int nq = n * ng;

@@ -1,6 +1,8 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 #include "sloshing_vessel_sim/core/hull/hydrostatics.hpp"
 
+#include "sloshing_vessel_sim/core/bem/quadrature.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -14,29 +16,6 @@ constexpr int kMaxGaussPoints = 16;
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
-}
-
-// Gauss–Legendre nodes and weights on [−1, 1] (Newton on P_n from the Chebyshev guess).
-void gaussLegendre(int n, std::vector<double>* x, std::vector<double>* w) {
-  x->assign(n, 0.0);
-  w->assign(n, 0.0);
-  for (int i = 0; i < n; ++i) {
-    double z = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 1.0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1.0, p1 = z;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (z * p1 - p0) / (z * z - 1.0);
-      const double dz = p1 / dp;
-      z -= dz;
-      if (std::abs(dz) < 1e-16) break;
-    }
-    (*x)[i] = z;
-    (*w)[i] = 2.0 / ((1.0 - z * z) * dp * dp);
-  }
 }
 
 // Number of panels of a piece: open pieces have m − 1, the closed (submerged) loop m.
@@ -80,7 +59,7 @@ FroudeKrylovLoad froudeKrylovLoad(const WettedSurface& wetted, const IncidentWav
     throw std::invalid_argument("froudeKrylovLoad: gauss_points = " + std::to_string(ng) +
                                 " is outside [1, " + std::to_string(kMaxGaussPoints) + "]");
   std::vector<double> gx, gw;
-  gaussLegendre(ng, &gx, &gw);
+  gaussLegendreSymmetric(ng, &gx, &gw);
   double length = 0;
   for (const Eigen::Matrix2Xd& p : wetted.pieces_E) {
     const Eigen::Index m = p.cols(), panels = numPanels(p, wetted.closed());

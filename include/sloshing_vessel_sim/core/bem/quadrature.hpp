@@ -27,6 +27,11 @@ constexpr int kMaxQuadraturePoints = 32;
 /// @throws std::invalid_argument outside that range.
 const QuadratureRule& gaussLegendre(int n);
 
+/// The Gauss-Legendre rule with n points mapped to [-1, 1] (nodes x, weights w), for callers
+/// that integrate on the symmetric interval (outer flow, hull pressure integration).
+/// @throws std::invalid_argument outside 1 <= n <= kMaxQuadraturePoints.
+void gaussLegendreSymmetric(int n, std::vector<double>* x, std::vector<double>* w);
+
 /// Gauss rule for the weight -ln(x) on [0, 1], 1 <= n <= kMaxQuadraturePoints.
 /// @throws std::invalid_argument outside that range.
 const QuadratureRule& gaussLog(int n);
