@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "reference_gauss_legendre.hpp"
+
 #include <Eigen/Dense>
 
 #include <chrono>
@@ -193,29 +195,9 @@ cd expint1(cd w) {  // E₁(w), Re w ≥ 0, w ≠ 0
 
 /// PV∫₀^∞ e^{kζ}/(k − K) dk and its ζ-derivative (−1/ζ + K·PV).
 cd pvSource(cd zeta, double K) {
-  static std::vector<double> gx, gw;
-  if (gx.empty()) {
-    const int n = 64;
-    gx.resize(n);
-    gw.resize(n);
-    for (int i = 0; i < n; ++i) {  // Newton on P_n
-      double z = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 1;
-      for (int it = 0; it < 100; ++it) {
-        double p0 = 1, p1 = z;
-        for (int k = 2; k <= n; ++k) {
-          const double p2 = ((2.0 * k - 1) * z * p1 - (k - 1.0) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = n * (z * p1 - p0) / (z * z - 1);
-        const double dz = p1 / dp;
-        z -= dz;
-        if (std::abs(dz) < 1e-16) break;
-      }
-      gx[i] = z;
-      gw[i] = 2 / ((1 - z * z) * dp * dp);
-    }
-  }
+  static const test::ReferenceGaussLegendre rule(64);
+  const std::vector<double>& gx = rule.x;
+  const std::vector<double>& gw = rule.w;
   const cd eK = std::exp(K * zeta);
   cd smooth = 0.0;
   for (std::size_t i = 0; i < gx.size(); ++i) {
