@@ -97,6 +97,13 @@ class VesselRun {
       out.emplace_back("tank." + p->flow().config().name, p->loads().at(motion_.at(t).a));
     return out;
   }
+  /// Diagnostics of tank k from the BEM stage that loads(t) just evaluated (no extra solve).
+  TankDiagnostics diagnosticsAfterLoads(int k, double t) {
+    if (coupled_) return tankDiagnostics(k);
+    auto& p = prescribed_[static_cast<std::size_t>(k)];
+    return p->flow().diagnostics(p->state(),
+                                 TankFrame(motion_.at(t), sc_.vessel.tanks[k].position_B));
+  }
   TankDiagnostics tankDiagnostics(int k) {
     if (coupled_) {
       PlanarMotion m;
@@ -145,6 +152,8 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
     csv << ",tank." << t.name << ".eta_wall_neg,tank." << t.name << ".eta_wall_pos";
     for (std::size_t i = 0; i < t.probes_y_m.size(); ++i)
       csv << ",tank." << t.name << ".probe" << i << ".eta";
+    csv << ",tank." << t.name << ".volume_error,tank." << t.name << ".kinetic_energy,tank."
+        << t.name << ".spacing_ratio";
   }
   csv << "\n" << std::setprecision(10);
 
@@ -176,6 +185,9 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
         csv << "," << en << "," << ep;
         for (double y : tanks[static_cast<std::size_t>(k)].probes_y_m)
           csv << "," << vessel.tank(k).elevationAt(s, y);
+        // Monitored every output row (method.md §3): volume, energy, node quality.
+        const TankDiagnostics d = vessel.diagnosticsAfterLoads(k, t);
+        csv << "," << d.volume_error << "," << d.kinetic_energy_J_m << "," << d.spacing_ratio;
       }
       csv << "\n";
       if (eta.size() > 0 && t >= sc.waves.ramp_time_s) record.push_back(eta[0]);

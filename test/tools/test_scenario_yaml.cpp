@@ -150,7 +150,8 @@ TEST(RunnerCli, SameScenarioAndSeedReproduceIdenticalCsv) {
   EXPECT_EQ(a.substr(0, a.find('\n')),
             "t,sway,heave,roll,wave.probe0.eta,wave.probe1.eta,force.tank.tank1.fy,"
             "force.tank.tank1.fz,force.tank.tank1.mx,tank.tank1.eta_wall_neg,"
-            "tank.tank1.eta_wall_pos,tank.tank1.probe0.eta");
+            "tank.tank1.eta_wall_pos,tank.tank1.probe0.eta,tank.tank1.volume_error,"
+            "tank.tank1.kinetic_energy,tank.tank1.spacing_ratio");
   // A different seed gives a different sea.
   const std::string cmd = std::string(SVS_VESSEL_SIM) +
                           " run " SVS_SOURCE_DIR
