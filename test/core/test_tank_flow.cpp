@@ -427,13 +427,65 @@ TEST(TankFlow, ChamferedTankDampingRatioIsCalibrated) {
     if (i < 6 * spp) sim.step(T1 / spp);
   }
   const auto peaks = absolutePeaks(a1, T1 / spp);
-  const double zeta_bem =
-      std::log(peaks.front().second / peaks.back().second) /
-      (2 * kPi / T1 * (peaks.back().first - peaks.front().first));
-  std::printf("[ MEASURED ] chamfered tank zeta_1 target %.4f: calibrated mu %.4e s/m (rectangular "
-              "formula %.4e), measured zeta %.5f (%+.2f %%)\n",
-              zeta, sim.flow().dissipationMu(), rect_mu, zeta_bem, 100 * (zeta_bem / zeta - 1));
+  const double zeta_bem = std::log(peaks.front().second / peaks.back().second) /
+                          (2 * kPi / T1 * (peaks.back().first - peaks.front().first));
+  std::printf(
+      "[ MEASURED ] chamfered tank zeta_1 target %.4f: calibrated mu %.4e s/m (rectangular "
+      "formula %.4e), measured zeta %.5f (%+.2f %%)\n",
+      zeta, sim.flow().dissipationMu(), rect_mu, zeta_bem, 100 * (zeta_bem / zeta - 1));
   EXPECT_NEAR(zeta_bem / zeta, 1.0, 0.05);
+}
+
+TEST(TankFlow, BallastPumpDeliversTheIntegratedFlow) {
+  // Q = 0.02 m²/s for 3 s, then 2 s without, while the tank sways 1 cm at T = 1.3 s: the BEM
+  // liquid area must grow by ∫Q dt = 0.06 m² and the mean free-surface level by 0.06 / l.
+  // (For a tank at rest the flow Φ = −(Q/l) z is reproduced exactly by the cubic panels.)
+  const double l = 1.73, h = 0.6, Q = 0.02;
+  PrescribedMotionConfig pm;
+  pm.sway.push_back({-0.01, 1.3, 0.0});
+  pm.ramp_time_s = 1.3;
+  PrescribedTankSimulation sim(rectangularTank(l, h, 21), kG, PrescribedMotion(pm));
+  const double v0 = sim.diagnostics().volume_m2;
+  const double dt = 0.05;
+  for (int i = 0; i < 100; ++i) {
+    sim.flow().setInflow(i < 60 ? Q : 0.0);
+    sim.step(dt);
+  }
+  const TankDiagnostics d = sim.diagnostics();
+  double mean_z = 0;  // trapezoid mean of the surface height over the breadth
+  for (int i = 1; i < sim.state().markers.cols(); ++i)
+    mean_z += 0.5 * (sim.state().markers(1, i) + sim.state().markers(1, i - 1)) *
+              (sim.state().markers(0, i) - sim.state().markers(0, i - 1));
+  mean_z /= l;
+  std::printf(
+      "[ MEASURED ] ballast: pumped %.6f m^2 (integral of Q: %.6f), BEM volume change "
+      "%.6f m^2 (rel %.1e), mean level %+.6f m (expected %+.6f), volume_error %.1e\n",
+      sim.flow().pumpedVolume(), 3 * Q, d.volume_m2 - v0, (d.volume_m2 - v0) / (3 * Q) - 1,
+      mean_z - h, 3 * Q / l, d.volume_error);
+  EXPECT_NEAR(sim.flow().pumpedVolume(), 3 * Q, 1e-12);
+  EXPECT_NEAR((d.volume_m2 - v0) / (3 * Q), 1.0, 1e-3);
+  EXPECT_NEAR(mean_z - h, 3 * Q / l, 1e-4);
+  EXPECT_LT(std::abs(d.volume_error), 1e-4);
+}
+
+TEST(TankFlow, BallastPumpRefusesToOverfillOrEmpty) {
+  // Side walls 0.55 m, fill 0.5 m: filling stops once the calm-equivalent depth reaches
+  // 0.55 − 2 % of 0.55 = 0.539 m, i.e. after 0.039 m² (to within one step's Q·dt).
+  TankConfig c = rectangularTank(1.0, 0.5, 17);
+  c.height_m = 0.55;
+  PrescribedTankSimulation sim(c, kG, PrescribedMotion());
+  const double Q = 0.05, dt = 0.05;
+  int refused_at = -1;
+  for (int i = 0; i < 40; ++i) {
+    if (sim.flow().setInflow(Q) == 0.0 && refused_at < 0) refused_at = i;
+    sim.step(dt);
+  }
+  std::printf("[ MEASURED ] ballast limit: pumping refused after %.4f m^2 (limit 0.039 m^2)\n",
+              sim.flow().pumpedVolume());
+  EXPECT_GT(refused_at, 0);
+  EXPECT_NEAR(sim.flow().pumpedVolume(), 0.039, Q * dt);
+  EXPECT_EQ(sim.flow().events().ballast_limit, 1);  // counted once per refusal episode
+  EXPECT_EQ(sim.flow().setInflow(-Q), -Q);          // pumping out is allowed
 }
 
 }  // namespace

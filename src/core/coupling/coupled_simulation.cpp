@@ -201,6 +201,7 @@ void CoupledSimulation::step(double dt) {
       const int sub = 1 << std::min(attempt, 3);
       for (int i = 0; i < sub; ++i) tryStep(dt / sub);
       steps_ = n0 + 1;
+      for (TankFlow& tk : tanks_) tk.accountInflow(dt);  // once per accepted step
       return;
     } catch (const CouplingError&) {
       q_ = q0, v_ = v0, tank_states_ = s0, t_ = t0, steps_ = n0;

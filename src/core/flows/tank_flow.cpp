@@ -85,6 +85,7 @@ TankFlowImpl::TankFlowImpl(const TankConfig& c, double gravity)
   // Bernoulli constant: heights are measured from the calm free surface at rest, so Φ has no
   // secular drift −g Z t (the pressure is unchanged: p = 0 on the free surface either way).
   z_ref = cfg.position_B.y() + cfg.fill_depth_m;
+  bottom_length_m = cfg.breadth_m - 2.0 * cfg.lower_chamfer.width_m;
   const int np = model.numPhi(), nq = model.numQ();
   phi.setZero(np);
   q.setZero(nq);
@@ -263,6 +264,8 @@ void TankFlowImpl::evaluate(const TankState& st, const TankFrame& frame, TankSta
     for (int k = 0; k < model.numNodes(s); ++k) {
       const int i = model.qIndex(s, k);
       q[i] = frame.velocity(x_wall.col(i)).dot(n_wall.col(i)) + q_d[i];  // (T5)
+      // Ballast pump: a uniform inflow through the bottom, ∫ q dS = −Q over the bottom.
+      if (s == seg.bottom && inflow_m2_s != 0.0) q[i] -= inflow_m2_s / bottom_length_m;
     }
   const BemSolveReport sr = solveBoundaryValues(model, &data, phi, q);
   if (!sr.ok) throw std::runtime_error(std::string("tank BEM solve failed: ") + sr.message);

@@ -70,6 +70,10 @@ struct TankFlowImpl {
 
   TankEvents events;
   double initial_volume = 0.0;
+  double pumped_volume_m2 = 0.0;  ///< ∫ Q dt since the reference volume was set [m²]
+  double inflow_m2_s = 0.0;       ///< ballast pump flow into the tank, per unit length [m²/s]
+  double bottom_length_m = 0.0;
+  bool ballast_limited = false;
   double reference_fs_area = 0.0;  ///< ∫ z dy under the reference state's markers [m²]
   bool evaluated = false;
 };

@@ -38,6 +38,28 @@ void TankFlow::evaluate(const TankState& state, const TankFrame& frame, TankStat
   impl_->evaluate(state, frame, rate);
 }
 TankLoads TankFlow::loads(const TankFrame& frame) { return impl_->loads(frame); }
+
+double TankFlow::setInflow(double q_m2_s) {
+  // Overfill / empty limits: no inflow once the calm-equivalent depth is within 2 % of the
+  // wall height of the top (or bottom) of the vertical side walls.
+  TankFlowImpl& m = *impl_;
+  const double depth = (m.initial_volume + m.pumped_volume_m2) / m.cfg.breadth_m;
+  const double lo = m.cfg.sideWallBottom(), hi = m.cfg.sideWallTop();
+  const double margin = 0.02 * (hi - lo);
+  double q = q_m2_s;
+  if ((q > 0 && depth >= hi - margin) || (q < 0 && depth <= lo + margin)) {
+    if (!m.ballast_limited) ++m.events.ballast_limit;
+    m.ballast_limited = true;
+    q = 0.0;
+  } else {
+    m.ballast_limited = false;
+  }
+  m.inflow_m2_s = q;
+  return q;
+}
+
+void TankFlow::accountInflow(double dt_s) { impl_->pumped_volume_m2 += impl_->inflow_m2_s * dt_s; }
+double TankFlow::pumpedVolume() const { return impl_->pumped_volume_m2; }
 Eigen::Vector3d TankFlow::loadsAt(const TankFrame& frame) { return impl_->loadsAt(frame); }
 void TankFlow::commitAcceleration(const TankFrame& frame, const Eigen::Vector3d& a) {
   impl_->commitAcceleration(frame, a);
@@ -107,7 +129,10 @@ TankDiagnostics TankFlow::diagnostics(const TankState& s, const TankFrame& frame
       }
     }
   }
-  d.volume_error = m.initial_volume > 0 ? d.volume_m2 / m.initial_volume - 1.0 : 0.0;
+  // Against the reference plus what the pump delivered (ballast), so the error stays the
+  // discretisation's own.
+  const double expected = m.initial_volume + m.pumped_volume_m2;
+  d.volume_error = expected > 0 ? d.volume_m2 / expected - 1.0 : 0.0;
   const int n = m.n_fs;
   d.eta_wall_neg_m = s.markers(1, 0) - m.cfg.fill_depth_m;
   d.eta_wall_pos_m = s.markers(1, n - 1) - m.cfg.fill_depth_m;
@@ -138,6 +163,7 @@ void TankFlow::setReferenceVolume(const TankState& s) {
     }
   }
   impl_->initial_volume = v;
+  impl_->pumped_volume_m2 = 0.0;
   impl_->reference_fs_area = areaUnder(s.markers);
 }
 
@@ -336,8 +362,8 @@ bool TankFlow::enforceConstraints(TankState* s, double t) {
     int free_markers = 0;
     for (int i = 0; i < n; ++i) free_markers += clipped[static_cast<std::size_t>(i)] ? 0 : 1;
     if (free_markers > 0) {
-      const double dz =
-          (m.reference_fs_area - areaUnder(s->markers)) / (2.0 * half) * n / free_markers;
+      const double dz = (m.reference_fs_area + m.pumped_volume_m2 - areaUnder(s->markers)) /
+                        (2.0 * half) * n / free_markers;
       for (int i = 0; i < n; ++i)
         if (!clipped[static_cast<std::size_t>(i)]) s->markers(1, i) += dz;
     }
@@ -429,7 +455,8 @@ void TankFlow::recover(TankState* s, double t, bool dissipate) {
     s->phi[i] = 0.25 * p[i - 1] + 0.5 * p[i] + 0.25 * p[i + 1];
   }
   s->markers.row(1).array() +=
-      (impl_->reference_fs_area - areaUnder(s->markers)) / impl_->cfg.breadth_m;
+      (impl_->reference_fs_area + impl_->pumped_volume_m2 - areaUnder(s->markers)) /
+      impl_->cfg.breadth_m;
   ++impl_->events.recoveries;
   if (impl_->events.first_event_time_s < 0) impl_->events.first_event_time_s = t;
   enforceConstraints(s, t);
@@ -447,6 +474,7 @@ void PrescribedTankSimulation::step(double dt) {
       const int sub = 1 << std::min(attempt, 3);
       for (int i = 0; i < sub; ++i) tryStep(dt / sub);
       steps_ = steps0 + 1;
+      flow_.accountInflow(dt);  // once per accepted step (a failed attempt delivers nothing)
       return;
     } catch (const std::exception& e) {  // BEM geometry or solve failure, divergence
       state_ = start;

@@ -74,9 +74,11 @@ struct TankEvents {
   int stage_clip = 0;              ///< an RK stage's boundary had to be clipped into the tank
   int recoveries = 0;              ///< a step failed (BEM geometry) and was redone after smoothing
   int breaking_dissipation = 0;    ///< recoveries that also removed energy (breaking model)
+  int ballast_limit = 0;           ///< a pump flow was refused: the tank is full or empty
   double first_event_time_s = -1;  ///< time of the first event of any kind, −1 if none
   int total() const {
-    return roof_contact + wall_crossing + steep_crest + overturning + stage_clip + recoveries;
+    return roof_contact + wall_crossing + steep_crest + overturning + stage_clip + recoveries +
+           ballast_limit;
   }
 };
 
@@ -124,6 +126,16 @@ class TankFlow {
 
   /// Diagnostics of `state` (uses the last evaluate() at that state for the energy).
   TankDiagnostics diagnostics(const TankState& state, const TankFrame& frame) const;
+
+  /// Ballast pump: volumetric flow Q into the tank per unit length [m²/s] (< 0 pumps out),
+  /// entering uniformly through the bottom as Neumann inflow, from the next stage on. Refused
+  /// (set to 0, counted in TankEvents::ballast_limit) when the calm-equivalent depth is within
+  /// 2 % of the side-wall top (filling) or bottom (emptying). Returns the flow applied.
+  double setInflow(double q_m2_s);
+  /// Adds Q·dt to the pumped volume after a step of dt [s] (exact for Q constant in the step).
+  void accountInflow(double dt_s);
+  /// Volume delivered by the pump since the reference volume was set [m²].
+  double pumpedVolume() const;
 
   /// Sets the reference for TankDiagnostics::volume_error to the volume of `state`.
   void setReferenceVolume(const TankState& state);
