@@ -265,5 +265,76 @@ TEST(CoupledSimulation, SteadyHeelIncludesTheTankFreeSurfaceEffect) {
   EXPECT_GT(std::abs(alpha_ref / alpha_frozen - 1), 0.05);  // the effect is resolved
 }
 
+TEST(CoupledSimulation, BallastTransferBetweenSideTanksGivesTheStaticHeel) {
+  // Two side tanks in a floating box; 0.04 m² of liquid pumped from the −y tank to the +y tank
+  // over 4 s, then the body settles. Independent static equilibrium: Newton on the total roll
+  // moment of the exact heeled-box hydrostatics, the dry weight and each tank's quasi-static
+  // liquid moment (linear_sloshing, with the new fill depths).
+  const double rho = 1025.0, B = 4.0, T = 1.0, l = 1.2, h0 = 0.4, yc = 1.2, zc = -0.8, zg = -0.3;
+  HullConfig hc;
+  hc.type = HullType::kBox;
+  hc.breadth_m = B;
+  hc.draught_m = T;
+  hc.depth_m = 2.0;
+  const HullSection hull(hc);
+  std::vector<TankConfig> tanks(2);
+  for (int k = 0; k < 2; ++k) {
+    tanks[k].name = k == 0 ? "port_neg" : "port_pos";
+    tanks[k].breadth_m = l;
+    tanks[k].height_m = 1.0;
+    tanks[k].fill_depth_m = h0;
+    tanks[k].position_B = Eigen::Vector2d(k == 0 ? -yc : yc, zc);
+    tanks[k].numerics.free_surface_nodes = 13;
+    tanks[k].dissipation = DissipationMode::kDampingRatio;
+    tanks[k].damping_ratio = 0.05;
+  }
+  const double ml = 2 * 1000.0 * l * h0, ms = rho * B * T - ml;
+  RigidBodyConfig b;
+  b.mass_kg_m = ms;
+  b.cog_B = Eigen::Vector2d(0.0, zg);
+  b.roll_inertia_kg_m = ms * 1.5 * 1.5;
+  CoupledSimulation sim(b, tanks, kG, CouplingConfig());
+  sim.addLoad("hydrostatics", [&hull, rho](double, const PlanarMotion& m) {
+    return hydrostaticLoad(computeWettedSurface(hull, m.q), rho, kG);
+  });
+  sim.addLoad("damping", [](double, const PlanarMotion& m) {
+    return Eigen::Vector3d(-3000.0 * m.v[0], -8000.0 * m.v[1], -6000.0 * m.v[2]);
+  });
+  const double Q = 0.01, dV = 0.04;
+  while (sim.time() < 50.0) {
+    const double q = sim.time() < dV / Q - 1e-9 ? Q : 0.0;
+    sim.tank(0).setInflow(-q);
+    sim.tank(1).setInflow(q);
+    sim.step(0.05);
+  }
+  // Static reference.
+  const auto moment = [&](double a) {
+    double m = hydrostaticLoad(computeWettedSurface(hull, Eigen::Vector3d(0, 0, a)), rho, kG)[2];
+    m += ms * kG * zg * std::sin(a);  // dry weight at G: −m g ρ_Gy, ρ_Gy = −sin α z_G
+    for (int k = 0; k < 2; ++k) {
+      RectangularTank rt;
+      rt.breadth_m = l;
+      rt.depth_m = h0 + (k == 0 ? -1 : 1) * dV / l;
+      rt.bottom_y_B_m = k == 0 ? -yc : yc;
+      rt.bottom_z_B_m = zc;
+      rt.gravity_m_s2 = kG;
+      m += quasiStaticRollMoment(rt, a);
+    }
+    return m;
+  };
+  double a = 0.0;
+  for (int it = 0; it < 30; ++it) {
+    const double da = 1e-7, f = moment(a);
+    a -= f / ((moment(a + da) - moment(a - da)) / (2 * da));
+  }
+  std::printf(
+      "[ MEASURED ] ballast transfer %.3f m^2 over %.1f m: static heel %.5f deg (BEM, "
+      "pumped %.5f / %.5f m^2), %.5f deg (static equilibrium), rel. error %.2e\n",
+      dV, 2 * yc, sim.pose()[2] * 180 / kPi, sim.tank(1).pumpedVolume(),
+      -sim.tank(0).pumpedVolume(), a * 180 / kPi, sim.pose()[2] / a - 1);
+  EXPECT_NEAR(sim.tank(1).pumpedVolume(), dV, 1e-9);
+  EXPECT_NEAR(sim.pose()[2] / a, 1.0, 0.01);
+}
+
 }  // namespace
 }  // namespace svs
