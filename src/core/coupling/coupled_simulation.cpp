@@ -189,34 +189,32 @@ void CoupledSimulation::tryStep(double dt) {
 }
 
 void CoupledSimulation::step(double dt) {
-  // Same recovery policy as PrescribedTankSimulation::step: redo a failed step from its start
-  // after smoothing the tanks' free surfaces, with 2, 4, 8 sub-steps. A non-converged ISITIMFB
-  // stage is an error, not a geometry failure: it is reported at once.
+  // The tank drivers' recovery policy (stepWithRecovery). A non-converged ISITIMFB stage is a
+  // NonRecoverableStepError: reported at once, not smoothed away.
   const Eigen::Vector3d q0 = q_, v0 = v_;
   const std::vector<TankState> s0 = tank_states_;
   const double t0 = t_;
   const long n0 = steps_;
-  for (int attempt = 0;; ++attempt) {
-    try {
-      const int sub = 1 << std::min(attempt, 3);
-      for (int i = 0; i < sub; ++i) tryStep(dt / sub);
-      steps_ = n0 + 1;
-      for (TankFlow& tk : tanks_) tk.accountInflow(dt);  // once per accepted step
-      return;
-    } catch (const CouplingError&) {
-      q_ = q0, v_ = v0, tank_states_ = s0, t_ = t0, steps_ = n0;
-      throw;
-    } catch (const std::exception&) {
-      q_ = q0;
-      v_ = v0;
-      tank_states_ = s0;
-      t_ = t0;
-      steps_ = n0;
-      if (attempt == 4 || tanks_.empty()) throw;
+  std::function<void(bool)> recover;
+  if (!tanks_.empty())
+    recover = [&](bool dissipate) {
       for (std::size_t k = 0; k < tanks_.size(); ++k)
-        tanks_[k].recover(&tank_states_[k], t_, attempt == 3);
-    }
-  }
+        tanks_[k].recover(&tank_states_[k], t_, dissipate);
+    };
+  stepWithRecovery(
+      [&](int sub) {
+        for (int i = 0; i < sub; ++i) tryStep(dt / sub);
+      },
+      [&] {
+        q_ = q0;
+        v_ = v0;
+        tank_states_ = s0;
+        t_ = t0;
+        steps_ = n0;
+      },
+      recover, "vessel", t0);
+  steps_ = n0 + 1;
+  for (TankFlow& tk : tanks_) tk.accountInflow(dt);  // once per accepted step
 }
 
 std::vector<std::pair<std::string, Eigen::Vector3d>> CoupledSimulation::loadBreakdown() {

@@ -463,29 +463,45 @@ void TankFlow::recover(TankState* s, double t, bool dissipate) {
   regridPolyline(s);
 }
 
+void stepWithRecovery(const std::function<void(int)>& attempt, const std::function<void()>& restore,
+                      const std::function<void(bool)>& recover, const std::string& what, double t) {
+  for (int k = 0;; ++k) {
+    try {
+      attempt(1 << std::min(k, 3));
+      return;
+    } catch (const NonRecoverableStepError&) {
+      restore();
+      throw;
+    } catch (const std::exception& e) {
+      restore();
+      if (!recover) throw;
+      if (k == 4)
+        throw std::runtime_error(what + ": step at t = " + std::to_string(t) +
+                                 " s failed after 4 recoveries: " + e.what());
+      recover(/*dissipate=*/k == 3);
+    }
+  }
+}
+
 void PrescribedTankSimulation::step(double dt) {
   // A failed step (violent flow beyond potential theory) is redone from its start after a
-  // recovery smoothing, with 2, 4, 8 sub-steps: fast wall jets need a smaller step.
+  // recovery smoothing, with sub-steps: fast wall jets need a smaller step.
   const TankState start = state_;
   const double t0 = t_;
   const long steps0 = steps_;
-  for (int attempt = 0;; ++attempt) {
-    try {
-      const int sub = 1 << std::min(attempt, 3);
-      for (int i = 0; i < sub; ++i) tryStep(dt / sub);
-      steps_ = steps0 + 1;
-      flow_.accountInflow(dt);  // once per accepted step (a failed attempt delivers nothing)
-      return;
-    } catch (const std::exception& e) {  // BEM geometry or solve failure, divergence
-      state_ = start;
-      t_ = t0;
-      steps_ = steps0;
-      if (attempt == 4)
-        throw std::runtime_error("tank '" + flow_.config().name + "': step at t = " +
-                                 std::to_string(t_) + " s failed after 4 recoveries: " + e.what());
-      flow_.recover(&state_, t_, /*dissipate=*/attempt == 3);
-    }
-  }
+  stepWithRecovery(
+      [&](int sub) {
+        for (int i = 0; i < sub; ++i) tryStep(dt / sub);
+      },
+      [&] {
+        state_ = start;
+        t_ = t0;
+        steps_ = steps0;
+      },
+      [&](bool dissipate) { flow_.recover(&state_, t_, dissipate); },
+      "tank '" + flow_.config().name + "'", t0);
+  steps_ = steps0 + 1;
+  flow_.accountInflow(dt);  // once per accepted step (a failed attempt delivers nothing)
 }
 
 void PrescribedTankSimulation::tryStep(double dt) {

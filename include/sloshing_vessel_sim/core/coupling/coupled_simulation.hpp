@@ -23,9 +23,9 @@ namespace svs {
 enum class CouplingMethod { kIsitimfb, kModeDecomposition };
 
 /// A stage whose ISITIMFB iteration did not converge (reported, never silently accepted).
-class CouplingError : public std::runtime_error {
+class CouplingError : public NonRecoverableStepError {
  public:
-  using std::runtime_error::runtime_error;
+  using NonRecoverableStepError::NonRecoverableStepError;
 };
 bool parseCouplingMethod(const std::string& name, CouplingMethod* out);
 

@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,23 @@
 namespace svs {
 
 struct TankFlowImpl;  // private data (src/core/flows/tank_flow_impl.hpp)
+
+/// A step failure that smoothing and sub-stepping cannot cure (e.g. a non-converged ISITIMFB
+/// iteration): stepWithRecovery() restores the state and rethrows it at once.
+class NonRecoverableStepError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The recovery policy of every tank driver. `attempt(n)` advances the whole step in n equal
+/// sub-steps; on a failure (BEM geometry or solve, divergence) `restore()` puts the state back
+/// to the step's start and `recover(dissipate)` smooths the free surfaces, and the step is
+/// redone with 2, 4, 8, 8 sub-steps, the last after a dissipating recovery. After 4 recoveries
+/// it throws std::runtime_error naming `what` (e.g. "tank 'a'") and the time t [s]. With no
+/// `recover` (nothing to smooth) a failure is rethrown after restore().
+void stepWithRecovery(const std::function<void(int)>& attempt, const std::function<void()>& restore,
+                      const std::function<void(bool)>& recover, const std::string& what,
+                      double t_s);
 
 /// Free-surface state: marker positions (tank frame, 2 × N) and Φ at the markers.
 struct TankState {
