@@ -1,7 +1,9 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
-// The outer flow in the coupled equations of motion (no tank): free heave decay and the heave
-// response in regular waves against the linear prediction from the same outer flow's own
-// added mass, damping and excitation (issues 4 and 5).
+// The outer flow in the coupled equations of motion: free heave and roll decay against the
+// Cummins (frequency-domain) solution of the same outer flow, and the heave and the coupled
+// sway–roll responses in regular waves against the linear prediction from the same outer flow's
+// own added mass, damping and excitation (issues 4 and 5); a barge with a large tank and a
+// shallow tank against rigid bodies of the same mass.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -65,16 +67,16 @@ std::complex<double> harmonicAmplitude(const std::vector<double>& t, const std::
   return HarmonicAnalysis(t, omega, 2).amplitude(x);
 }
 
-// Added mass and damping of mode k at ω by a forced run of an independent stepper on the same
-// model: x = X r(t/T_r) sin ωt, r(u) = u − sin(2πu)/2π on [0, 1] (C² start), 3 periods of ramp,
-// fit over the last 2 of 14 periods.
-std::pair<double, double> radiationCoefficients(const HullHydrodynamics& hydro, int k,
-                                                double omega) {
+// Column k of the radiation impedance at ω, Z_jk = F_j / X_k = ω² a_jk − iω b_jk, by a forced
+// run of an independent stepper on the same model: x_k = X r(t/T_r) sin ωt, r(u) = u −
+// sin(2πu)/2π on [0, 1] (C² start), 3 periods of ramp, fit over the last 2 of 14 periods.
+Eigen::Vector3cd radiationImpedance(const HullHydrodynamics& hydro, int k, double omega) {
   OuterFlowStepper stepper(hydro.sharedOuterModel());
   const double kDt = hydro.outerModel().config().time_step_s;  // this model's step
   const double period = 2 * kPi / omega, tr = 3 * period, amp = 0.01;
   const int steps = static_cast<int>(std::ceil(14 * period / kDt));
-  std::vector<double> ts, xs, fs;
+  std::vector<double> ts, xs;
+  std::vector<double> fs[3];
   for (int n = 1; n <= steps; ++n) {
     const double t = n * kDt, u = std::min(1.0, t / tr);
     const double r = t < tr ? u - std::sin(2 * kPi * u) / (2 * kPi) : 1.0;
@@ -87,11 +89,20 @@ std::pair<double, double> radiationCoefficients(const HullHydrodynamics& hydro, 
     if (t >= steps * kDt - 2 * period) {
       ts.push_back(t);
       xs.push_back(amp * r * s);
-      fs.push_back(f[k]);
+      for (int j = 0; j < 3; ++j) fs[j].push_back(f[j]);
     }
   }
-  const std::complex<double> z =
-      harmonicAmplitude(ts, fs, omega) / harmonicAmplitude(ts, xs, omega);  // ω²a − iωb
+  const HarmonicAnalysis fit(ts, omega, 2);
+  const std::complex<double> x = fit.amplitude(xs);
+  Eigen::Vector3cd z;
+  for (int j = 0; j < 3; ++j) z[j] = fit.amplitude(fs[j]) / x;
+  return z;
+}
+
+// Added mass and damping (a_kk, b_kk) of mode k at ω.
+std::pair<double, double> radiationCoefficients(const HullHydrodynamics& hydro, int k,
+                                                double omega) {
+  const std::complex<double> z = radiationImpedance(hydro, k, omega)[k];
   return {z.real() / (omega * omega), -z.imag() / omega};
 }
 
@@ -109,14 +120,15 @@ void attachSea(CoupledSimulation* sim, HullHydrodynamics* hydro, bool waves) {
   sim->addAcceleratedLoad("radiation_diffraction", hydro);
 }
 
-// Heave excitation on the fixed section in `waves`: Froude–Krylov (linear) + diffraction,
-// complex amplitude at ω fitted over t ≥ fit_from.
-std::complex<double> heaveExcitation(const HullHydrodynamicsConfig& config,
-                                     const IncidentWaveField& waves, double omega, int steps,
-                                     double fit_from) {
+// Excitation (F_y, F_z, M_o) on the fixed section in `waves`: Froude–Krylov (linear) +
+// diffraction, complex amplitudes at ω fitted over t ≥ fit_from.
+Eigen::Vector3cd waveExcitation(const HullHydrodynamicsConfig& config,
+                                const IncidentWaveField& waves, double omega, int steps,
+                                double fit_from) {
   HullHydrodynamics hydro(config, &waves);
   PlanarMotion rest;
-  std::vector<double> ts, fs;
+  std::vector<double> ts;
+  std::vector<double> fs[3];
   const double dt = config.outer.time_step_s;
   for (int n = 0; n < steps; ++n) {
     hydro.beginStep(n * dt, dt);
@@ -124,11 +136,21 @@ std::complex<double> heaveExcitation(const HullHydrodynamicsConfig& config,
     hydro.endStep(t1, rest);
     if (t1 >= fit_from) {
       ts.push_back(t1);
-      fs.push_back(hydro.loadAt(t1, rest)[1] +
-                   hydro.pressureLoads(t1, rest.q).froude_krylov.linear[1]);
+      const Eigen::Vector3d f =
+          hydro.loadAt(t1, rest) + hydro.pressureLoads(t1, rest.q).froude_krylov.linear;
+      for (int j = 0; j < 3; ++j) fs[j].push_back(f[j]);
     }
   }
-  return harmonicAmplitude(ts, fs, omega);
+  const HarmonicAnalysis fit(ts, omega, 2);
+  Eigen::Vector3cd f;
+  for (int j = 0; j < 3; ++j) f[j] = fit.amplitude(fs[j]);
+  return f;
+}
+
+std::complex<double> heaveExcitation(const HullHydrodynamicsConfig& config,
+                                     const IncidentWaveField& waves, double omega, int steps,
+                                     double fit_from) {
+  return waveExcitation(config, waves, omega, steps, fit_from)[1];
 }
 
 struct DecayMeasurement {
@@ -176,7 +198,8 @@ DecayMeasurement fitDecay(const std::vector<double>& t, const std::vector<double
 // Heave free decay from z0, fitted by a damped cosine on a slowly varying offset (in 2-D the
 // heave memory has a slow 1/t part that shifts the mean) over 0.5 … 4.5 cycles: damped period
 // 2π/ω_d and logarithmic decrement 2πσ/ω_d.
-DecayMeasurement heaveDecay(CouplingMethod method, double* cross_check, double* mean_iterations) {
+DecayMeasurement heaveDecay(CouplingMethod method, double* cross_check, double* mean_iterations,
+                            std::vector<double>* times = nullptr) {
   HullHydrodynamics hydro(boxHydro(), nullptr);
   CouplingConfig cc;
   cc.method = method;
@@ -195,9 +218,150 @@ DecayMeasurement heaveDecay(CouplingMethod method, double* cross_check, double* 
     EXPECT_LT(std::abs(sim.pose()[0]) + std::abs(sim.pose()[2]), 1e-9) << "symmetric: heave only";
   }
   DecayMeasurement d = fitDecay(t, z, 1.8, 2.8);
+  if (times) *times = t;
   if (cross_check) *cross_check = sim.statistics().max_cross_check_difference;
   if (mean_iterations) *mean_iterations = sim.statistics().meanIterations();
   return d;
+}
+
+// Free decay of the linear system M ẍ = f_flow + f_springs from x(0) = x0 at rest, computed in
+// the frequency domain, independently of the time stepping and of the coupling scheme: the
+// decay is x0 minus the response to the step load C x0 switched on at t = 0,
+//   x(t) = x0 − (2/π) ∫₀^∞ Re[H(ω) C x0] sin(ωt)/ω dω,   H = [−ω²M − Z(ω) + iωD + C]⁻¹,
+// with Z(ω) = ω²A(ω) − iωB(ω) the model's radiation impedance from one impulse run per mode
+// (unit acceleration in the first step; Z = −ω² Σ h_m e^{−iωmΔt}, the transfer function a forced
+// run measures, docs/outer_flow.md §5.7), so the frequency dependence of A and B is kept: this
+// is the Cummins-equation solution, not a single-frequency estimate. `modes` picks the degrees
+// of freedom (the others are held); D and C are the mooring/hydrostatic damping and stiffness.
+class LinearDecayReference {
+ public:
+  LinearDecayReference(const HullHydrodynamics& hydro, std::vector<int> modes,
+                       const Eigen::Matrix3d& mass, const Eigen::Matrix3d& damping,
+                       const Eigen::Matrix3d& stiffness)
+      : modes_(std::move(modes)), dt_(hydro.outerModel().config().time_step_s) {
+    const int n = static_cast<int>(modes_.size());
+    mass_.resize(n, n);
+    damping_.resize(n, n);
+    stiffness_.resize(n, n);
+    for (int r = 0; r < n; ++r)
+      for (int c = 0; c < n; ++c) {
+        mass_(r, c) = mass(modes_[r], modes_[c]);
+        damping_(r, c) = damping(modes_[r], modes_[c]);
+        stiffness_(r, c) = stiffness(modes_[r], modes_[c]);
+      }
+    const int ns = 1600;  // 80 s: the memory (10 s + tail) has died out
+    h_.assign(ns, Eigen::MatrixXd::Zero(n, n));
+    for (int c = 0; c < n; ++c) {
+      OuterFlowStepper stepper(hydro.sharedOuterModel());
+      for (int s = 0; s < ns; ++s) {
+        Eigen::Vector3d acc = Eigen::Vector3d::Zero();
+        acc[modes_[c]] = s == 0 ? 1.0 : 0.0;
+        const Eigen::Vector3d f = stepper.advance(acc);
+        for (int r = 0; r < n; ++r) h_[s](r, c) = f[modes_[r]];
+      }
+    }
+  }
+
+  /// x(t) at each of `times` (all degrees of freedom; held ones are 0).
+  std::vector<Eigen::Vector3d> decay(const Eigen::Vector3d& x0,
+                                     const std::vector<double>& times) const {
+    const int n = static_cast<int>(modes_.size());
+    Eigen::VectorXd x0r(n);
+    for (int r = 0; r < n; ++r) x0r[r] = x0[modes_[r]];
+    const Eigen::VectorXd load = stiffness_ * x0r;
+    std::vector<Eigen::VectorXd> step(times.size(), Eigen::VectorXd::Zero(n));
+    // Midpoint rule: dω = 0.002 rad/s to 8 rad/s (resonances), 0.02 rad/s to 40 rad/s; beyond,
+    // |H| < 1/(ω²(M + A∞)) and the neglected tail is below 1e-3 of x0.
+    auto band = [&](double w0, double w1, double dw) {
+      const int cells = static_cast<int>(std::lround((w1 - w0) / dw));
+      for (int i = 0; i < cells; ++i) {
+        const double w = w0 + (i + 0.5) * dw;
+        const std::complex<double> rot = std::exp(std::complex<double>(0, -w * dt_));
+        std::complex<double> e = 1.0;
+        Eigen::MatrixXcd sum = Eigen::MatrixXcd::Zero(n, n);
+        for (const Eigen::MatrixXd& hm : h_) {
+          sum += e * hm;
+          e *= rot;
+        }
+        const Eigen::MatrixXcd z = -w * w * sum;
+        const Eigen::MatrixXcd lhs = -w * w * mass_.cast<std::complex<double>>() - z +
+                                     std::complex<double>(0, w) * damping_ +
+                                     stiffness_.cast<std::complex<double>>();
+        const Eigen::VectorXd re =
+            lhs.partialPivLu().solve(load.cast<std::complex<double>>()).real();
+        for (std::size_t k = 0; k < times.size(); ++k)
+          step[k] += (2 / kPi) * dw * std::sin(w * times[k]) / w * re;
+      }
+    };
+    band(0.0, 8.0, 0.002);
+    band(8.0, 40.0, 0.02);
+    std::vector<Eigen::Vector3d> out(times.size(), Eigen::Vector3d::Zero());
+    for (std::size_t k = 0; k < times.size(); ++k)
+      for (int r = 0; r < n; ++r) out[k][modes_[r]] = x0r[r] - step[k][r];
+    return out;
+  }
+
+ private:
+  std::vector<int> modes_;
+  double dt_;
+  Eigen::MatrixXd mass_, damping_, stiffness_;
+  std::vector<Eigen::MatrixXd> h_;
+};
+
+TEST(HullHydrodynamics, FreeRollDecayMatchesTheCumminsSolutionOfTheSameModel) {
+  // Box B/T = 2 heeled 0.02 rad and released, G at the centre of buoyancy (GM = B²/12T), sway
+  // kept at its mean by a soft mooring: sway and roll are coupled through a24 and the CoG
+  // offset, and a44, b44 vary steeply over the decay's bandwidth (ζ ≈ 0.1), so a
+  // single-frequency prediction is off by +2 % in period and +15 % in decrement; the reference
+  // is the frequency-domain (Cummins) solution of the same linear model.
+  const double k_m = 2.0e3, c_m = 2.0e3, phi0 = 0.02;
+  HullHydrodynamics hydro(boxHydro(), nullptr);
+  CoupledSimulation sim(boxBody(), {}, kG, CouplingConfig());
+  attachSea(&sim, &hydro, false);
+  sim.addLoad("mooring", [=](double, const PlanarMotion& mo) {
+    return Eigen::Vector3d(-k_m * mo.q[0] - c_m * mo.v[0], 0.0, 0.0);
+  });
+  sim.setState(Eigen::Vector3d(0, 0, phi0), Eigen::Vector3d::Zero(), 0.0);
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> x;
+  for (int n = 0; n < 240; ++n) {  // 12 s, ≈ 4.5 roll cycles
+    sim.step(kDt);
+    t.push_back(sim.time());
+    x.push_back(sim.pose());
+  }
+  const double m = boxBody().mass_kg_m;
+  const Eigen::Matrix3d damping = Eigen::Vector3d(c_m, 0, 0).asDiagonal();
+  const Eigen::Matrix3d stiffness =
+      Eigen::Vector3d(k_m, kRho * kG * kB, m * kG * kB * kB / (12 * kT)).asDiagonal();
+  const LinearDecayReference ref(hydro, {0, 2}, RigidBody(boxBody(), kG).massMatrix(0.0), damping,
+                                 stiffness);
+  const std::vector<Eigen::Vector3d> xr = ref.decay(Eigen::Vector3d(0, 0, phi0), t);
+  double worst_roll = 0, worst_sway = 0, max_sway = 0, t_worst = 0;
+  std::vector<double> roll, roll_ref;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (std::abs(x[k][2] - xr[k][2]) > worst_roll) t_worst = t[k];
+    worst_roll = std::max(worst_roll, std::abs(x[k][2] - xr[k][2]));
+    worst_sway = std::max(worst_sway, std::abs(x[k][0] - xr[k][0]));
+    max_sway = std::max(max_sway, std::abs(xr[k][0]));
+    if (t[k] >= 1.2) roll.push_back(x[k][2]), roll_ref.push_back(xr[k][2]);
+  }
+  const std::vector<double> tf(t.end() - static_cast<std::ptrdiff_t>(roll.size()), t.end());
+  const DecayMeasurement d = fitDecay(tf, roll, 1.8, 3.0);
+  const DecayMeasurement dr = fitDecay(tf, roll_ref, 1.8, 3.0);
+  std::printf(
+      "[ MEASURED ] box B/T=2 free roll decay from %.2f rad (sway moored): period %.4f s "
+      "(Cummins solution %.4f, %+.2f%%), log decrement %.4f (%.4f, %+.2f%%); largest roll "
+      "difference %.2e rad (%.2f%% of the heel, at t = %.2f s), sway %.2e m (%.1f%% of its peak %.2e m)\n",
+      phi0, d.period_s, dr.period_s, 100 * (d.period_s / dr.period_s - 1), d.log_decrement,
+      dr.log_decrement, 100 * (d.log_decrement / dr.log_decrement - 1), worst_roll,
+      100 * worst_roll / phi0, t_worst, worst_sway, 100 * worst_sway / max_sway, max_sway);
+  // The reference is the same discrete model, so what remains is the time integration and the
+  // stage interpolation of the memory: ≤ 0.05 % is measured; holding the memory at its step-start
+  // value inside the step gives +0.5 % / −0.9 % / 1.3 %.
+  EXPECT_NEAR(d.period_s / dr.period_s, 1.0, 0.0025);
+  EXPECT_NEAR(d.log_decrement / dr.log_decrement, 1.0, 0.005);
+  EXPECT_LT(worst_roll, 0.01 * phi0);
+  EXPECT_LT(worst_sway, 0.05 * max_sway);
 }
 
 TEST(HullHydrodynamics, FreeHeaveDecayMatchesThePredictionFromAddedMassAndDamping) {
@@ -216,7 +380,9 @@ TEST(HullHydrodynamics, FreeHeaveDecayMatchesThePredictionFromAddedMassAndDampin
   const double decrement = 2 * kPi * zeta / std::sqrt(1 - zeta * zeta);
 
   double diff = 0, iters = 0;
-  const DecayMeasurement md = heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr);
+  std::vector<double> times;
+  const DecayMeasurement md =
+      heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr, &times);
   const DecayMeasurement it = heaveDecay(CouplingMethod::kIsitimfb, &diff, &iters);
   std::printf(
       "[ MEASURED ] box B/T=2 free heave decay: a33/(rho B T) = %.4f, b33/(rho B T w) = %.4f at "
@@ -228,6 +394,21 @@ TEST(HullHydrodynamics, FreeHeaveDecayMatchesThePredictionFromAddedMassAndDampin
       100 * (md.log_decrement / decrement - 1), diff, iters);
   EXPECT_NEAR(md.period_s / period, 1.0, 0.05);
   EXPECT_NEAR(md.log_decrement / decrement, 1.0, 0.05);
+  // The sharper reference: the frequency-domain (Cummins) solution of the same linear model,
+  // fitted over the same window; the single-frequency estimate above misses the frequency
+  // dependence of a33 and b33 over the decay's bandwidth.
+  const LinearDecayReference ref(hydro, {1}, RigidBody(boxBody(), kG).massMatrix(0.0),
+                                 Eigen::Matrix3d::Zero(),
+                                 Eigen::Vector3d(0, c33, 0).asDiagonal());
+  std::vector<double> zr;
+  for (const Eigen::Vector3d& x : ref.decay(Eigen::Vector3d(0, 0.01, 0), times)) zr.push_back(x[1]);
+  const DecayMeasurement cr = fitDecay(times, zr, 1.8, 2.8);
+  std::printf("[ MEASURED ] same decay vs the Cummins solution of the same model: period %.4f s "
+              "(%+.2f%%), log decrement %.4f (%+.2f%%)\n",
+              cr.period_s, 100 * (md.period_s / cr.period_s - 1), cr.log_decrement,
+              100 * (md.log_decrement / cr.log_decrement - 1));
+  EXPECT_NEAR(md.period_s / cr.period_s, 1.0, 0.0025);
+  EXPECT_NEAR(md.log_decrement / cr.log_decrement, 1.0, 0.01);
   // The same motion by ISITIMFB (the outer φ_t problem solved at every trial acceleration).
   EXPECT_NEAR(it.period_s, md.period_s, 1e-6);
   EXPECT_NEAR(it.log_decrement, md.log_decrement, 1e-6);
@@ -280,6 +461,83 @@ TEST(HullHydrodynamics, HeaveResponseInRegularWavesMatchesTheLinearPrediction) {
               "(%+.2f%%)\n",
               std::abs(f_exc), haskind, 100 * (std::abs(f_exc) / haskind - 1));
   EXPECT_NEAR(std::abs(f_exc) / haskind, 1.0, 0.02);
+}
+
+// Sway and roll of the free box in regular beam waves against the coupled two-degree-of-freedom
+// linear prediction [−ω²(M + A) + iω(B + B_m) + C] X = F at the body origin o (the calm
+// waterline centre): M the rigid-body mass matrix about o, A and B the 2×2 sway–roll added mass
+// and damping from forced sway and forced roll of the same model (cross terms included), F the
+// fixed-body excitation (FK + diffraction), C = diag(k_m, m g GM) with GM = B²/12T (G at the
+// centre of buoyancy), k_m and B_m a soft sway mooring that keeps the mean position.
+Eigen::Vector3cd swayRollResponse(double period, Eigen::Vector3cd* predicted) {
+  const double omega = 2 * kPi / period, amp = 0.005;
+  const double k_m = 2.0e3, c_m = 2.0e3;  // sway mooring [N/m], [N s/m]
+  const IncidentWaveField waves(regularSea(amp, period), 0.0);
+  const int steps = static_cast<int>(std::lround(std::max(16 * period, 45.0) / kDt));
+  const double fit_from = steps * kDt - 3 * period;
+
+  HullHydrodynamics hydro(boxHydro(), &waves);
+  CoupledSimulation sim(boxBody(), {}, kG, CouplingConfig());
+  attachSea(&sim, &hydro, true);
+  sim.addLoad("mooring", [=](double, const PlanarMotion& mo) {
+    return Eigen::Vector3d(-k_m * mo.q[0] - c_m * mo.v[0], 0.0, 0.0);
+  });
+  std::vector<double> ts, ys, rs;
+  for (int n = 0; n < steps; ++n) {
+    sim.step(kDt);
+    if (sim.time() >= fit_from) {
+      ts.push_back(sim.time());
+      ys.push_back(sim.pose()[0]);
+      rs.push_back(sim.pose()[2]);
+    }
+  }
+  const HarmonicAnalysis fit(ts, omega, 2);
+  const Eigen::Vector3cd f = waveExcitation(boxHydro(), waves, omega, steps, fit_from);
+  const Eigen::Vector3cd zy = radiationImpedance(hydro, 0, omega);
+  const Eigen::Vector3cd zr = radiationImpedance(hydro, 2, omega);
+  const RigidBody body(boxBody(), kG);
+  const Eigen::Matrix3d mass = body.massMatrix(0.0);
+  const double m = boxBody().mass_kg_m, c44 = m * kG * kB * kB / (12 * kT);
+  const std::complex<double> i(0.0, 1.0);
+  Eigen::Matrix2cd lhs;  // rows/columns: sway, roll; −ω²A + iωB = −Z
+  lhs << -omega * omega * mass(0, 0) - zy[0] + k_m + i * omega * c_m,
+      -omega * omega * mass(0, 2) - zr[0],
+      -omega * omega * mass(2, 0) - zy[2],
+      -omega * omega * mass(2, 2) - zr[2] + c44;
+  const Eigen::Vector2cd x = lhs.partialPivLu().solve(Eigen::Vector2cd(f[0], f[2]));
+  *predicted = Eigen::Vector3cd(x[0], 0.0, x[1]);
+  const double k = omega * omega / kG;
+  std::printf(
+      "[ MEASURED ] box B/T=2 sway-roll in regular waves T = %.2f s (w^2 B/2g = %.3f): "
+      "a22/(rho B T) = %.4f, a24 = %.2f, a42 = %.2f, a44/(rho B^4) = %.5f, b44/(rho B^4 w) = "
+      "%.5f; |F2|/(rho g B A) = %.4f, |F4|/(rho g B^2 A) = %.4f; sway |Y|/A = %.4f (predicted "
+      "%.4f, %+.2f%%, phase %+.2f deg), roll |R|/kA = %.4f (predicted %.4f, %+.2f%%, phase "
+      "%+.2f deg)\n",
+      period, omega * omega * kB / (2 * kG), (zy[0].real() / (omega * omega)) / m,
+      zr[0].real() / (omega * omega), zy[2].real() / (omega * omega),
+      zr[2].real() / (omega * omega) / (kRho * std::pow(kB, 4)),
+      -zr[2].imag() / omega / (kRho * std::pow(kB, 4) * omega),
+      std::abs(f[0]) / (kRho * kG * kB * amp), std::abs(f[2]) / (kRho * kG * kB * kB * amp),
+      std::abs(fit.amplitude(ys)) / amp, std::abs(x[0]) / amp,
+      100 * (std::abs(fit.amplitude(ys)) / std::abs(x[0]) - 1),
+      std::arg(fit.amplitude(ys) / x[0]) * 180 / kPi, std::abs(fit.amplitude(rs)) / (k * amp),
+      std::abs(x[1]) / (k * amp), 100 * (std::abs(fit.amplitude(rs)) / std::abs(x[1]) - 1),
+      std::arg(fit.amplitude(rs) / x[1]) * 180 / kPi);
+  return Eigen::Vector3cd(fit.amplitude(ys), 0.0, fit.amplitude(rs));
+}
+
+TEST(HullHydrodynamics, SwayAndRollInRegularWavesMatchTheCoupledLinearPrediction) {
+  // T = 2.6 s is near the roll resonance, T = 2.0 s above it (where holding the memory at its
+  // step-start value inside the step shows as −3.5 %).
+  for (double period : {2.0, 2.6}) {
+    Eigen::Vector3cd predicted;
+    const Eigen::Vector3cd x = swayRollResponse(period, &predicted);
+    for (int j : {0, 2}) {
+      EXPECT_NEAR(std::abs(x[j]) / std::abs(predicted[j]), 1.0, 0.01)
+          << "T " << period << " dof " << j;
+      EXPECT_LT(std::abs(std::arg(x[j] / predicted[j])), 0.01) << "T " << period << " dof " << j;
+    }
+  }
 }
 
 TEST(HullHydrodynamics, BargeWithALargeTankHeavesLikeARigidBodyOfTheSameMass) {
