@@ -521,6 +521,47 @@ TEST(FroudeKrylov, HeeledBoxMatchesAnIndependentQuadratureOfTheClippedSection) {
   EXPECT_LT(worst, 1e-10);
 }
 
+TEST(FroudeKrylov, ShortBilgeChordsKeepTheAccuracyWithFewerPoints) {
+  // The full-scale section (B = 46 m, T = 11 m, bilge radius 2.5 m in 32 chords of 0.12 m per
+  // bilge) in the shortest wave of the LNG scenario's JONSWAP band (ω = 1.88 rad/s, kB = 16.6):
+  // the coupled run's 4-point rule with the automatic sub-panel (1/32 of the contour) against
+  // 16 points on sub-panels of 1/4000 of it, upright and heeled. Chords shorter than a
+  // sub-panel get ⌈4ℓ/h⌉ ≥ 2 points instead of 4.
+  const HullSection hull(box(46, 11, 29, 2.5));
+  const FkCase f{46, 11, 2 * kPi / 1.88, 1.0, 0.3, 1};
+  const IncidentWaveField waves = regularWave(f);
+  PressureIntegrationOptions fine = water();
+  fine.gauss_points = 16;
+  double worst = 0;
+  int points = 0;
+  for (const Eigen::Vector3d& q : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1.0, -0.5, 0.15),
+                                   Eigen::Vector3d(-2, 0.8, -0.3)}) {
+    const WettedSurface w = computeWettedSurface(hull, q);
+    ASSERT_TRUE(w.ok()) << w.message;
+    PressureIntegrationOptions coarse = water();
+    coarse.gauss_points = 4;
+    double length = 0;
+    for (const Eigen::Matrix2Xd& piece : w.pieces_E)
+      for (Eigen::Index i = 0; i + 1 < piece.cols(); ++i)
+        length += (piece.col(i + 1) - piece.col(i)).norm();
+    fine.max_subpanel_length_m = length / 4000;
+    for (double time : {1.3, 4.4}) {
+      const FroudeKrylovLoad a = froudeKrylovLoad(w, waves, time, coarse);
+      const FroudeKrylovLoad r = froudeKrylovLoad(w, waves, time, fine);
+      points = a.num_points;
+      const double s = kRho * kG * f.a * f.b;
+      for (int i = 0; i < 3; ++i)
+        worst = std::max({worst, std::abs(a.linear[i] - r.linear[i]) / (i == 2 ? s * f.b : s),
+                          std::abs(a.quadratic[i] - r.quadratic[i]) / (i == 2 ? s * f.b : s)});
+    }
+  }
+  std::printf("[ MEASURED ] FK bilge box (64 bilge chords), 4-point rule: %d points, worst error "
+              "vs 16 points on h/125 = %.2e of rho g a B\n",
+              points, worst);
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(points, 250);  // 4 points on every chord: 376
+}
+
 // ---- 6. offsets hulls ----------------------------------------------------------------------
 
 TEST(OffsetsHull, BoxAsOffsetsGivesTheSameLoads) {

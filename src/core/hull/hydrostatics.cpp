@@ -54,8 +54,11 @@ FroudeKrylovLoad froudeKrylovLoad(const WettedSurface& wetted, const IncidentWav
   if (ng < 1 || ng > kMaxGaussPoints)
     throw std::invalid_argument("froudeKrylovLoad: gauss_points = " + std::to_string(ng) +
                                 " is outside [1, " + std::to_string(kMaxGaussPoints) + "]");
-  std::vector<double> gx, gw;
-  gaussLegendreSymmetric(ng, &gx, &gw);
+  // Rules of 1…ng points: a panel shorter than a sub-panel gets ⌈ng ℓ/h⌉ points, at least 2
+  // (finely chorded bilge arcs would otherwise carry most of the points). The point density
+  // stays ≤ ng per h, and the 2-point rule on ℓ ≤ h/2 errs by ~(kℓ)⁴/4320.
+  std::vector<double> rule_x[kMaxGaussPoints + 1], rule_w[kMaxGaussPoints + 1];
+  for (int k = 1; k <= ng; ++k) gaussLegendreSymmetric(k, &rule_x[k], &rule_w[k]);
   double length = 0;
   for (const Eigen::Matrix2Xd& p : wetted.pieces_E) {
     const Eigen::Index m = p.cols(), panels = numPanels(p, wetted.closed());
@@ -74,8 +77,13 @@ FroudeKrylovLoad froudeKrylovLoad(const WettedSurface& wetted, const IncidentWav
       if (len == 0.0) continue;
       const Eigen::Vector2d n(t.y() / len, -t.x() / len);
       const int sub = std::max(1, static_cast<int>(std::ceil(len / h)));
+      const int order =
+          sub > 1 ? ng
+                  : std::min(ng, std::max(2, static_cast<int>(std::ceil(ng * len / h))));
+      const std::vector<double>& gx = rule_x[order];
+      const std::vector<double>& gw = rule_w[order];
       for (int s = 0; s < sub; ++s) {
-        for (int k = 0; k < ng; ++k) {
+        for (int k = 0; k < order; ++k) {
           const double u = (s + 0.5 * (1.0 + gx[k])) / sub;
           const Eigen::Vector2d r = a + u * t;
           const double w = 0.5 * gw[k] * len / sub;
