@@ -12,10 +12,12 @@
 //   BM_OuterTailStep/N/K/n  the same step after n steps (also restored every kRestoreEvery):
 //                           the uniform tail then adds a scalar sum of n − K terms (two log1p
 //                           each) per step, which a long run pays.
+//   BM_OuterStepSingle/N/K  BM_OuterStep with memory_precision kSingle.
 //   BM_OuterSetup/N/K       OuterFlowModel construction (Rankine matrices, LU, memory kernels).
 //
-// Counters: panels, memory_steps (K), kernel_MB (W^D and W^S: 2 N² (K+1) doubles), RTF (real-
-// time factor Δt / step time), tail_terms (mean number of uniform-tail terms per timed step).
+// Counters: panels, memory_steps (K), kernel_MB (W^D and W^S streamed per step: 2 N² K values),
+// RTF (real-time factor Δt / step time), tail_terms (mean number of uniform-tail terms per
+// timed step).
 //
 //   build/ws/build/.../bench_outer --benchmark_min_time=0.2s
 #include <benchmark/benchmark.h>
@@ -39,8 +41,9 @@ constexpr int kRestoreEvery = 32;
 
 double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
-svs::OuterFlowConfig benchConfig(int panels, int memory_steps) {
+svs::OuterFlowConfig benchConfig(int panels, int memory_steps, bool single) {
   svs::OuterFlowConfig c;
+  if (single) c.memory_precision = svs::MemoryPrecision::kSingle;
   c.time_step_s = kDt;
   c.memory_length_s = memory_steps * kDt;
   c.max_panel_length_m = 4.0 / panels;
@@ -50,10 +53,13 @@ svs::OuterFlowConfig benchConfig(int panels, int memory_steps) {
 std::vector<Eigen::Vector2d> box() { return {{1.0, 0.0}, {1.0, -1.0}, {-1.0, -1.0}, {-1.0, 0.0}}; }
 
 // Models are shared between the repeated calls of a step benchmark (setup takes 0.1–3 s).
-std::shared_ptr<const svs::OuterFlowModel> cachedModel(int panels, int memory_steps) {
-  static std::map<std::pair<int, int>, std::shared_ptr<const svs::OuterFlowModel>> cache;
-  auto& m = cache[{panels, memory_steps}];
-  if (!m) m = std::make_shared<const svs::OuterFlowModel>(benchConfig(panels, memory_steps), box());
+std::shared_ptr<const svs::OuterFlowModel> cachedModel(int panels, int memory_steps,
+                                                       bool single = false) {
+  static std::map<std::tuple<int, int, bool>, std::shared_ptr<const svs::OuterFlowModel>> cache;
+  auto& m = cache[{panels, memory_steps, single}];
+  if (!m)
+    m = std::make_shared<const svs::OuterFlowModel>(benchConfig(panels, memory_steps, single),
+                                                    box());
   return m;
 }
 
@@ -69,15 +75,16 @@ void warm(svs::OuterFlowStepper& st, int steps) {
 
 // A stepper after `steps` steps from rest; built from the longest cached run of the same model
 // (warming to n costs O(n²) tail terms, ~10 s at n = 20000).
-const svs::OuterFlowStepper& warmedStepper(int panels, int memory_steps, int steps) {
-  static std::map<std::tuple<int, int, int>, svs::OuterFlowStepper> cache;
-  const auto key = std::make_tuple(panels, memory_steps, steps);
+const svs::OuterFlowStepper& warmedStepper(int panels, int memory_steps, int steps,
+                                           bool single = false) {
+  static std::map<std::tuple<int, int, int, bool>, svs::OuterFlowStepper> cache;
+  const auto key = std::make_tuple(panels, memory_steps, steps, single);
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
-  svs::OuterFlowStepper st(cachedModel(panels, memory_steps));
+  svs::OuterFlowStepper st(cachedModel(panels, memory_steps, single));
   for (const auto& [k, s] : cache)
     if (std::get<0>(k) == panels && std::get<1>(k) == memory_steps && std::get<2>(k) <= steps &&
-        s.steps() > st.steps())
+        std::get<3>(k) == single && s.steps() > st.steps())
       st = s;
   warm(st, steps);
   return cache.emplace(key, st).first->second;
@@ -93,17 +100,20 @@ void timedStep(svs::OuterFlowStepper& st, int memory_steps, double& tail_terms) 
 
 void setCounters(benchmark::State& state, const svs::OuterFlowModel& m, double tail_terms) {
   const double n = m.panelCount(), k = m.memorySteps();
+  const double bytes =
+      m.config().memory_precision == svs::MemoryPrecision::kSingle ? sizeof(float) : sizeof(double);
   const double it = static_cast<double>(state.iterations());
   state.counters["panels"] = n;
   state.counters["memory_steps"] = k;
-  state.counters["kernel_MB"] = 2.0 * n * n * (k + 1) * sizeof(double) / 1e6;
+  state.counters["kernel_MB"] = 2.0 * n * n * k * bytes / 1e6;  // streamed per step
   state.counters["tail_terms"] = tail_terms / it;
   state.counters["RTF"] = benchmark::Counter(kDt * it, benchmark::Counter::kIsRate);
 }
 
 // Times steps from `start` on, restoring `start` (untimed) every kRestoreEvery steps so that the
 // step count, and with it the uniform-tail length, stays within kRestoreEvery of start's.
-void timeSteps(benchmark::State& state, const svs::OuterFlowStepper& start, int memory_steps) {
+void timeSteps(benchmark::State& state, const svs::OuterFlowStepper& start, int memory_steps,
+               bool single = false) {
   svs::OuterFlowStepper st = start;
   double tail_terms = 0;
   int since_restore = 0;
@@ -116,7 +126,8 @@ void timeSteps(benchmark::State& state, const svs::OuterFlowStepper& start, int 
     }
     timedStep(st, memory_steps, tail_terms);
   }
-  setCounters(state, *cachedModel(static_cast<int>(state.range(0)), memory_steps), tail_terms);
+  setCounters(state, *cachedModel(static_cast<int>(state.range(0)), memory_steps, single),
+              tail_terms);
 }
 
 void BM_OuterStep(benchmark::State& state) {
@@ -125,6 +136,16 @@ void BM_OuterStep(benchmark::State& state) {
 }
 BENCHMARK(BM_OuterStep)
     ->ArgsProduct({{20, 40, 80}, {100, 200, 400}})
+    ->Unit(benchmark::kMicrosecond)
+    ->ComputeStatistics("min", minimum);
+
+// The same step with outer.memory_precision = kSingle (lag weights and histories in float).
+void BM_OuterStepSingle(benchmark::State& state) {
+  const int panels = static_cast<int>(state.range(0)), K = static_cast<int>(state.range(1));
+  timeSteps(state, warmedStepper(panels, K, K + 1, true), K, true);
+}
+BENCHMARK(BM_OuterStepSingle)
+    ->ArgsProduct({{40, 80}, {200, 400}})
     ->Unit(benchmark::kMicrosecond)
     ->ComputeStatistics("min", minimum);
 
@@ -139,7 +160,7 @@ BENCHMARK(BM_OuterTailStep)
 
 void BM_OuterSetup(benchmark::State& state) {
   const int panels = static_cast<int>(state.range(0)), K = static_cast<int>(state.range(1));
-  const svs::OuterFlowConfig c = benchConfig(panels, K);
+  const svs::OuterFlowConfig c = benchConfig(panels, K, false);
   int n = 0, k = 0;
   for (auto _ : state) {
     const svs::OuterFlowModel m(c, box());

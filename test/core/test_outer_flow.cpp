@@ -490,6 +490,36 @@ TEST(OuterFlow, MemoryTruncation) {
   }
 }
 
+TEST(OuterFlow, SinglePrecisionMemoryMatchesDouble) {
+  // memory_precision kSingle stores the lag weights W_k (k ≥ 1) and the histories in single
+  // precision: the same box (lid on), a broadband sway + heave + roll motion over 40 s (four
+  // times T_mem), forces against the double-precision run.
+  OuterFlowConfig c = baseConfig();
+  c.irregular_frequency_removal = IrregularFrequencyRemoval::kExtendedLid;
+  c.memory_length_s = 10.0;
+  const auto dbl = std::make_shared<const OuterFlowModel>(c, boxContour(2.0, 1.0));
+  c.memory_precision = MemoryPrecision::kSingle;
+  const auto sgl = std::make_shared<const OuterFlowModel>(c, boxContour(2.0, 1.0));
+  OuterFlowStepper sd(dbl), ss(sgl);
+  Eigen::Array3d worst = Eigen::Array3d::Zero(), peak = Eigen::Array3d::Zero();
+  for (int s = 1; s <= 800; ++s) {
+    const double t = s * c.time_step_s, r = std::min(1.0, t / 5.0);
+    Eigen::Vector3d acc;
+    acc << r * (0.3 * std::sin(1.7 * t) + 0.1 * std::sin(4.1 * t)),
+        r * (0.2 * std::sin(2.3 * t + 0.4) + 0.1 * std::sin(5.9 * t)),
+        r * (0.1 * std::sin(2.9 * t + 1.0) + 0.05 * std::sin(0.9 * t));
+    const Eigen::Vector3d fd = sd.advance(acc), fs = ss.advance(acc);
+    worst = worst.max((fs - fd).array().abs());
+    peak = peak.max(fd.array().abs());
+  }
+  const Eigen::Array3d rel = worst / peak;
+  std::printf("[ MEASURED ] single- vs double-precision memory, 800 steps: largest force "
+              "difference / peak force: sway %.1e, heave %.1e, roll %.1e\n",
+              rel[0], rel[1], rel[2]);
+  EXPECT_LT(rel.maxCoeff(), 1e-5);
+  EXPECT_GT(rel.maxCoeff(), 0.0);  // the single-precision path is the one that ran
+}
+
 TEST(OuterFlow, SemicircleHeaveMatchesUrsellMultipoles) {
   // Time-domain a33, b33 of a half-immersed circle vs Ursell's multipole solution (above);
   // nondimensional a33/(ρπR²/2), b33/(ρω πR²/2) at ω²R/g. Below the first irregular

@@ -169,6 +169,11 @@ OuterFlowModel::OuterFlowModel(const OuterFlowConfig& config,
   const auto t0 = std::chrono::steady_clock::now();
   assembleRankine();
   assembleKernels();
+  if (config_.memory_precision == MemoryPrecision::kSingle) {
+    const Eigen::Index nz = systemSize(), n = panels_.size(), K = memory_steps_;
+    dipole_memory_f_ = dipole_kernels_.rightCols(nz * K).cast<float>();
+    source_memory_f_ = source_kernels_.rightCols(n * K).cast<float>();
+  }
   setup_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -458,6 +463,11 @@ void OuterFlowStepper::reset() {
   head_ = 0;
   x_hist_.setZero(static_cast<Eigen::Index>(2) * K * nz);
   b_hist_.setZero(static_cast<Eigen::Index>(2) * K * n);
+  if (model_->config_.memory_precision == MemoryPrecision::kSingle) {
+    x_hist_f_.setZero(x_hist_.size());
+    b_hist_f_.setZero(b_hist_.size());
+    memory_f_.setZero(nz);
+  }
   net_flux_.clear();
   memory_rhs_.setZero(nz);
   memory_now_.setZero(nz);
@@ -475,12 +485,16 @@ void OuterFlowStepper::updateMemoryRhs() {
   const int n = model_->panelCount();
   const int nz = model_->systemSize();
   const int K = model_->memorySteps();
-  const auto zw =
-      x_hist_.segment(static_cast<Eigen::Index>(head_) * nz, static_cast<Eigen::Index>(nz) * K);
-  const auto bw =
-      b_hist_.segment(static_cast<Eigen::Index>(head_) * n, static_cast<Eigen::Index>(n) * K);
-  memory_rhs_.noalias() = model_->dipole_kernels_.rightCols(static_cast<Eigen::Index>(nz) * K) * zw;
-  memory_rhs_.noalias() -= model_->source_kernels_.rightCols(static_cast<Eigen::Index>(n) * K) * bw;
+  const Eigen::Index z0 = static_cast<Eigen::Index>(head_) * nz, zl = static_cast<Eigen::Index>(nz) * K;
+  const Eigen::Index b0 = static_cast<Eigen::Index>(head_) * n, bl = static_cast<Eigen::Index>(n) * K;
+  if (model_->config_.memory_precision == MemoryPrecision::kSingle) {
+    memory_f_.noalias() = model_->dipole_memory_f_ * x_hist_f_.segment(z0, zl);
+    memory_f_.noalias() -= model_->source_memory_f_ * b_hist_f_.segment(b0, bl);
+    memory_rhs_ = memory_f_.cast<double>();
+  } else {
+    memory_rhs_.noalias() = model_->dipole_kernels_.rightCols(zl) * x_hist_.segment(z0, zl);
+    memory_rhs_.noalias() -= model_->source_kernels_.rightCols(bl) * b_hist_.segment(b0, bl);
+  }
   if (model_->config_.uniform_tail) {
     // c = Σ_{m=1}^{n−K} 4 h_{n+1−m} Q_m (lags beyond K, uniform part −4/t of F; the same for
     // every collocation point, interior ones included; the lid layer's α F part adds −α Σ L x'
@@ -520,6 +534,10 @@ Eigen::Vector3d OuterFlowStepper::advance(const Eigen::Vector3d& accel,
     const Eigen::Index slot = static_cast<Eigen::Index>(head_) + copy * K;
     x_hist_.segment(slot * nz, nz) = z_now_;
     b_hist_.segment(slot * n, n) = b_now_;
+    if (model_->config_.memory_precision == MemoryPrecision::kSingle) {
+      x_hist_f_.segment(slot * nz, nz) = z_now_.cast<float>();
+      b_hist_f_.segment(slot * n, n) = b_now_.cast<float>();
+    }
   }
   if (model_->config_.uniform_tail) {
     double q = model_->panels_.length_m.dot(b_now_);

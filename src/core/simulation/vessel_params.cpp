@@ -280,6 +280,16 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
     errors.add("outer_flow.irregular_frequency_removal",
                "value '" + removal + "' is not one of extended_lid | none");
   of.lid_fraction = p.getDouble("outer_flow.lid_fraction", of.lid_fraction);
+  const std::string precision = p.getString(
+      "outer_flow.memory_precision",
+      of.memory_precision == MemoryPrecision::kDouble ? "double" : "single");
+  if (precision == "double")
+    of.memory_precision = MemoryPrecision::kDouble;
+  else if (precision == "single")
+    of.memory_precision = MemoryPrecision::kSingle;
+  else
+    errors.add("outer_flow.memory_precision",
+               "value '" + precision + "' is not one of double | single");
   of.density_kgpm3 = p.getDouble("outer_flow.density", of.density_kgpm3);
   of.gravity_mps2 = g;
   const bool has_hull = p.has("body.hull.type");

@@ -50,6 +50,9 @@ enum class IrregularFrequencyRemoval {
 };
 
 /// Numerical and physical parameters of the outer (sea-side) flow.
+/// Floating-point storage of the memory sum (OuterFlowConfig::memory_precision).
+enum class MemoryPrecision { kDouble, kSingle };
+
 struct OuterFlowConfig {
   double time_step_s = 0.05;        ///< Δt [s], (0, 10]; the model's kernels are for this Δt
   double memory_length_s = 20.0;    ///< T_mem [s], [Δt, 1e5]: lags k Δt ≤ T_mem kept exactly
@@ -87,6 +90,11 @@ struct OuterFlowConfig {
   /// dipole lid (s²/g · G) would be blind to slow lid motion and its step unstable near
   /// ω = 0; a constant α alone has the growing root s = √(gα) (docs §5.4).
   double lid_frequency_factor = 1.0;
+  /// Storage of the lag weights W_k, k ≥ 1, and of the histories they multiply in the memory
+  /// sum, the bandwidth-bound part of a step (docs §7): kDouble, or kSingle (half the memory
+  /// traffic; each term rounded to ~6e-8 relative, the sum accumulated in single precision).
+  /// The lag-0 step matrices, the factorisation and the uniform tail stay double.
+  MemoryPrecision memory_precision = MemoryPrecision::kDouble;
   double density_kgpm3 = 1025.0;                                   ///< ρ [kg/m³], [1, 20000]
   double gravity_mps2 = TransientGreenFunction::kStandardGravity;  ///< g [m/s²], [0.1, 100]
 
@@ -195,6 +203,8 @@ class OuterFlowModel {
   /// (collocation points, interior points), columns per lag (hull panels, lid panels).
   Eigen::MatrixXd dipole_kernels_;
   Eigen::MatrixXd source_kernels_;  ///< [W^S_0 | … | W^S_K], N × N(K+1); (N+M) rows with lid
+  /// kSingle: [W^D_1 | … | W^D_K] and [W^S_1 | … | W^S_K] in single precision (empty otherwise).
+  Eigen::MatrixXf dipole_memory_f_, source_memory_f_;
   /// Of the lag-0 step matrix πI − D0 − W^D_0; kExtendedLid: of the extended (N+M)² one.
   Eigen::PartialPivLU<Eigen::MatrixXd> step_lu_;
   Eigen::MatrixXd step_source_;        ///< S0 + W^S_0 (N × N; (N+M) × N with lid)
@@ -271,6 +281,8 @@ class OuterFlowStepper {
   int head_ = 0;            ///< ring position of the newest history slot
   Eigen::VectorXd x_hist_;  ///< doubled ring of z = (x, x'), 2K slots of N (+M)
   Eigen::VectorXd b_hist_;  ///< doubled ring of b
+  Eigen::VectorXf x_hist_f_, b_hist_f_;  ///< kSingle: the same rings in single precision
+  Eigen::VectorXf memory_f_;             ///< kSingle: work space of the memory sum
   /// Q_m = Σ_j L_j b_{m,j} − α Σ_lid L_j x'_{m,j}, all steps (uniform tail)
   std::vector<double> net_flux_;
   Eigen::VectorXd memory_rhs_;  ///< Σ_{k≥1} (W^D_k z_{n+1−k} − W^S_k b_{n+1−k}) + tail
