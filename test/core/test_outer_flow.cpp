@@ -724,13 +724,12 @@ TEST_F(OuterFlowBoxWaves, DiffractionExcitationMatchesHaskind) {
       EXPECT_NEAR(std::abs(f) / std::abs(fh), 1.0, 0.05) << names[mode] << " M=" << M;
       EXPECT_LT(std::abs(dphase), 0.05) << names[mode] << " M=" << M;
       // Energy form: b from the radiation FORCE. In long waves sway/roll damping is tiny
-      // (b22/(ω a22) ≈ 0.014 at kB/2 = 0.04) and the force-derived b carries an O(Δt²) error
-      // from the seam of the lag quadrature at fine_kernel_time_s = 2 s (+11 % sway, +15 %
-      // roll here; +2.6 % sway at Δt = 0.025; < 0.2 % with fine_kernel_time_s ≥ 5 s; docs
-      // §5.5), while the far-field route is converged: that case is printed, not asserted.
-      if (M < 200 || mode == 1) {
-        EXPECT_NEAR(std::abs(f) / fe, 1.0, 0.05) << names[mode] << " M=" << M;
-      }
+      // (b22/(ω a22) ≈ 0.014 at kB/2 = 0.04), so an error out of phase with the motion shows:
+      // sampling the long lags at the lag alone left an O(Δt²) error at the seam of the lag
+      // quadrature (fine_kernel_time_s = 2 s: +11 % sway, +15 % roll here). With the
+      // second-moment correction of the sampled weights (docs §5.5) it is < 1 %.
+      EXPECT_NEAR(std::abs(f) / fe, 1.0, 0.05) << names[mode] << " M=" << M;
+      EXPECT_NEAR(r.damping_energy / r.damping, 1.0, 0.02) << names[mode] << " M=" << M;
     }
     if (M == 200) {
       // Long waves: relative-motion approximation (leading order in kB, incident-wave
@@ -1079,8 +1078,11 @@ TEST_F(BoxRadiationIrregularRemoval, PulseRingingAtTheIrregularFrequenciesDropsT
 }
 
 TEST_F(BoxRadiationIrregularRemoval, AddedMassAndDampingBelowTheFirstIrregularFrequency) {
-  // Heave and sway at ω²B/2g = 0.5135 and 1.0064 (the plain table's frequencies): a and b with
-  // the lid within 0.5 % of the plain ones, the energy balance kept.
+  // Heave and sway at ω²B/2g = 0.5135 and 1.0064 (the plain table's frequencies): a with the
+  // lid within 5e-3 ρBT of the plain one and b within 0.5 %, the energy balance kept. (The
+  // added mass is measured on ρBT because sway a passes through small values: at 1.0064 it is
+  // 0.14 ρBT and the lid moves it by 0.75 % of itself, 1.1e-3 ρBT; the hull's own panel error
+  // at N = 40 is 6.7e-3, docs §7.)
   const double B = 2.0, area = 2.0;
   for (int mode : {1, 0}) {
     for (int M : {56, 40}) {
@@ -1095,7 +1097,8 @@ TEST_F(BoxRadiationIrregularRemoval, AddedMassAndDampingBelowTheFirstIrregularFr
           off.added_mass / (kRho * area), on.added_mass / (kRho * area), da,
           off.damping / (kRho * area * omega), on.damping / (kRho * area * omega), db,
           off.damping_energy / off.damping - 1, on.damping_energy / on.damping - 1, on.lid_ratio);
-      EXPECT_LT(std::abs(da), 5e-3) << mode << " M=" << M;
+      EXPECT_LT(std::abs(on.added_mass - off.added_mass) / (kRho * area), 5e-3)
+          << mode << " M=" << M << " relative " << da;
       EXPECT_LT(std::abs(db), 5e-3) << mode << " M=" << M;
       EXPECT_NEAR(on.damping_energy / on.damping, 1.0, 0.03) << mode << " M=" << M;
     }

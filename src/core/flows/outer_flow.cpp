@@ -386,7 +386,8 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
     }
   std::vector<TransientGreenValue> out(nq);
 
-  // Lag-k time samples (s, weight) of ∫ hat_k(s) K(s) ds.
+  // Lag-k time samples (s, weight) of ∫ hat_k(s) K(s) ds, accumulated into the column blocks
+  // (dk, sk) of one lag.
   std::vector<std::pair<double, double>> samples;
   auto addGauss = [&](double lo, double hi, double centre) {
     for (std::size_t m = 0; m < tx.size(); ++m) {
@@ -395,19 +396,7 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
       samples.emplace_back(s, 0.5 * (hi - lo) * tw[m] * hat);
     }
   };
-  for (int k = 0; k <= K; ++k) {
-    samples.clear();
-    const double tk = k * dt;
-    if (k == 0) {
-      addGauss(0.0, dt, 0.0);
-    } else if (tk <= config_.fine_kernel_time_s + 1e-12) {
-      addGauss(tk - dt, tk, tk);
-      addGauss(tk, tk + dt, tk);
-    } else {
-      samples.emplace_back(tk, dt);
-    }
-    double* dk = dipole->data() + static_cast<std::size_t>(k) * np * nz;
-    double* sk = source->data() + static_cast<std::size_t>(k) * np * n;
+  auto accumulate = [&](double* dk, double* sk) {
     for (const auto& [s, ws] : samples) {
       for (int i = 0; i < np; ++i) {
         green_.evaluateBatch(&dy[static_cast<std::size_t>(i) * nq],
@@ -420,7 +409,7 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
             // ∂F/∂n_Q = n_ξ ∂F/∂ξ + n_η ∂F/∂η = −n_y F_y + n_z F_z.
             sum_d += qw[q] * (qny[q] * out[q].dF_dxi() + qnz[q] * out[q].dF_deta());
           }
-          // Column-major block k: element (i, j) at j*np + i.
+          // Column-major block: element (i, j) at j*np + i.
           if (j < n) {
             sk[static_cast<std::size_t>(j) * np + i] += ws * sum_s;
             dk[static_cast<std::size_t>(j) * np + i] += ws * sum_d;
@@ -435,6 +424,52 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
         }
       }
     }
+  };
+
+  // Lags up to fine_kernel_time_s: the product rule, Gauss in time against the hat.
+  // Beyond: the hat integral from samples at the lag and its neighbours,
+  //   ∫ hat_k K ≈ Δt [K_k + (K_{k+1} − 2K_k + K_{k−1})/12]
+  // (the hat's second moment; O(Δt⁵) per lag), so that the two rules agree to O(Δt⁴) at the
+  // seam. Sampling the lag alone (error Δt³K″/12 per lag) left an O(Δt²) spurious damping
+  // there (docs §5.5). Each sample time k₀−1 … K+1 is evaluated once into R_k, then spread.
+  int first_sampled = K + 1;
+  for (int k = 1; k <= K; ++k)
+    if (k * dt > config_.fine_kernel_time_s + 1e-12) {
+      first_sampled = k;
+      break;
+    }
+  for (int k = 0; k < first_sampled && k <= K; ++k) {
+    samples.clear();
+    const double tk = k * dt;
+    if (k == 0) {
+      addGauss(0.0, dt, 0.0);
+    } else {
+      addGauss(tk - dt, tk, tk);
+      addGauss(tk, tk + dt, tk);
+    }
+    accumulate(dipole->data() + static_cast<std::size_t>(k) * np * nz,
+               source->data() + static_cast<std::size_t>(k) * np * n);
+  }
+  if (first_sampled > K) return;
+  const int raw_count = K + 3 - first_sampled;  // lags first_sampled − 1 … K + 1
+  Eigen::MatrixXd raw_d = Eigen::MatrixXd::Zero(np, static_cast<Eigen::Index>(nz) * raw_count);
+  Eigen::MatrixXd raw_s = Eigen::MatrixXd::Zero(np, static_cast<Eigen::Index>(n) * raw_count);
+  for (int r = 0; r < raw_count; ++r) {
+    samples.assign(1, {(first_sampled - 1 + r) * dt, 1.0});
+    accumulate(raw_d.data() + static_cast<std::size_t>(r) * np * nz,
+               raw_s.data() + static_cast<std::size_t>(r) * np * n);
+  }
+  for (int k = first_sampled; k <= K; ++k) {
+    const int r = k - first_sampled + 1;
+    const Eigen::Index cd = nz, cs = n;
+    dipole->middleCols(k * cd, cd) =
+        dt * (raw_d.middleCols(r * cd, cd) +
+              (raw_d.middleCols((r + 1) * cd, cd) - 2.0 * raw_d.middleCols(r * cd, cd) +
+               raw_d.middleCols((r - 1) * cd, cd)) / 12.0);
+    source->middleCols(k * cs, cs) =
+        dt * (raw_s.middleCols(r * cs, cs) +
+              (raw_s.middleCols((r + 1) * cs, cs) - 2.0 * raw_s.middleCols(r * cs, cs) +
+               raw_s.middleCols((r - 1) * cs, cs)) / 12.0);
   }
 }
 

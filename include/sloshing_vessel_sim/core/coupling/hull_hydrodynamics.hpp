@@ -31,8 +31,9 @@ namespace svs {
 /// Outer-flow settings for a coupled vessel: OuterFlowConfig with two defaults changed from
 /// the bare solver's, both measured in docs/outer_flow.md: the irregular frequencies removed
 /// by the extended lid (§5.4: otherwise they ring undamped, inside the wave band at ship
-/// scale), and the fine lag quadrature kept to 5 s (§5.6: the switch to sampled lags at 2 s
-/// adds a spurious low-frequency damping, 10–15 % in sway/roll at kB/2 = 0.04, Δt = 0.05 s).
+/// scale), and the fine lag quadrature kept to 5 s (chosen when the switch to sampled lags left
+/// a spurious low-frequency damping, §5.5; since the sampled weights carry the hat's second
+/// moment the results no longer depend on it, to 2e-5).
 inline OuterFlowConfig vesselOuterFlowDefaults() {
   OuterFlowConfig c;
   c.irregular_frequency_removal = IrregularFrequencyRemoval::kExtendedLid;

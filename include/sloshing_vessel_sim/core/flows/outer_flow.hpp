@@ -62,7 +62,8 @@ struct OuterFlowConfig {
   double panel_clustering = 0.5;
   int space_gauss_points = 4;  ///< Gauss–Legendre points per panel for F, [1, 16]
   /// Gauss points per half hat-interval in the lag integral for lags ≤ fine_kernel_time_s,
-  /// [1, 8]; beyond, the hat-weighted integral is sampled at the lag (error O(Δt³ F'')).
+  /// [1, 8]; beyond, the hat-weighted integral from samples at the lag and its neighbours
+  /// with the hat's second moment, Δt [K_k + (K_{k+1} − 2K_k + K_{k−1})/12] (docs §5.5).
   int time_gauss_points = 3;
   double fine_kernel_time_s = 2.0;  ///< [s], [0, 1e5]
   /// Carry the spatially uniform −4/t part of F beyond T_mem exactly (one scalar per past
