@@ -52,6 +52,7 @@ add_library(svs_core
   src/core/common/config_error.cpp
   src/core/coupling/coupled_simulation.cpp
   src/core/coupling/hull_hydrodynamics.cpp
+  src/core/coupling/hydrodynamic_coefficients.cpp
   src/core/diagnostics/record_statistics.cpp
   src/core/flows/linear_sloshing.cpp
   src/core/flows/outer_flow.cpp
@@ -83,6 +84,7 @@ set_source_files_properties(src/core/waves/incident_wave_field.cpp PROPERTIES
 
 # Offline tooling: YAML scenarios and the command-line runner (no ROS).
 add_library(svs_tools
+  src/tools/hydro_table.cpp
   src/tools/scenario_run.cpp
   src/tools/sweep.cpp
   src/tools/yaml_param_source.cpp)

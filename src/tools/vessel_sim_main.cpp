@@ -5,6 +5,8 @@
 //   vessel_sim check SCENARIO.yaml [--set dotted.key=value]...
 //   vessel_sim sweep SCENARIO.yaml --param dotted.key (--values a,b,c | --range start:stop:count)
 //                    [--jobs N] [--out DIR] [--duration S] [--set dotted.key=value]...
+//   vessel_sim hydro SCENARIO.yaml (--values T1,T2,... | --range start:stop:count) [--jobs N]
+//                    [--out DIR] [--set dotted.key=value]...   (periods [s] -> DIR/hydro.csv)
 //
 // Exit codes: 0 success, 1 runtime failure, 2 bad usage or invalid scenario.
 #include <unistd.h>
@@ -16,6 +18,7 @@
 
 #include "sloshing_vessel_sim/core/common/config_error.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
+#include "sloshing_vessel_sim/tools/hydro_table.hpp"
 #include "sloshing_vessel_sim/tools/scenario_run.hpp"
 #include "sloshing_vessel_sim/tools/sweep.hpp"
 #include "sloshing_vessel_sim/tools/yaml_param_source.hpp"
@@ -28,7 +31,9 @@ constexpr const char* kUsage =
     "  vessel_sim check SCENARIO.yaml [--set dotted.key=value]...\n"
     "  vessel_sim sweep SCENARIO.yaml --param dotted.key (--values a,b,c | --range "
     "start:stop:count)\n"
-    "                   [--jobs N] [--out DIR] [--duration S] [--set dotted.key=value]...\n";
+    "                   [--jobs N] [--out DIR] [--duration S] [--set dotted.key=value]...\n"
+    "  vessel_sim hydro SCENARIO.yaml (--values T1,T2,... | --range start:stop:count) [--jobs N]\n"
+    "                   [--out DIR] [--set dotted.key=value]...   (wave periods [s])\n";
 
 struct Args {
   std::string command, scenario, out_dir = "out";
@@ -53,17 +58,18 @@ Args parseArgs(int argc, char** argv) {
     const bool has_value = i + 1 < argc;
     if (flag == "--set" && has_value) {
       a.overrides.push_back(argv[++i]);
-    } else if (flag == "--duration" && has_value && a.command != "check") {
+    } else if (flag == "--duration" && has_value && a.command != "check" &&
+               a.command != "hydro") {
       a.overrides.push_back(std::string("simulation.duration=") + argv[++i]);
     } else if (flag == "--out" && has_value && a.command != "check") {
       a.out_dir = argv[++i];
     } else if (flag == "--param" && has_value && a.command == "sweep") {
       a.param = argv[++i];
-    } else if (flag == "--values" && has_value && a.command == "sweep") {
+    } else if (flag == "--values" && has_value && (a.command == "sweep" || a.command == "hydro")) {
       a.values = argv[++i];
-    } else if (flag == "--range" && has_value && a.command == "sweep") {
+    } else if (flag == "--range" && has_value && (a.command == "sweep" || a.command == "hydro")) {
       a.range = argv[++i];
-    } else if (flag == "--jobs" && has_value && a.command == "sweep") {
+    } else if (flag == "--jobs" && has_value && (a.command == "sweep" || a.command == "hydro")) {
       const std::string v = argv[++i];
       a.jobs = v.find_first_not_of("0123456789") == std::string::npos && !v.empty() && v.size() < 5
                    ? std::stoi(v)
@@ -83,7 +89,7 @@ Args parseArgs(int argc, char** argv) {
     a.ok = false;
     a.error = "sweep needs --param dotted.key";
   }
-  if (a.command != "run" && a.command != "check" && a.command != "sweep") {
+  if (a.command != "run" && a.command != "check" && a.command != "sweep" && a.command != "hydro") {
     a.ok = false;
     a.error = "unknown command '" + a.command + "'";
   }
@@ -114,6 +120,24 @@ int main(int argc, char** argv) {
       return svs::runSweep(req, std::cout, std::cerr);
     } catch (const std::exception& e) {
       std::cerr << "vessel_sim: sweep failed: " << e.what() << "\n";
+      return 1;
+    }
+  }
+  if (args.command == "hydro") {
+    svs::HydroTableRequest req;
+    req.scenario_path = args.scenario;
+    req.overrides = args.overrides;
+    req.jobs = args.jobs;
+    req.out_dir = args.out_dir == "out" ? "out/hydro" : args.out_dir;
+    std::string error;
+    if (!svs::parseSweepValues(args.values, args.range, &req.periods, &error)) {
+      std::cerr << "vessel_sim: " << error << "\n" << kUsage;
+      return 2;
+    }
+    try {
+      return svs::runHydroTable(req, std::cout, std::cerr);
+    } catch (const std::exception& e) {
+      std::cerr << "vessel_sim: hydro failed: " << e.what() << "\n";
       return 1;
     }
   }

@@ -16,6 +16,7 @@
 
 #include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
 #include "sloshing_vessel_sim/core/coupling/hull_hydrodynamics.hpp"
+#include "sloshing_vessel_sim/core/coupling/hydrodynamic_coefficients.hpp"
 #include "sloshing_vessel_sim/core/diagnostics/record_statistics.hpp"
 
 namespace svs {
@@ -68,35 +69,9 @@ std::complex<double> harmonicAmplitude(const std::vector<double>& t, const std::
 }
 
 // Column k of the radiation impedance at ω, Z_jk = F_j / X_k = ω² a_jk − iω b_jk, by a forced
-// run of an independent stepper on the same model: x_k = X r(t/T_r) sin ωt, r(u) = u −
-// sin(2πu)/2π on [0, 1] (C² start), 3 periods of ramp, fit over the last 2 of 14 periods.
+// run of an independent stepper on the same model (core/coupling/hydrodynamic_coefficients).
 Eigen::Vector3cd radiationImpedance(const HullHydrodynamics& hydro, int k, double omega) {
-  OuterFlowStepper stepper(hydro.sharedOuterModel());
-  const double kDt = hydro.outerModel().config().time_step_s;  // this model's step
-  const double period = 2 * kPi / omega, tr = 3 * period, amp = 0.01;
-  const int steps = static_cast<int>(std::ceil(14 * period / kDt));
-  std::vector<double> ts, xs;
-  std::vector<double> fs[3];
-  for (int n = 1; n <= steps; ++n) {
-    const double t = n * kDt, u = std::min(1.0, t / tr);
-    const double r = t < tr ? u - std::sin(2 * kPi * u) / (2 * kPi) : 1.0;
-    const double r1 = t < tr ? (1 - std::cos(2 * kPi * u)) / tr : 0.0;
-    const double r2 = t < tr ? 2 * kPi * std::sin(2 * kPi * u) / (tr * tr) : 0.0;
-    const double s = std::sin(omega * t), c = std::cos(omega * t);
-    Eigen::Vector3d acc = Eigen::Vector3d::Zero();
-    acc[k] = amp * (r2 * s + 2 * r1 * omega * c - r * omega * omega * s);
-    const Eigen::Vector3d f = stepper.advance(acc);
-    if (t >= steps * kDt - 2 * period) {
-      ts.push_back(t);
-      xs.push_back(amp * r * s);
-      for (int j = 0; j < 3; ++j) fs[j].push_back(f[j]);
-    }
-  }
-  const HarmonicAnalysis fit(ts, omega, 2);
-  const std::complex<double> x = fit.amplitude(xs);
-  Eigen::Vector3cd z;
-  for (int j = 0; j < 3; ++j) z[j] = fit.amplitude(fs[j]) / x;
-  return z;
+  return svs::radiationImpedance(hydro.sharedOuterModel(), k, omega);
 }
 
 // Added mass and damping (a_kk, b_kk) of mode k at ω.
@@ -120,37 +95,19 @@ void attachSea(CoupledSimulation* sim, HullHydrodynamics* hydro, bool waves) {
   sim->addAcceleratedLoad("radiation_diffraction", hydro);
 }
 
-// Excitation (F_y, F_z, M_o) on the fixed section in `waves`: Froude–Krylov (linear) +
-// diffraction, complex amplitudes at ω fitted over t ≥ fit_from.
+// Excitation (F_y, F_z, M_o) on the fixed section in `waves` (regular, amplitude A):
+// Froude–Krylov (linear) + diffraction, complex amplitudes at ω.
 Eigen::Vector3cd waveExcitation(const HullHydrodynamicsConfig& config,
-                                const IncidentWaveField& waves, double omega, int steps,
-                                double fit_from) {
-  HullHydrodynamics hydro(config, &waves);
-  PlanarMotion rest;
-  std::vector<double> ts;
-  std::vector<double> fs[3];
-  const double dt = config.outer.time_step_s;
-  for (int n = 0; n < steps; ++n) {
-    hydro.beginStep(n * dt, dt);
-    const double t1 = (n + 1) * dt;
-    hydro.endStep(t1, rest);
-    if (t1 >= fit_from) {
-      ts.push_back(t1);
-      const Eigen::Vector3d f =
-          hydro.loadAt(t1, rest) + hydro.pressureLoads(t1, rest.q).froude_krylov.linear;
-      for (int j = 0; j < 3; ++j) fs[j].push_back(f[j]);
-    }
-  }
-  const HarmonicAnalysis fit(ts, omega, 2);
-  Eigen::Vector3cd f;
-  for (int j = 0; j < 3; ++j) f[j] = fit.amplitude(fs[j]);
-  return f;
+                                const IncidentWaveField& waves, double omega) {
+  const HullHydrodynamics hydro(config, nullptr);
+  return 0.5 * waves.activeConfig().height_m *
+         svs::waveExcitation(config, hydro.sharedOuterModel(), omega,
+                             waves.activeConfig().direction);
 }
 
 std::complex<double> heaveExcitation(const HullHydrodynamicsConfig& config,
-                                     const IncidentWaveField& waves, double omega, int steps,
-                                     double fit_from) {
-  return waveExcitation(config, waves, omega, steps, fit_from)[1];
+                                     const IncidentWaveField& waves, double omega) {
+  return waveExcitation(config, waves, omega)[1];
 }
 
 struct DecayMeasurement {
@@ -423,7 +380,7 @@ TEST(HullHydrodynamics, HeaveResponseInRegularWavesMatchesTheLinearPrediction) {
   const double fit_from = steps * kDt - 3 * period;
 
   const std::complex<double> f_exc =
-      heaveExcitation(boxHydro(), waves, omega, steps, fit_from);
+      heaveExcitation(boxHydro(), waves, omega);
   // Free body: heave from the coupled run; sway and roll held by stiff springs (they do not
   // enter the heave equation of a symmetric section at first order).
   HullHydrodynamics hydro(boxHydro(), &waves);
@@ -492,7 +449,7 @@ Eigen::Vector3cd swayRollResponse(double period, Eigen::Vector3cd* predicted) {
     }
   }
   const HarmonicAnalysis fit(ts, omega, 2);
-  const Eigen::Vector3cd f = waveExcitation(boxHydro(), waves, omega, steps, fit_from);
+  const Eigen::Vector3cd f = waveExcitation(boxHydro(), waves, omega);
   const Eigen::Vector3cd zy = radiationImpedance(hydro, 0, omega);
   const Eigen::Vector3cd zr = radiationImpedance(hydro, 2, omega);
   const RigidBody body(boxBody(), kG);
@@ -591,7 +548,7 @@ TEST(HullHydrodynamics, BargeWithALargeTankHeavesLikeARigidBodyOfTheSameMass) {
   const std::complex<double> z = harmonicAmplitude(ts, zs, omega);
   const double m = kRho * 3.0 * 0.6, c33 = kRho * kG * 3.0;
   const std::pair<double, double> ab = radiationCoefficients(hydro, 1, omega);
-  const std::complex<double> f3 = heaveExcitation(hc, waves, omega, steps, fit_from);
+  const std::complex<double> f3 = heaveExcitation(hc, waves, omega);
   const std::complex<double> predicted =
       f3 / std::complex<double>(c33 - omega * omega * (m + ab.first), omega * ab.second);
   const CouplingStatistics& st = sim.statistics();
@@ -648,6 +605,35 @@ TEST(HullHydrodynamics, ShallowTankLiquidHeavesAsFrozenMass) {
               "from 1 cm differs by at most %.2e m over 6 s (%.1e of the offset)\n",
               100 * ml / boxBody().mass_kg_m, worst, worst / 0.01);
   EXPECT_LT(worst, 1e-9 * 0.01);
+}
+
+TEST(HullHydrodynamics, CoefficientTableObeysHaskindAndReciprocity) {
+  // hydrodynamicCoefficients() (the `vessel_sim hydro` table) at ω²B/2g = 0.6: the excitation
+  // of every mode against the Haskind relation of a symmetric section, |F_j| = g √(ρ b_jj/ω)
+  // per metre of wave amplitude, and the symmetry of a and b (reciprocity).
+  const HullHydrodynamics hydro(boxHydro(), nullptr);
+  const double omega = std::sqrt(0.6 * 2 * kG / kB);
+  const HydrodynamicCoefficients c =
+      hydrodynamicCoefficients(boxHydro(), hydro.sharedOuterModel(), omega);
+  double worst = 0;
+  for (int j = 0; j < 3; ++j) {
+    const double haskind = kG * std::sqrt(kRho * c.damping(j, j) / omega);
+    worst = std::max(worst, std::abs(std::abs(c.excitation[j]) / haskind - 1));
+  }
+  const double sym_a = std::abs(c.added_mass(0, 2) / c.added_mass(2, 0) - 1);
+  const double sym_b = std::abs(c.damping(0, 2) / c.damping(2, 0) - 1);
+  std::printf("[ MEASURED ] coefficient table at w^2B/2g = 0.6: worst |F_j|/Haskind - 1 = %.2e; "
+              "a24/a42 - 1 = %.1e, b24/b42 - 1 = %.1e; heave-sway coupling %.1e\n",
+              worst, sym_a, sym_b, std::abs(c.added_mass(0, 1)) / c.added_mass(1, 1));
+  EXPECT_LT(worst, 0.01);
+  EXPECT_LT(sym_a, 0.01);
+  EXPECT_LT(sym_b, 0.01);
+  EXPECT_LT(std::abs(c.added_mass(0, 1)), 1e-8 * c.added_mass(1, 1));
+  // A shared model built for another time step is refused.
+  HullHydrodynamicsConfig other = boxHydro();
+  other.outer.time_step_s = 0.1;
+  EXPECT_THROW(HullHydrodynamics(other, nullptr, hydro.sharedOuterModel()), std::invalid_argument);
+  EXPECT_THROW(radiationImpedance(hydro, 3, omega), std::invalid_argument);
 }
 
 TEST(HullHydrodynamics, StepMustMatchTheOuterFlowTimeStep) {

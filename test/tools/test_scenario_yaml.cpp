@@ -9,7 +9,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
+#include "sloshing_vessel_sim/core/coupling/hydrodynamic_coefficients.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
 #include "sloshing_vessel_sim/tools/yaml_param_source.hpp"
 
@@ -182,6 +185,51 @@ TEST(RunnerCli, BadScenarioFailsWithExitTwoAndWritesNothing) {
   EXPECT_NE(err.find("waves.height: value -1"), std::string::npos) << err;
   EXPECT_NE(err.find("waves.period: value 0"), std::string::npos) << err;
   EXPECT_FALSE(exists(dir + "/out"));
+}
+
+TEST(RunnerCli, HydroTableWritesTheCoefficientsAndRefusesBadInput) {
+  const std::string dir = tempDir("hydro");
+  // Bad periods and a scenario without the outer flow: exit 2, every error, nothing written.
+  const std::string bad = std::string(SVS_VESSEL_SIM) + " hydro " SVS_SOURCE_DIR
+                          "/config/prescribed_tank.yaml --values 2.0,-1,x --out " + dir +
+                          "/bad 2>" + dir + "/err.txt";
+  const int rc = std::system(bad.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  const std::string err = readFile(dir + "/err.txt");
+  for (const char* msg : {"period: value '-1' is outside the allowed range (0, 10000] s",
+                          "period: value 'x'", "outer_flow.enabled: value false"})
+    EXPECT_NE(err.find(msg), std::string::npos) << msg << "\n" << err;
+  EXPECT_FALSE(exists(dir + "/bad"));
+  // The validation box at one period: the CSV row against the library call on the same
+  // scenario (hydrodynamicCoefficients), i.e. the plumbing: keys, units, column order.
+  const std::string cmd = std::string(SVS_VESSEL_SIM) + " hydro " SVS_SOURCE_DIR
+                          "/config/validation_box.yaml --values 2.6 --jobs 1 --out " + dir +
+                          "/ok >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string csv = readFile(dir + "/ok/hydro.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(header.rfind("period,omega,a22,a23,a24,a32,a33,", 0), 0u) << header;
+  std::istringstream row(csv.substr(csv.find('\n') + 1));
+  std::vector<double> v;
+  for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
+  ASSERT_EQ(v.size(), 26u);
+  auto p = YamlParamSource::fromFile(SVS_SOURCE_DIR "/config/validation_box.yaml");
+  const ScenarioConfig sc = loadScenarioConfig(p);
+  const double omega = 2 * 3.14159265358979323846 / 2.6;
+  const HydrodynamicCoefficients c = hydrodynamicCoefficients(
+      sc.vessel.sea, HullHydrodynamics(sc.vessel.sea, nullptr).sharedOuterModel(), omega);
+  EXPECT_NEAR(v[0], 2.6, 1e-12);
+  EXPECT_NEAR(v[1], omega, 1e-9);
+  for (int j = 0; j < 3; ++j) {
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(v[2 + 3 * j + k], c.added_mass(j, k), 1e-8 * c.added_mass(1, 1)) << j << k;
+      EXPECT_NEAR(v[11 + 3 * j + k], c.damping(j, k), 1e-8 * c.damping(1, 1)) << j << k;
+    }
+    EXPECT_NEAR(v[20 + 2 * j], std::abs(c.excitation[j]), 1e-8 * std::abs(c.excitation[1]));
+    EXPECT_NEAR(v[21 + 2 * j], std::arg(c.excitation[j]), 1e-8);
+  }
+  EXPECT_GT(c.added_mass(1, 1), 0.5 * 1025.0 * 2.0);  // a33 of the B/T = 2 box ≈ 0.82 ρBT
 }
 
 TEST(RunnerCli, SameScenarioAndSeedReproduceIdenticalCsv) {

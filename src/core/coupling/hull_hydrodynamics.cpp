@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <vector>
+#include <utility>
 
 #include "sloshing_vessel_sim/core/hull/wetted_surface.hpp"
 
@@ -58,12 +59,27 @@ void HullHydrodynamicsConfig::validate(const std::string& p, ConfigErrors& e) co
 
 HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
                                      const IncidentWaveField* waves)
+    : HullHydrodynamics(config, waves, nullptr) {}
+
+HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
+                                     const IncidentWaveField* waves,
+                                     std::shared_ptr<const OuterFlowModel> model)
     : config_(validated(config)),
       hull_(config_.hull),
       upright_(uprightHydrostatics(hull_)),
       waves_(waves),
-      model_(std::make_shared<OuterFlowModel>(config_.outer, meanContour(hull_, config_.outer))),
+      model_(model ? std::move(model)
+                   : std::make_shared<OuterFlowModel>(config_.outer,
+                                                      meanContour(hull_, config_.outer))),
       stepper_(model_) {
+  const OuterFlowConfig& mc = model_->config();
+  if (mc.time_step_s != config_.outer.time_step_s ||
+      mc.memory_length_s != config_.outer.memory_length_s ||
+      mc.density_kgpm3 != config_.outer.density_kgpm3)
+    throw std::invalid_argument(
+        "HullHydrodynamics: the shared outer-flow model was built for another configuration "
+        "(time step " + formatValue(mc.time_step_s) + " s, memory " +
+        formatValue(mc.memory_length_s) + " s)");
   pressure_options_.density_kg_m3 = config_.outer.density_kgpm3;
   pressure_options_.gravity_m_s2 = config_.outer.gravity_mps2;
   pressure_options_.gauss_points = config_.froude_krylov_gauss_points;

@@ -58,6 +58,11 @@ class HullHydrodynamics : public AcceleratedLoad {
   /// to it are seen at once. @throws ConfigError for an invalid config or a hull whose upright
   /// section does not cut z = 0 exactly twice.
   HullHydrodynamics(const HullHydrodynamicsConfig& config, const IncidentWaveField* waves);
+  /// The same on an existing outer-flow model (its kernels are not rebuilt), which must have
+  /// been built for this config (e.g. another HullHydrodynamics' sharedOuterModel()).
+  /// @throws std::invalid_argument if its time step or memory length differ from config.outer.
+  HullHydrodynamics(const HullHydrodynamicsConfig& config, const IncidentWaveField* waves,
+                    std::shared_ptr<const OuterFlowModel> model);
 
   const HullSection& hull() const { return hull_; }
   const OuterFlowModel& outerModel() const { return *model_; }
