@@ -3,9 +3,32 @@
 
 #include <cmath>
 #include <exception>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace svs {
 namespace {
+
+// `key` as one of the named `choices` (the first is listed first in the error); `*value`
+// keeps its default when the key is absent.
+template <typename Enum>
+void readChoice(ParamSource& p, const std::string& key,
+                const std::vector<std::pair<std::string, Enum>>& choices, Enum* value,
+                ConfigErrors& errors) {
+  std::string current, names;
+  for (const auto& [name, v] : choices) {
+    if (v == *value) current = name;
+    names += (names.empty() ? "" : " | ") + name;
+  }
+  const std::string text = p.getString(key, current);
+  for (const auto& [name, v] : choices)
+    if (text == name) {
+      *value = v;
+      return;
+    }
+  errors.add(key, "value '" + text + "' is not one of " + names);
+}
 
 std::vector<HarmonicTerm> loadTerms(ParamSource& p, const std::string& key) {
   std::vector<HarmonicTerm> out;
@@ -269,27 +292,14 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
   of.panel_clustering = p.getDouble("outer_flow.panel_clustering", of.panel_clustering);
   of.uniform_tail = p.getBool("outer_flow.uniform_tail", of.uniform_tail);
   of.fine_kernel_time_s = p.getDouble("outer_flow.fine_kernel_time", of.fine_kernel_time_s);
-  const std::string removal = p.getString(
-      "outer_flow.irregular_frequency_removal",
-      of.irregular_frequency_removal == IrregularFrequencyRemoval::kNone ? "none" : "extended_lid");
-  if (removal == "none")
-    of.irregular_frequency_removal = IrregularFrequencyRemoval::kNone;
-  else if (removal == "extended_lid")
-    of.irregular_frequency_removal = IrregularFrequencyRemoval::kExtendedLid;
-  else
-    errors.add("outer_flow.irregular_frequency_removal",
-               "value '" + removal + "' is not one of extended_lid | none");
+  readChoice(p, "outer_flow.irregular_frequency_removal",
+             {{"extended_lid", IrregularFrequencyRemoval::kExtendedLid},
+              {"none", IrregularFrequencyRemoval::kNone}},
+             &of.irregular_frequency_removal, errors);
   of.lid_fraction = p.getDouble("outer_flow.lid_fraction", of.lid_fraction);
-  const std::string precision = p.getString(
-      "outer_flow.memory_precision",
-      of.memory_precision == MemoryPrecision::kDouble ? "double" : "single");
-  if (precision == "double")
-    of.memory_precision = MemoryPrecision::kDouble;
-  else if (precision == "single")
-    of.memory_precision = MemoryPrecision::kSingle;
-  else
-    errors.add("outer_flow.memory_precision",
-               "value '" + precision + "' is not one of double | single");
+  readChoice(p, "outer_flow.memory_precision",
+             {{"double", MemoryPrecision::kDouble}, {"single", MemoryPrecision::kSingle}},
+             &of.memory_precision, errors);
   of.density_kgpm3 = p.getDouble("outer_flow.density", of.density_kgpm3);
   of.gravity_mps2 = g;
   const bool has_hull = p.has("body.hull.type");
