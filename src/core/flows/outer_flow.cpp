@@ -520,8 +520,9 @@ void OuterFlowStepper::updateMemoryRhs() {
   const int n = model_->panelCount();
   const int nz = model_->systemSize();
   const int K = model_->memorySteps();
-  const Eigen::Index z0 = static_cast<Eigen::Index>(head_) * nz, zl = static_cast<Eigen::Index>(nz) * K;
-  const Eigen::Index b0 = static_cast<Eigen::Index>(head_) * n, bl = static_cast<Eigen::Index>(n) * K;
+  const Eigen::Index head = head_;
+  const Eigen::Index z0 = head * nz, zl = static_cast<Eigen::Index>(nz) * K;
+  const Eigen::Index b0 = head * n, bl = static_cast<Eigen::Index>(n) * K;
   if (model_->config_.memory_precision == MemoryPrecision::kSingle) {
     memory_f_.noalias() = model_->dipole_memory_f_ * x_hist_f_.segment(z0, zl);
     memory_f_.noalias() -= model_->source_memory_f_ * b_hist_f_.segment(b0, bl);
