@@ -103,7 +103,7 @@ class BallastControl {
         // A refused tank's inflow is 0 already (and the core counted its event once): call it
         // again only if pumps the other way remain.
         if (refused[k] && net[k] == 0.0) continue;
-        const double got = vessel.tank(static_cast<int>(k)).setInflow(net[k]);
+        const double got = vessel.setBallastFlow(static_cast<int>(k), net[k]);
         if (net[k] == 0.0 || got != 0.0) continue;
         refused[k] = true;
         limit[k] = net[k] > 0 ? "full" : "empty";
@@ -135,8 +135,8 @@ class BallastControl {
       std::ostringstream msg;
       msg << "ballast: t = " << t << " s: tank '" << names_[static_cast<std::size_t>(k)] << "' ";
       if (limited)
-        msg << "is " << lim << " (calm-equivalent depth within 2 % of the side-wall "
-            << (lim == "full" ? "top" : "bottom") << "): " << p.label << " stopped after "
+        msg << "is " << lim << " (its liquid, at a wall or calm-equivalent, within 2 % of the "
+            << "side-wall " << (lim == "full" ? "top" : "bottom") << "): " << p.label << " stopped after "
             << p.delivered << " of " << p.schedule.volume() << " m^2/m";
       else
         msg << "is no longer " << lim << ": " << p.label << " runs again";

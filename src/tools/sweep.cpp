@@ -250,9 +250,16 @@ int runSweep(const SweepRequest& r, std::ostream& out, std::ostream& status) {
       } catch (const std::exception& e) {
         failures[i] = e.what();
       }
+      // The run's status stream carries progress (dropped here) and ballast-limit reports
+      // (kept: a pump stopped by a full or empty tank changes the case's response).
+      std::string reports;
+      std::istringstream lines(quiet.str());
+      for (std::string l; std::getline(lines, l);)
+        if (l.rfind("ballast: ", 0) == 0) reports += "    " + l + "\n";
       std::lock_guard<std::mutex> lock(io);
       status << "  case " << ++done << "/" << cases.size() << ": " << r.param << " = "
-             << r.values[i] << (failures[i].empty() ? "" : "  FAILED: " + failures[i]) << "\n";
+             << r.values[i] << (failures[i].empty() ? "" : "  FAILED: " + failures[i]) << "\n"
+             << reports;
     }
   };
   std::vector<std::thread> pool;

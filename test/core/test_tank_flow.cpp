@@ -488,5 +488,29 @@ TEST(TankFlow, BallastPumpRefusesToOverfillOrEmpty) {
   EXPECT_EQ(sim.flow().setInflow(-Q), -Q);          // pumping out is allowed
 }
 
+TEST(TankFlow, BallastPumpStopsWhenALiquidWallDriesInAHeeledTank) {
+  // Fill 0.1 m in a 1 m tank, the free surface tilted by 0.15 rad relative to the tank (a
+  // heeled vessel at rest): the contact at the lower wall is 0.1 − 0.5 tan 0.15 = 0.024 m
+  // deep while the calm-equivalent depth is 0.1 m. Emptying is refused from the state (2 % of
+  // the 1 m side wall = 0.02 m is reached first at that wall), not from the calm depth.
+  TankConfig c = rectangularTank(1.0, 0.1, 17);
+  c.height_m = 1.0;
+  TankFlow flow(c, kG);
+  const double slope = std::tan(0.15);
+  const TankState tilted = flow.initialState([&](double y) { return -slope * y; },
+                                             [](double) { return 0.0; });
+  flow.setReferenceVolume(tilted);  // as the drivers do: the calm-equivalent depth is 0.1 m
+  const double lowest = std::min(tilted.markers(1, 0), tilted.markers(1, 16));
+  EXPECT_NEAR(lowest, 0.1 - 0.5 * slope, 1e-9);
+  EXPECT_EQ(flow.setInflow(-0.01), -0.01);  // calm-equivalent depth alone: allowed
+  // Deeper tilt: the lower contact at 0.1 − 0.5 tan 0.17 = 0.0143 m < 0.02 m.
+  const TankState drier = flow.initialState([&](double y) { return -std::tan(0.17) * y; },
+                                            [](double) { return 0.0; });
+  EXPECT_EQ(flow.setInflow(-0.01, tilted), -0.01);  // 0.024 m: still above the margin
+  EXPECT_EQ(flow.setInflow(-0.01, drier), 0.0);     // refused
+  EXPECT_EQ(flow.events().ballast_limit, 1);
+  EXPECT_EQ(flow.setInflow(0.01, drier), 0.01);     // filling is allowed
+}
+
 }  // namespace
 }  // namespace svs

@@ -462,6 +462,29 @@ control:
   EXPECT_DOUBLE_EQ(s.at(3.5001), 0.0);
 }
 
+TEST(RunnerCli, BallastTransferStopsBeforeTheHeeledTankDriesAtAWall) {
+  // Port (0.3 m of 0.8 m breadth) pumped out into starboard at 0.01 m²/s: the vessel heels
+  // towards starboard and the port tank's liquid leaves its −y wall long before its
+  // calm-equivalent depth reaches the 2 % limit. The pump must stop there (state-aware limit,
+  // reported), and the run completes; with the calm-equivalent limit alone the wall dried, the
+  // clipped free surface sat on the bottom for 3 s and the BEM failed at t = 22.65 s.
+  const std::string dir = tempDir("ballast_dry");
+  const std::string cmd =
+      std::string(SVS_VESSEL_SIM) + " run " SVS_SOURCE_DIR
+      "/config/two_side_tanks.yaml --duration 30 --set waves.height=0.002 --set "
+      "body.damping.roll_linear=5000 --set 'control.transfer=[{from: port, to: starboard, "
+      "flow: 0.01, start: 0.5, stop: 40, ramp: 0.5}]' --out " +
+      dir + "/out >" + dir + "/log.txt 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << readFile(dir + "/log.txt");
+  const std::string log = readFile(dir + "/log.txt");
+  EXPECT_NE(log.find("tank 'port' is empty (its liquid, at a wall or calm-equivalent, within "
+                     "2 % of the side-wall bottom): control.transfer[0]"),
+            std::string::npos)
+      << log;
+  const std::string summary = readFile(dir + "/out/summary.json");
+  EXPECT_NE(summary.find("\"ballast_limit\": 2"), std::string::npos) << summary;
+}
+
 // A `vessel_sim run` of config/two_side_tanks.yaml (calm sea, no heeling moment, strong roll
 // damping) transferring V = flow × duration from port to starboard: the CSV's pumped volumes
 // are ±V and the final mean heel is the static one, φ = −ρ_l V Δy / (ρ ∇ GM_eff), with GM_eff

@@ -40,14 +40,26 @@ void TankFlow::evaluate(const TankState& state, const TankFrame& frame, TankStat
 TankLoads TankFlow::loads(const TankFrame& frame) { return impl_->loads(frame); }
 
 double TankFlow::setInflow(double q_m2_s) {
-  // Overfill / empty limits: no inflow once the calm-equivalent depth is within 2 % of the
-  // wall height of the top (or bottom) of the vertical side walls.
+  const double depth = (impl_->initial_volume + impl_->pumped_volume_m2) / impl_->cfg.breadth_m;
+  return applyInflow(q_m2_s, depth, depth);
+}
+
+double TankFlow::setInflow(double q_m2_s, const TankState& state) {
+  const double depth = (impl_->initial_volume + impl_->pumped_volume_m2) / impl_->cfg.breadth_m;
+  const Eigen::Index n = state.markers.cols();
+  const double za = state.markers(1, 0), zb = state.markers(1, n - 1);
+  return applyInflow(q_m2_s, std::min({depth, za, zb}), std::max({depth, za, zb}));
+}
+
+double TankFlow::applyInflow(double q_m2_s, double lowest, double highest) {
+  // Overfill / empty limits: no inflow once the liquid (calm-equivalent depth, and with a
+  // state its contact points) is within 2 % of the wall height of the top (or bottom) of the
+  // vertical side walls.
   TankFlowImpl& m = *impl_;
-  const double depth = (m.initial_volume + m.pumped_volume_m2) / m.cfg.breadth_m;
   const double lo = m.cfg.sideWallBottom(), hi = m.cfg.sideWallTop();
   const double margin = 0.02 * (hi - lo);
   double q = q_m2_s;
-  if ((q > 0 && depth >= hi - margin) || (q < 0 && depth <= lo + margin)) {
+  if ((q > 0 && highest >= hi - margin) || (q < 0 && lowest <= lo + margin)) {
     if (!m.ballast_limited) ++m.events.ballast_limit;
     m.ballast_limited = true;
     q = 0.0;

@@ -99,7 +99,7 @@ void VesselSimulation::setControlWrench(const Eigen::Vector3d& w) {
 double VesselSimulation::setBallastFlow(int k, double flow) {
   if (!std::isfinite(flow))
     throw std::invalid_argument("ballast flow: value " + formatValue(flow) + " is not finite");
-  return tank(k).setInflow(flow);
+  return tank(k).setInflow(flow, tankState(k));
 }
 
 const TankConfig& VesselSimulation::tankConfig(int k) const {

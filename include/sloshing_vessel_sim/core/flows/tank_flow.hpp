@@ -150,6 +150,11 @@ class TankFlow {
   /// (set to 0, counted in TankEvents::ballast_limit) when the calm-equivalent depth is within
   /// 2 % of the side-wall top (filling) or bottom (emptying). Returns the flow applied.
   double setInflow(double q_m2_s);
+  /// The same, and refused also when the liquid at a wall of `state` is that close: the lower
+  /// contact point within 2 % of the side-wall bottom (emptying) or the higher within 2 % of
+  /// its top (filling). A heeled or sloshing tank dries at one wall long before its
+  /// calm-equivalent depth reaches the limit, and a dry bottom is beyond this model.
+  double setInflow(double q_m2_s, const TankState& state);
   /// Adds Q·dt to the pumped volume after a step of dt [s] (exact for Q constant in the step).
   void accountInflow(double dt_s);
   /// Volume delivered by the pump since the reference volume was set [m²].
@@ -188,6 +193,7 @@ class TankFlow {
   void restore(const Checkpoint& c);
 
  private:
+  double applyInflow(double q_m2_s, double lowest_m, double highest_m);
   void regridSpline(TankState* state) const;
   std::unique_ptr<TankFlowImpl> impl_;
 };

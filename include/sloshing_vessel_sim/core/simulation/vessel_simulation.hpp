@@ -50,7 +50,8 @@ class VesselSimulation {
   void setControlWrench(const Eigen::Vector3d& wrench);
   const Eigen::Vector3d& controlWrench() const { return wrench_; }
   /// Ballast pump flow into tank k [m²/s per unit length] from the next step on; returns the
-  /// flow applied (0 at an overfill/empty limit, counted in the tank's events).
+  /// flow applied (0 at an overfill/empty limit of the tank's current state, counted in its
+  /// events; TankFlow::setInflow(q, state)).
   /// @throws std::out_of_range for a bad k, std::invalid_argument for a non-finite flow.
   double setBallastFlow(int k, double flow_m2_s);
 
