@@ -2,7 +2,7 @@
 # Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 """Validation report of the free box in beam waves (called by scripts/validate).
 
-    validation_report.py SCENARIO.yaml HYDRO.csv RAO.csv DOCS_DIR
+    validation_report.py DOCS_DIR (TAG TITLE SCENARIO.yaml HYDRO.csv RAO.csv)...
 
 HYDRO.csv (vessel_sim hydro): a_jk, b_jk, F_j per period. RAO.csv (vessel_sim sweep over
 waves.period): the time-domain steady amplitudes and phases. The linear frequency-domain
@@ -11,10 +11,11 @@ response of the same section, at the body origin o (calm waterline centre),
     [-w^2 (M + A) + i w (B + B_m) + C] X = F A_w,
 
 with M the rigid-body mass matrix about o, C = diag(k_m, rho g B_wl, m g GM) the mooring and
-hydrostatic stiffness (box: GM = KB + BM - KG), B_m the mooring damping, is compared with the
-time-domain RAOs; the Haskind relation |F_j| = g sqrt(rho b_jj / w) (symmetric section) checks
-the excitation against the damping. Writes DOCS_DIR/validation.md and
-DOCS_DIR/img/validation_box_{rao,coefficients}.png.
+hydrostatic stiffness (box with optional bilge radius, in closed form: GM = KB + BM - KG), B_m
+the mooring damping, is compared with the time-domain RAOs; the Haskind relation
+|F_j| = g sqrt(rho b_jj / w) (symmetric section) checks the excitation against the damping.
+One section per case; writes DOCS_DIR/validation.md and
+DOCS_DIR/img/validation_<TAG>_{rao,coefficients}.png.
 """
 import csv
 import math
@@ -35,10 +36,17 @@ def read_csv(path):
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
-def main():
-    if len(sys.argv) != 5:
-        sys.exit(__doc__)
-    scenario_path, hydro_path, rao_path, docs = sys.argv[1:]
+def box_hydrostatics(b_wl, t, r):
+    """Area, centroid depth z_B (< 0) and waterplane BM of a box with keel bilges of radius r.
+    Each bilge removes the spandrel (1 - pi/4) r^2 whose centroid lies 0.2234 r =
+    r (10 - 3 pi) / (3 (4 - pi)) from the corner along each axis."""
+    a_c = (1 - math.pi / 4) * r * r
+    area = b_wl * t - 2 * a_c
+    first = -b_wl * t * t / 2 - 2 * a_c * (-t + r * (10 - 3 * math.pi) / (3 * (4 - math.pi)))
+    return area, first / area, b_wl**3 / 12 / area
+
+
+def case_report(tag, title, scenario_path, hydro_path, rao_path, docs):
     sc = yaml.safe_load(open(scenario_path))
     g = float(sc.get("gravity", 9.80665))
     rho = float(sc["outer_flow"]["density"])
@@ -46,17 +54,19 @@ def main():
     if hull["type"] != "box":
         sys.exit("validation_report: the report's hydrostatics are for a box hull")
     b_wl, t = float(hull["breadth"]), float(hull["draught"])
+    area, z_b, bm = box_hydrostatics(b_wl, t, float(hull.get("bilge_radius", 0.0)))
     m = float(sc["body"]["mass"])
     yg, zg = (float(v) for v in sc["body"]["cog"])
     ig = float(sc["body"]["roll_inertia"])
     km = float(sc["mooring"]["sway_stiffness"])
     cm = float(sc["mooring"]["sway_damping"])
-    if abs(m - rho * b_wl * t) > 1e-6 * m or sc.get("tanks"):
-        sys.exit("validation_report: expects a freely floating box without tanks")
-
+    if abs(m - rho * area) > 1e-5 * m or sc.get("tanks"):
+        sys.exit(f"validation_report: {scenario_path}: expects a freely floating box without "
+                 f"tanks (mass {m} vs rho A = {rho * area})")
+    # the closed-form hydrostatics use the displacement rho A (the mass differs by < 1e-5)
     mass = np.array([[m, 0, -m * zg], [0, m, m * yg], [-m * zg, m * yg, ig + m * (yg**2 + zg**2)]])
-    gm = -t / 2 + b_wl**2 / (12 * t) - zg  # z_B + BM - z_G
-    stiff = np.diag([km, rho * g * b_wl, m * g * gm])
+    gm = z_b + bm - zg
+    stiff = np.diag([km, rho * g * b_wl, rho * area * g * gm])
     damp = np.diag([cm, 0.0, 0.0])
 
     h = read_csv(hydro_path)
@@ -123,9 +133,10 @@ def main():
         ax[1, j].set_xlabel("wave frequency w [rad/s]")
     ax[0, 0].legend(fontsize=8)
     ax[1, 0].set_ylabel("phase vs wave at y = 0 [deg]")
-    fig.suptitle("Box B = 2 m, T = 1 m, free in regular beam waves (H = 0.01 m)")
+    fig.suptitle(f"{title}, free in regular beam waves (H = {float(sc['waves']['height']):g} m)")
     fig.tight_layout()
-    fig.savefig(os.path.join(docs, "img", "validation_box_rao.png"), dpi=100)
+    fig.savefig(os.path.join(docs, "img", f"validation_{tag}_rao.png"), dpi=100)
+    plt.close(fig)
 
     fig, ax = plt.subplots(1, 3, figsize=(12, 3.8))
     nd = wf**2 * b_wl / (2 * g)
@@ -138,7 +149,8 @@ def main():
         ax[j].set_xlabel("w^2 B / 2g")
     ax[0].legend()
     fig.tight_layout()
-    fig.savefig(os.path.join(docs, "img", "validation_box_coefficients.png"), dpi=100)
+    fig.savefig(os.path.join(docs, "img", f"validation_{tag}_coefficients.png"), dpi=100)
+    plt.close(fig)
 
     def rel(n):
         return td[n][0] / td[n + ".pred"][0] - 1
@@ -147,29 +159,11 @@ def main():
         return np.degrees(np.angle(np.exp(1j * (td[n][1] - td[n + ".pred"][1]))))
 
     lines = [
-        "# Validation: the free box in regular beam waves",
+        f"## {title}",
         "",
-        "Generated by `scripts/validate` (do not edit by hand). Box B = 2 m, T = 1 m (B/T = 2), "
-        "mass ρBT, G at the centre of buoyancy (GM = B²/12T), roll radius of gyration B/4, "
-        f"soft sway mooring {km:g} N/m and {cm:g} N·s/m, no tank, regular beam waves H = 0.01 m "
-        "(`config/validation_box.yaml`).",
+        f"{description(sc, scenario_path, km, cm, gm)}",
         "",
-        "**What is compared.** The time-domain runs (`vessel_sim sweep`: body-exact "
-        "hydrostatics and Froude–Krylov, radiation and diffraction through the transient "
-        "Green function with `mean_position` memory, RK4, steady amplitudes by harmonic fit) "
-        "against the linear frequency-domain response "
-        "[−ω²(M + A) + iω(B + B_m) + C] X = F with the section's own a_jk(ω), b_jk(ω) and "
-        "F_j(ω) from `vessel_sim hydro` (forced sway, heave and roll and the fixed section in "
-        "waves, on the same outer-flow model). This validates the coupling of the time-domain "
-        "equations of motion (rigid-body inertia about o, hydrostatics, the outer flow's "
-        "acceleration-linear and memory parts, the incident-wave data) against the classical "
-        "frequency-domain theory of the same hydrodynamics. The Haskind relation "
-        "|F_j| = g √(ρ b_jj/ω) (symmetric section) ties the diffraction run to the radiation "
-        "runs. Not compared here: experiments (no measured data set is in the repository yet; "
-        "Vugts' 1968 B/T = 2 box is the natural next reference) and the tank (its own "
-        "validation: docs/tank_flow.md, docs/linear_sloshing.md).",
-        "",
-        "![RAO](img/validation_box_rao.png)",
+        f"![RAO](img/validation_{tag}_rao.png)",
         "",
         "| T [s] | ω [rad/s] | sway/A TD | FD | heave/A TD | FD | roll/kA TD | FD | "
         "max amplitude diff. | max phase diff. [°] |",
@@ -189,9 +183,9 @@ def main():
         "Largest differences over the periods: " + ", ".join(
             f"{n} {100 * summary[n][0]:.2f} % / {summary[n][1]:.2f}°" for n in names) + ".",
         "",
-        "## Coefficients (`vessel_sim hydro`)",
+        "Coefficients (`vessel_sim hydro`) at the same periods:",
         "",
-        "![coefficients](img/validation_box_coefficients.png)",
+        f"![coefficients](img/validation_{tag}_coefficients.png)",
         "",
         "| ω²B/2g | a22/ρBT | b22/ρBTω | a33/ρBT | b33/ρBTω | a44/ρB⁴ | b44/ρB⁴ω | "
         "Haskind F2 | F3 | F4 |",
@@ -205,16 +199,82 @@ def main():
             f"{100 * haskind[i, 2]:+.2f} % |")
     lines += [
         "",
-        "Haskind columns: |F_j| / (g √(ρ b_jj/ω)) − 1. Reproduce: `scripts/validate` "
-        "(tables in out/validation/).",
+        "Haskind columns: |F_j| / (g √(ρ b_jj/ω)) − 1.",
         "",
     ]
+    # Where the largest differences are, and why (read off the tables above).
+    worst_i = int(np.argmax([max(abs(rel(n)[i]) for n in names) for i in range(len(w))]))
+    j_h = int(np.unravel_index(np.argmax(np.abs(haskind)), haskind.shape)[1])
+    i_h = int(np.unravel_index(np.argmax(np.abs(haskind)), haskind.shape)[0])
+    lines += [
+        f"Largest amplitude difference at T = {r['waves.period'][worst_i]:g} s; largest "
+        f"Haskind deviation in {names[j_h]} at ω²B/2g = {nd[i_h]:.3f}, where "
+        f"b{j_h + 2}{j_h + 2}/(ρ B^n ω) = {b_nd[i_h, j_h]:.2e}.",
+        "",
+    ]
+    return lines, summary, float(np.max(np.abs(haskind)))
+
+
+def description(sc, path, km, cm, gm):
+    hull = sc["body"]["hull"]
+    r = float(hull.get("bilge_radius", 0.0))
+    of = sc["outer_flow"]
+    return (
+        f"Box B = {float(hull['breadth']):g} m, T = {float(hull['draught']):g} m"
+        + (f", bilge radius {r:g} m" if r > 0 else "")
+        + f", mass = displacement, KG from cog z = {float(sc['body']['cog'][1]):g} m "
+        f"(GM = {gm:.3f} m), roll inertia {float(sc['body']['roll_inertia']):g} kg·m²/m about "
+        f"G, sway mooring {km:g} N/m and {cm:g} N·s/m, no tank; Δt = "
+        f"{float(sc['simulation']['time_step']):g} s, T_mem = {float(of['memory_length']):g} s, "
+        f"{float(of['max_panel_length']):g} m panels, memory precision "
+        f"{of.get('memory_precision', 'double')} (`{os.path.relpath(path)}`).")
+
+
+HEADER = [
+    "# Validation: free sections in regular beam waves",
+    "",
+    "Generated by `scripts/validate` (do not edit by hand; tables in out/validation/).",
+    "",
+    "**What is compared.** The time-domain runs (`vessel_sim sweep`: body-exact hydrostatics "
+    "and Froude–Krylov, radiation and diffraction through the transient Green function with "
+    "`mean_position` memory, RK4, steady amplitudes by harmonic fit over the last 5 periods) "
+    "against the linear frequency-domain response [−ω²(M + A) + iω(B + B_m) + C] X = F with "
+    "the section's own a_jk(ω), b_jk(ω) and F_j(ω) from `vessel_sim hydro` (forced sway, "
+    "heave and roll and the fixed section in waves, on the same outer-flow model) and the "
+    "hydrostatic stiffness in closed form. This validates the time-domain equations of motion "
+    "(rigid-body inertia about o, hydrostatics, the outer flow's acceleration-linear and "
+    "memory parts, the incident-wave data, the coupling) against the classical "
+    "frequency-domain theory of the same hydrodynamics. The Haskind relation "
+    "|F_j| = g √(ρ b_jj/ω) (symmetric section) ties the diffraction run to the radiation runs. "
+    "Not compared here: experiments (no measured data set is in the repository yet; Vugts' "
+    "1968 B/T = 2 box is the natural next reference) and the tanks (their own validation: "
+    "docs/tank_flow.md, docs/linear_sloshing.md).",
+    "",
+    "**Reading the differences.** Near a lightly damped resonance the comparison is sensitive "
+    "to the run length (the free transient started by the wave ramp must have decayed: the "
+    "full-scale roll resonance near 13 s has ζ ≈ 0.02, ~100 s per e-fold, hence 1500 s runs; at "
+    "400 s the difference there was 10 %) and to tiny shifts of a sharp peak. A relative "
+    "Haskind deviation is large where the damping and the excitation of that mode nearly "
+    "vanish (full-scale roll at short waves: b44 ≈ 1e-5 ρB⁴ω).",
+    "",
+]
+
+
+def main():
+    args = sys.argv[1:]
+    if len(args) < 6 or (len(args) - 1) % 5:
+        sys.exit(__doc__)
+    docs, cases = args[0], [args[i:i + 5] for i in range(1, len(args), 5)]
+    lines = list(HEADER)
+    for tag, title, scenario, hydro, rao in cases:
+        section, summary, haskind = case_report(tag, title, scenario, hydro, rao, docs)
+        lines += section
+        for n, (amp, ph) in summary.items():
+            print(f"validation {tag}: {n}: largest amplitude difference {100 * amp:.2f} %, "
+                  f"phase {ph:.2f} deg")
+        print(f"validation {tag}: largest |Haskind - 1| {100 * haskind:.2f} %")
     with open(os.path.join(docs, "validation.md"), "w") as f:
         f.write("\n".join(lines))
-    for n in names:
-        print(f"validation: {n}: largest amplitude difference {100 * summary[n][0]:.2f} %, "
-              f"phase {summary[n][1]:.2f} deg")
-    print(f"validation: largest |Haskind - 1| {100 * np.max(np.abs(haskind)):.2f} %")
     print(f"wrote {os.path.join(docs, 'validation.md')}")
 
 

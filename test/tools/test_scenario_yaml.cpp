@@ -55,7 +55,8 @@ TEST(ScenarioYaml, ShippedDefaultLoads) {
 }
 
 TEST(ScenarioYaml, EveryShippedScenarioIsValid) {
-  for (const char* f : {"default", "prescribed_tank", "two_side_tanks", "lng_full_scale"}) {
+  for (const char* f : {"default", "prescribed_tank", "two_side_tanks", "lng_full_scale",
+                        "validation_box", "validation_lng_hull"}) {
     auto p = YamlParamSource::fromFile(std::string(SVS_SOURCE_DIR "/config/") + f + ".yaml");
     EXPECT_NO_THROW(loadScenarioConfig(p)) << f;
   }
