@@ -5,3 +5,6 @@ float64[] y              # [m] body-frame y of each marker (tank frame + tank po
 float64[] z              # [m] body-frame z of each marker (z = 0: the calm waterline)
 float64 eta_wall_neg     # [m] elevation above the calm fill level at the -y wall
 float64 eta_wall_pos     # [m] elevation above the calm fill level at the +y wall
+float64 pump_flow        # [m^2/s per m] ballast flow applied in the last step (+ fills; 0 at a
+                         # full/empty limit or without a command on ~tank/<name>/pump_flow)
+float64 pumped_volume    # [m^2/m] volume delivered by the pump since the start or ~reset

@@ -9,6 +9,7 @@
 #include <sloshing_vessel_sim/TankFreeSurface.h>
 #include <sloshing_vessel_sim/WaveProfile.h>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <sstream>
@@ -136,6 +137,15 @@ VesselSimNode::VesselSimNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   set_sea_state_srv_ = pnh_.advertiseService("set_sea_state", &VesselSimNode::onSetSeaState, this);
   reset_srv_ = pnh_.advertiseService("reset", &VesselSimNode::onReset, this);
   wrench_sub_ = pnh_.subscribe("control_wrench", 10, &VesselSimNode::onControlWrench, this);
+  pump_commands_.assign(static_cast<std::size_t>(sim_->numTanks()), 0.0);
+  pump_applied_ = pump_commands_;
+  for (int k = 0; k < sim_->numTanks(); ++k) {
+    tank_names_.push_back(sim_->tankConfig(k).name);
+    pending_pump_flows_.push_back(std::make_unique<LatestValueBuffer<double>>());
+    pump_subs_.push_back(pnh_.subscribe<std_msgs::Float64>(
+        "tank/" + sim_->tankConfig(k).name + "/pump_flow", 10,
+        [this, k](const std_msgs::Float64::ConstPtr& msg) { onPumpFlow(k, msg); }));
+  }
 }
 
 VesselSimNode::~VesselSimNode() = default;
@@ -189,12 +199,44 @@ void VesselSimNode::onControlWrench(const geometry_msgs::Wrench::ConstPtr& msg) 
   pending_wrench_.put(wrench);
 }
 
+void VesselSimNode::onPumpFlow(int k, const std_msgs::Float64::ConstPtr& msg) {
+  const double q = msg->data;
+  if (!std::isfinite(q) || std::abs(q) > 1e3) {
+    ROS_WARN_STREAM("tank/" << tank_names_[static_cast<std::size_t>(k)]
+                            << "/pump_flow rejected, nothing changed: "
+                            << "data: value " << q
+                            << " m^2/s is outside the allowed range [-1000, 1000]");
+    return;
+  }
+  pending_pump_flows_[static_cast<std::size_t>(k)]->put(q);
+}
+
+void VesselSimNode::applyPumpFlows() {
+  for (int k = 0; k < sim_->numTanks(); ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    if (auto q = pending_pump_flows_[i]->take()) pump_commands_[i] = *q;
+    // Every step: a tank that left its limit takes the held command again.
+    const double applied = sim_->setBallastFlow(k, pump_commands_[i]);
+    if (applied != pump_commands_[i] && pump_applied_[i] == pump_commands_[i])
+      ROS_WARN_STREAM("tank '" << sim_->tankConfig(k).name << "' is at its "
+                               << (pump_commands_[i] > 0 ? "full" : "empty")
+                               << " limit (liquid within 2 % of the side-wall "
+                               << (pump_commands_[i] > 0 ? "top" : "bottom")
+                               << "): pump flow " << pump_commands_[i]
+                               << " m^2/s refused at t = " << sim_->time() << " s");
+    pump_applied_[i] = applied;
+  }
+}
+
 bool VesselSimNode::applyPending() {
   bool was_reset = false;
   if (pending_reset_.take()) {
     sim_->reset();
     step_failed_ = false;
     was_reset = true;
+    for (auto& buffer : pending_pump_flows_) buffer->take();  // commands before the reset: gone
+    std::fill(pump_commands_.begin(), pump_commands_.end(), 0.0);
+    std::fill(pump_applied_.begin(), pump_applied_.end(), 0.0);
     {
       std::lock_guard<std::mutex> lock(sea_state_mutex_);
       accepted_sea_state_ = scenario_.waves;
@@ -284,6 +326,8 @@ void VesselSimNode::publish() {
       fs.eta_wall_neg = markers(1, 0) - cfg.fill_depth_m;
       fs.eta_wall_pos = markers(1, count - 1) - cfg.fill_depth_m;
     }
+    fs.pump_flow = pump_applied_[static_cast<std::size_t>(k)];
+    fs.pumped_volume = sim_->tank(k).pumpedVolume();
     free_surface_pubs_[static_cast<std::size_t>(k)].publish(fs);
   }
 }
@@ -330,6 +374,7 @@ void VesselSimNode::run() {
     const ros::WallTime step_start = ros::WallTime::now();
     while (!step_failed_ && sim_->time() + dt <= target_s + 1e-12) {
       try {
+        applyPumpFlows();
         sim_->step();
       } catch (const std::exception& e) {
         step_failed_ = true;

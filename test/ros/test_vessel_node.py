@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """rostest: the node runs the default free-floating barge through VesselSimulation in a calm
 sea: ~pose and the tf world -> base_link, one ~tank/<name>/free_surface per tank, ~loads, the
-roll response to ~control_wrench (bad wrenches ignored) and ~reset.
+roll response to ~control_wrench (bad wrenches ignored), a ballast pump command on
+~tank/<name>/pump_flow (pumped volume and liquid area) and ~reset.
 
 Debian 12 ships no Python modules for geometry_msgs, std_srvs or tf2_msgs (only their C++
 headers and .msg/.srv files), so the test builds those message classes at run time with genpy
@@ -16,6 +17,7 @@ import genpy.dynamic
 import rospy
 import rostest
 from sloshing_vessel_sim.msg import LoadBreakdown, TankFreeSurface
+from std_msgs.msg import Float64
 
 SHARE = "/usr/share"
 TF_MESSAGE = "geometry_msgs/TransformStamped[] transforms\n"
@@ -84,6 +86,8 @@ class VesselNodeTest(unittest.TestCase):
             cls.subs.append(rospy.Subscriber("/vessel_sim/tank/%s/free_surface" % name,
                                              TankFreeSurface, cls._append(store)))
         cls.wrench_pub = rospy.Publisher("/vessel_sim/control_wrench", Wrench, queue_size=10)
+        cls.pump_pub = rospy.Publisher("/vessel_sim/tank/%s/pump_flow" % cls.tanks[0]["name"],
+                                       Float64, queue_size=10)
 
     @classmethod
     def _append(cls, store):
@@ -215,6 +219,31 @@ class VesselNodeTest(unittest.TestCase):
         self.assertGreater(self.assert_pose_and_tf(pose), 0.0)
         self.check_surfaces()
 
+        # (4b): a ballast pump command on ~tank/<name>/pump_flow: applied from the next step,
+        # held, the pumped volume grows by Q per second of simulated time, and the liquid area
+        # of the tank (the BEM's free surface) by as much; bad values are refused.
+        tank = self.tanks[0]
+        store = self.surfaces[tank["name"]]
+        q = 0.002
+        self.pump_pub.publish(Float64(q))
+        first = self.wait_for(store, lambda m: m.pump_flow == q, what="pump_flow applied")
+        for bad in (float("nan"), 1e4):
+            self.pump_pub.publish(Float64(bad))
+        later = self.wait_for(store, lambda m: m.sim_time > first.sim_time + 3.0, what="3 s pumping")
+        self.assertEqual(later.pump_flow, q)  # the bad ones changed nothing
+        self.assertAlmostEqual(later.pumped_volume - first.pumped_volume,
+                               q * (later.sim_time - first.sim_time), delta=1e-12)
+        y0, z0 = tank["position"]
+        area = sum(0.5 * (later.z[i] + later.z[i + 1] - 2 * z0) * (later.y[i + 1] - later.y[i])
+                   for i in range(len(later.y) - 1))
+        calm = tank["fill_depth"] * tank["breadth"]
+        rospy.loginfo("pumped %.6f m^2/m; liquid area above the calm fill %.6f m^2/m",
+                      later.pumped_volume, area - calm)
+        self.assertGreater(later.pumped_volume, 0.005)
+        self.assertAlmostEqual(area - calm, later.pumped_volume, delta=1e-4)
+        self.pump_pub.publish(Float64(0.0))
+        self.wait_for(store, lambda m: m.pump_flow == 0.0, what="pump stopped")
+
         # (5): ~reset brings the simulation back to its start.
         self.assertGreater(self.sim_time(), 15.0)
         rospy.wait_for_service("/vessel_sim/reset", timeout=10)
@@ -226,6 +255,7 @@ class VesselNodeTest(unittest.TestCase):
         loads = self.wait_for(self.loads, lambda m: m.sim_time < 2.0, timeout=5.0,
                               what="~loads after reset")
         self.assertAlmostEqual(self.control_mx(loads), 0.0)  # the scenario's wrench again
+        self.assertEqual(fs.pumped_volume, 0.0)  # and the tank's volume
 
 
 if __name__ == "__main__":

@@ -13,6 +13,10 @@
 ///   ~tank/<name>/free_surface (sloshing_vessel_sim/TankFreeSurface) markers, body frame
 ///   ~loads        (sloshing_vessel_sim/LoadBreakdown) named loads, at ~loads_rate
 ///   ~control_wrench (sub, geometry_msgs/Wrench) force.y, force.z, torque.x
+///   ~tank/<name>/pump_flow (sub, std_msgs/Float64) ballast pump flow into the tank through
+///                 its bottom [m²/s per m], + fills, [−1000, 1000]; held until the next
+///                 command or ~reset; refused (0) while the tank is at its full/empty limit
+///                 (applied flow and pumped volume in ~tank/<name>/free_surface)
 /// Services:
 ///   ~set_sea_state (sloshing_vessel_sim/SetSeaState)  validated, then cross-faded in
 ///   ~reset         (std_srvs/Trigger)  back to the scenario's start
@@ -21,6 +25,7 @@
 #pragma once
 
 #include <geometry_msgs/Wrench.h>
+#include <std_msgs/Float64.h>
 #include <ros/ros.h>
 #include <sloshing_vessel_sim/SetSeaState.h>
 #include <std_srvs/Trigger.h>
@@ -70,6 +75,9 @@ class VesselSimNode {
                      sloshing_vessel_sim::SetSeaState::Response& res);
   bool onReset(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   void onControlWrench(const geometry_msgs::Wrench::ConstPtr& msg);
+  void onPumpFlow(int tank, const std_msgs::Float64::ConstPtr& msg);
+  /// Sets every tank's commanded pump flow for the coming step (stepping thread).
+  void applyPumpFlows();
   /// Applies the queued reset, sea state and wrench (stepping thread). True after a reset.
   bool applyPending();
   void publish();
@@ -84,11 +92,15 @@ class VesselSimNode {
   LatestValueBuffer<svs::SeaStateConfig> pending_sea_state_;
   LatestValueBuffer<Eigen::Vector3d> pending_wrench_;
   LatestValueBuffer<bool> pending_reset_;
+  std::vector<std::unique_ptr<LatestValueBuffer<double>>> pending_pump_flows_;
+  std::vector<double> pump_commands_, pump_applied_;  // stepping thread
+  std::vector<std::string> tank_names_;                // set once, read by callbacks
   std::mutex sea_state_mutex_;  // guards accepted_sea_state_ (read by callbacks)
   svs::SeaStateConfig accepted_sea_state_;
   ros::Publisher profile_pub_, sea_state_pub_, pose_pub_, twist_pub_, loads_pub_;
   std::vector<ros::Publisher> free_surface_pubs_;
   ros::Subscriber wrench_sub_;
+  std::vector<ros::Subscriber> pump_subs_;
   ros::ServiceServer set_sea_state_srv_, reset_srv_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_broadcaster_;
 };
