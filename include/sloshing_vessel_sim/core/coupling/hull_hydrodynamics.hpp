@@ -31,13 +31,14 @@ namespace svs {
 /// Outer-flow settings for a coupled vessel: OuterFlowConfig with two defaults changed from
 /// the bare solver's, both measured in docs/outer_flow.md: the irregular frequencies removed
 /// by the extended lid (§5.4: otherwise they ring undamped, inside the wave band at ship
-/// scale), and the fine lag quadrature kept to 5 s (chosen when the switch to sampled lags left
-/// a spurious low-frequency damping, §5.5; since the sampled weights carry the hat's second
-/// moment the results no longer depend on it, to 2e-5).
+/// scale), and the fine lag quadrature over the first 1 s only: since the sampled weights carry
+/// the hat's second moment (§5.5) a and b no longer depend on it (0–15 s agree to 2e-5 at model
+/// scale, 0–50 s to 5e-5 at full scale), and the product rule is the costly part of the set-up
+/// (default scenario 1.6 s at 5 s, 0.5 s at 1 s).
 inline OuterFlowConfig vesselOuterFlowDefaults() {
   OuterFlowConfig c;
   c.irregular_frequency_removal = IrregularFrequencyRemoval::kExtendedLid;
-  c.fine_kernel_time_s = 5.0;
+  c.fine_kernel_time_s = 1.0;
   return c;
 }
 
