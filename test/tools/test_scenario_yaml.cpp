@@ -484,6 +484,18 @@ TEST(RunnerCli, BallastTransferStopsBeforeTheHeeledTankDriesAtAWall) {
       << log;
   const std::string summary = readFile(dir + "/out/summary.json");
   EXPECT_NE(summary.find("\"ballast_limit\": 2"), std::string::npos) << summary;
+  // A sweep of the same case passes the case's ballast reports on (its progress it drops).
+  const std::string sweep =
+      std::string(SVS_VESSEL_SIM) + " sweep " SVS_SOURCE_DIR
+      "/config/two_side_tanks.yaml --param waves.period --values 1.8 --duration 30 --set "
+      "waves.height=0.002 --set body.damping.roll_linear=5000 --set 'control.transfer=[{from: "
+      "port, to: starboard, flow: 0.01, start: 0.5, stop: 40, ramp: 0.5}]' --out " +
+      dir + "/sweep >" + dir + "/sweep.txt 2>&1";
+  ASSERT_EQ(std::system(sweep.c_str()), 0) << readFile(dir + "/sweep.txt");
+  const std::string slog = readFile(dir + "/sweep.txt");
+  EXPECT_NE(slog.find("  case 1/1: waves.period = 1.8\n    ballast: t = "), std::string::npos)
+      << slog;
+  EXPECT_NE(slog.find("tank 'port' is empty"), std::string::npos) << slog;
 }
 
 // A `vessel_sim run` of config/two_side_tanks.yaml (calm sea, no heeling moment, strong roll
