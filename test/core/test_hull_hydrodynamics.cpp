@@ -636,6 +636,66 @@ TEST(HullHydrodynamics, CoefficientTableObeysHaskindAndReciprocity) {
   EXPECT_THROW(radiationImpedance(hydro, 3, omega), std::invalid_argument);
 }
 
+TEST(HullHydrodynamics, PanelsAtPoseFollowTheBodyExactWettedSurface) {
+  // The building block of the body-exact instantaneous part (docs/outer_flow.md §8): the mean
+  // panels carried to the wetted surface at pose q.
+  const HullHydrodynamics hydro(boxHydro(), nullptr);
+  const OuterPanels& mean = hydro.outerModel().panels();
+  const OuterPanels same = panelsAtPose(hydro.hull(), mean, Eigen::Vector3d::Zero());
+  ASSERT_EQ(same.size(), mean.size());
+  EXPECT_LT((same.start_E - mean.start_E).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((same.end_E - mean.end_E).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((same.modes - mean.modes).cwiseAbs().maxCoeff(), 1e-12);
+
+  // Heave 0.1 m down: the sides grow to 1.1 m, the bottom corners move with the body.
+  const Eigen::Vector3d down(0.0, -0.1, 0.0);
+  const OuterPanels deep = panelsAtPose(hydro.hull(), mean, down);
+  ASSERT_EQ(deep.size(), mean.size());
+  EXPECT_NEAR(deep.start_E(1, 0), 0.0, 1e-15);
+  EXPECT_NEAR(deep.end_E(1, deep.size() - 1), 0.0, 1e-15);
+  int corners = 0;
+  for (int j = 0; j < deep.size(); ++j) {
+    const Eigen::Vector2d a = deep.start_E.col(j);
+    // every node on the posed box: |y| = 1 (sides) or z = −1.1 (bottom)
+    EXPECT_LT(std::min(std::abs(std::abs(a.x()) - 1.0), std::abs(a.y() + 1.1)), 1e-12) << j;
+    if ((a - Eigen::Vector2d(1.0, -1.1)).norm() < 1e-12 ||
+        (a - Eigen::Vector2d(-1.0, -1.1)).norm() < 1e-12)
+      ++corners;
+  }
+  EXPECT_EQ(corners, 2);  // both keel corners are panel nodes
+  // Its Rankine added mass against a model of the box built at draught 1.1 m.
+  HullHydrodynamicsConfig at11 = boxHydro();
+  at11.hull.draught_m = 1.1;
+  const HullHydrodynamics deeper(at11, nullptr);
+  const Eigen::Matrix3d a_pose = rankineAddedMass(deep, kRho);
+  const Eigen::Matrix3d a_ref = rankineAddedMass(deeper.outerModel().panels(), kRho);
+  const Eigen::Matrix3d a_mean = rankineAddedMass(mean, kRho);
+  std::printf("[ MEASURED ] panels at heave -0.1 m: A_inf33/(rho B T) %.5f vs the T = 1.1 m box "
+              "model %.5f (%+.2e), mean %.5f; A_inf22 %.5f vs %.5f (%+.2e), mean %.5f\n",
+              a_pose(1, 1) / (kRho * 2.0), a_ref(1, 1) / (kRho * 2.0),
+              a_pose(1, 1) / a_ref(1, 1) - 1, a_mean(1, 1) / (kRho * 2.0),
+              a_pose(0, 0) / (kRho * 2.0), a_ref(0, 0) / (kRho * 2.0),
+              a_pose(0, 0) / a_ref(0, 0) - 1, a_mean(0, 0) / (kRho * 2.0));
+  EXPECT_NEAR(a_pose(1, 1) / a_ref(1, 1), 1.0, 5e-3);
+  EXPECT_NEAR(a_pose(0, 0) / a_ref(0, 0), 1.0, 5e-3);
+  EXPECT_GT(std::abs(a_pose(0, 0) / a_mean(0, 0) - 1), 0.05);  // and the draught does matter
+
+  // Heeled and swayed: ends on z = 0, nodes on the posed outline, one piece.
+  const Eigen::Vector3d heeled(0.05, 0.02, 0.2);
+  const OuterPanels h = panelsAtPose(hydro.hull(), mean, heeled);
+  EXPECT_NEAR(h.start_E(1, 0), 0.0, 1e-15);
+  EXPECT_NEAR(h.end_E(1, h.size() - 1), 0.0, 1e-15);
+  const double c = std::cos(0.2), sn = std::sin(0.2);
+  for (int j = 0; j < h.size(); ++j) {
+    const Eigen::Vector2d d = h.centre_E.col(j) - heeled.head<2>();
+    const Eigen::Vector2d b(c * d.x() + sn * d.y(), -sn * d.x() + c * d.y());  // body frame
+    EXPECT_LT(std::min(std::abs(std::abs(b.x()) - 1.0), std::abs(b.y() + 1.0)), 1e-12) << j;
+  }
+  // A pose that immerses the deck corner (heel 1.2 rad) changes the topology: refused.
+  EXPECT_THROW(panelsAtPose(hydro.hull(), mean, Eigen::Vector3d(0, 0, 1.2)),
+               std::invalid_argument);
+}
+
 TEST(HullHydrodynamics, StepMustMatchTheOuterFlowTimeStep) {
   HullHydrodynamics hydro(boxHydro(), nullptr);
   EXPECT_THROW(hydro.beginStep(0.0, 0.5 * kDt), std::invalid_argument);

@@ -51,6 +51,144 @@ std::vector<Eigen::Vector2d> meanContour(const HullSection& hull, const OuterFlo
 
 }  // namespace
 
+namespace {
+
+// The hull outline walked clockwise (fluid on the left, the wetted contour's direction) as a
+// closed polyline with cumulative arclength.
+struct OutlineWalk {
+  std::vector<Eigen::Vector2d> p;  // body frame, p[n] == p[0]
+  std::vector<double> s;           // arclength at p[k]
+  double length = 0.0;
+  explicit OutlineWalk(const HullSection& hull) {
+    const Eigen::Matrix2Xd& o = hull.outline_B();
+    const Eigen::Index n = o.cols();
+    for (Eigen::Index k = 0; k <= n; ++k) p.emplace_back(o.col((n - k) % n));
+    s.assign(p.size(), 0.0);
+    for (std::size_t k = 1; k < p.size(); ++k) s[k] = s[k - 1] + (p[k] - p[k - 1]).norm();
+    length = s.back();
+  }
+  // Arclength of the point of the outline nearest to x.
+  double project(const Eigen::Vector2d& x) const {
+    double best = 1e300, at = 0.0;
+    for (std::size_t k = 0; k + 1 < p.size(); ++k) {
+      const Eigen::Vector2d d = p[k + 1] - p[k];
+      const double l2 = d.squaredNorm();
+      if (l2 == 0.0) continue;
+      const double u = std::clamp((x - p[k]).dot(d) / l2, 0.0, 1.0);
+      const double dist = (p[k] + u * d - x).squaredNorm();
+      if (dist < best) best = dist, at = s[k] + u * std::sqrt(l2);
+    }
+    return at;
+  }
+  Eigen::Vector2d point(double sigma) const {
+    sigma = std::fmod(std::fmod(sigma, length) + length, length);
+    const auto it = std::upper_bound(s.begin(), s.end(), sigma);
+    const std::size_t k = std::min<std::size_t>(
+        static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - s.begin() - 1, 0)), p.size() - 2);
+    const double seg = s[k + 1] - s[k];
+    return seg > 0.0 ? Eigen::Vector2d(p[k] + (sigma - s[k]) / seg * (p[k + 1] - p[k])) : p[k];
+  }
+  // Arclengths of the corners (turning > 20°).
+  std::vector<double> corners() const {
+    std::vector<double> c;
+    const std::size_t n = p.size() - 1;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Eigen::Vector2d a = p[k] - p[(k + n - 1) % n], b = p[k + 1] - p[k];
+      if (a.norm() == 0.0 || b.norm() == 0.0) continue;
+      const double turn = std::atan2(std::abs(cross2(a, b)), a.dot(b));
+      if (turn > 20.0 * 3.14159265358979323846 / 180.0) c.push_back(s[k]);
+    }
+    return c;
+  }
+};
+
+// σ unwrapped to the representative in [ref − L/2, ref + L/2).
+double unwrapNear(double sigma, double ref, double length) {
+  return sigma + length * std::round((ref - sigma) / length);
+}
+
+}  // namespace
+
+OuterPanels panelsAtPose(const HullSection& hull, const OuterPanels& mean,
+                         const Eigen::Vector3d& q) {
+  const OutlineWalk walk(hull);
+  const double L = walk.length;
+  const int np = mean.size();
+  // Mean nodes (q = 0: earth = body frame) as increasing arclengths from the first waterline.
+  std::vector<double> sigma(static_cast<std::size_t>(np) + 1);
+  for (int j = 0; j <= np; ++j) {
+    const Eigen::Vector2d x = j < np ? mean.start_E.col(j) : mean.end_E.col(np - 1);
+    sigma[static_cast<std::size_t>(j)] = walk.project(x);
+    if (j > 0) sigma[j] = unwrapNear(sigma[j], sigma[j - 1], L);
+  }
+  const WettedSurface w = computeWettedSurface(hull, q);
+  if (!w.ok())
+    throw std::invalid_argument("panelsAtPose: the wetted surface at pose (" + formatValue(q[0]) +
+                                ", " + formatValue(q[1]) + ", " + formatValue(q[2]) +
+                                ") is not one piece cutting z = 0 twice: " + w.message);
+  const double c = std::cos(q[2]), s = std::sin(q[2]);
+  auto toBody = [&](const Eigen::Vector2d& x) {
+    const Eigen::Vector2d d = x - q.head<2>();
+    return Eigen::Vector2d(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  };
+  const double first =
+      unwrapNear(walk.project(toBody(w.firstWaterlinePoint_E())), sigma.front(), L);
+  const double last =
+      unwrapNear(walk.project(toBody(w.lastWaterlinePoint_E())), sigma.back(), L);
+  // Knots: the waterline points and the corners strictly inside both the mean and the posed
+  // wetted arcs; a corner inside only one of them is a topology change.
+  std::vector<double> knots{sigma.front()}, moved{first};
+  for (double corner : walk.corners()) {
+    const double k = unwrapNear(corner, 0.5 * (sigma.front() + sigma.back()), L);
+    const bool in_mean = k > sigma.front() && k < sigma.back();
+    const bool in_pose = k > first && k < last;
+    if (in_mean != in_pose)
+      throw std::invalid_argument("panelsAtPose: a hull corner enters or leaves the wetted "
+                                  "surface at pose (" + formatValue(q[0]) + ", " +
+                                  formatValue(q[1]) + ", " + formatValue(q[2]) + ")");
+    if (in_mean) knots.push_back(k), moved.push_back(k);
+  }
+  knots.push_back(sigma.back());
+  moved.push_back(last);
+  std::vector<std::size_t> order(knots.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin() + 1, order.end() - 1,
+            [&](std::size_t a, std::size_t b) { return knots[a] < knots[b]; });
+  std::vector<double> kn, mv;
+  for (std::size_t i : order) kn.push_back(knots[i]), mv.push_back(moved[i]);
+  std::vector<Eigen::Vector2d> nodes_E;
+  Eigen::Matrix2d r;
+  r << c, -s, s, c;
+  for (double sg : sigma) {
+    std::size_t k = 0;
+    while (k + 2 < kn.size() && sg > kn[k + 1]) ++k;
+    const double u = (sg - kn[k]) / (kn[k + 1] - kn[k]);
+    nodes_E.push_back(r * walk.point(mv[k] + u * (mv[k + 1] - mv[k])) + q.head<2>());
+  }
+  nodes_E.front().y() = 0.0;  // the waterline points exactly on z = 0
+  nodes_E.back().y() = 0.0;
+  OuterPanels p;
+  p.start_E.resize(2, np);
+  p.end_E.resize(2, np);
+  p.centre_E.resize(2, np);
+  p.normal_E.resize(2, np);
+  p.length_m.resize(np);
+  p.modes.resize(np, 3);
+  for (int j = 0; j < np; ++j) {
+    const Eigen::Vector2d a = nodes_E[static_cast<std::size_t>(j)];
+    const Eigen::Vector2d b = nodes_E[static_cast<std::size_t>(j) + 1];
+    p.start_E.col(j) = a;
+    p.end_E.col(j) = b;
+    p.centre_E.col(j) = 0.5 * (a + b);
+    p.length_m(j) = (b - a).norm();
+    const Eigen::Vector2d t = (b - a) / p.length_m(j);
+    p.normal_E.col(j) = Eigen::Vector2d(t.y(), -t.x());  // out of the fluid
+    const Eigen::Vector2d rel = p.centre_E.col(j) - q.head<2>();
+    p.modes.row(j) << p.normal_E(0, j), p.normal_E(1, j), cross2(rel, p.normal_E.col(j));
+  }
+  return p;
+}
+
 void HullHydrodynamicsConfig::validate(const std::string& p, ConfigErrors& e) const {
   hull.validate("body.hull", e);
   outer.validate(p, e);

@@ -272,26 +272,46 @@ void OuterFlowModel::placeLid(const std::vector<Eigen::Vector2d>& c) {
   e.throwIfAny();
 }
 
-void OuterFlowModel::assembleRankine() {
-  const int n = panels_.size();
-  rankine_lhs_ = kPi * Eigen::MatrixXd::Identity(n, n);
-  rankine_source_.setZero(n, n);
+namespace {
+
+// πI − D0 and S0 of the Rankine problem on `panels` (D0_ij = ∫_j ∂G0/∂n_Q, S0_ij = ∫_j G0,
+// G0 = ln r − ln r₁, collocation at the panel midpoints).
+void rankineMatrices(const OuterPanels& panels, Eigen::MatrixXd* lhs, Eigen::MatrixXd* source) {
+  const int n = panels.size();
+  *lhs = kPi * Eigen::MatrixXd::Identity(n, n);
+  source->setZero(n, n);
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d p = panels_.centre_E.col(i);
+    const Eigen::Vector2d p = panels.centre_E.col(i);
     const Eigen::Vector2d p_image(p.x(), -p.y());  // ln r₁ = ln|P̄ − Q|
     for (int j = 0; j < n; ++j) {
-      const Eigen::Vector2d a = panels_.start_E.col(j), b = panels_.end_E.col(j),
-                            nn = panels_.normal_E.col(j);
+      const Eigen::Vector2d a = panels.start_E.col(j), b = panels.end_E.col(j),
+                            nn = panels.normal_E.col(j);
       const RankinePanelIntegrals direct = integrateRankinePanel(p, a, b, nn, i == j);
       const RankinePanelIntegrals image = integrateRankinePanel(p_image, a, b, nn, false);
-      rankine_lhs_(i, j) -= direct.dipole - image.dipole;
-      rankine_source_(i, j) = direct.source - image.source;
+      (*lhs)(i, j) -= direct.dipole - image.dipole;
+      (*source)(i, j) = direct.source - image.source;
     }
   }
-  const Eigen::MatrixXd wn = panels_.length_m.asDiagonal() * panels_.modes;  // W N
-  const Eigen::MatrixXd response =
-      rankine_lhs_.partialPivLu().solve(rankine_source_ * panels_.modes);
-  added_mass_inf_ = -config_.density_kgpm3 * wn.transpose() * response;
+}
+
+Eigen::Matrix3d addedMassOf(const OuterPanels& panels, const Eigen::MatrixXd& lhs,
+                            const Eigen::MatrixXd& source, double density) {
+  const Eigen::MatrixXd wn = panels.length_m.asDiagonal() * panels.modes;  // W N
+  const Eigen::MatrixXd response = lhs.partialPivLu().solve(source * panels.modes);
+  return -density * wn.transpose() * response;
+}
+
+}  // namespace
+
+Eigen::Matrix3d rankineAddedMass(const OuterPanels& panels, double density_kgpm3) {
+  Eigen::MatrixXd lhs, source;
+  rankineMatrices(panels, &lhs, &source);
+  return addedMassOf(panels, lhs, source, density_kgpm3);
+}
+
+void OuterFlowModel::assembleRankine() {
+  rankineMatrices(panels_, &rankine_lhs_, &rankine_source_);
+  added_mass_inf_ = addedMassOf(panels_, rankine_lhs_, rankine_source_, config_.density_kgpm3);
 }
 
 void OuterFlowModel::assembleKernels() {

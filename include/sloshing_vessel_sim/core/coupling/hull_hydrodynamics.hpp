@@ -53,6 +53,19 @@ struct HullHydrodynamicsConfig {
   void validate(const std::string& prefix, ConfigErrors& errors) const;
 };
 
+/// The mean panels carried to the body-exact wetted surface at pose q (a building block of the
+/// body-exact instantaneous part and the `exact` memory mode, docs/outer_flow.md §8): the same
+/// number of panels in the same order, each node moved along the hull outline. Arclength σ
+/// along the outline is mapped piecewise linearly with knots at the waterline points (which
+/// move to the instantaneous waterline) and at the outline's corners (turning > 20°, which stay
+/// put), so panels never straddle a corner and the ends lie on z = 0. Modes are about the body
+/// origin o at q, normals out of the fluid. `mean` must be the panels of
+/// meanContour-type resampling of this hull at q = 0 (nodes on the outline).
+/// @throws std::invalid_argument if the wetted surface at q is not one piece cutting z = 0
+///         twice, or a corner enters or leaves the wetted part (topology change).
+OuterPanels panelsAtPose(const HullSection& hull, const OuterPanels& mean,
+                         const Eigen::Vector3d& q);
+
 class HullHydrodynamics : public AcceleratedLoad {
  public:
   /// `waves` (not owned, may be null = calm) must outlive this object; sea-state changes made

@@ -127,6 +127,12 @@ struct OuterPanels {
 OuterPanels makeOuterPanels(const std::vector<Eigen::Vector2d>& contour_E,
                             const OuterFlowConfig& config);
 
+/// Infinite-frequency added mass A∞ = −ρ Nᵀ W (πI − D0)⁻¹ S0 N of a panel set (the Rankine
+/// problem φ = 0 on z = 0, constant panels, collocation at the midpoints), about the point
+/// the panels' modes were built for [kg/m, kg, kg m²/m]. OuterFlowModel's plain A∞ is this
+/// for its mean panels; used for panels of the body-exact instantaneous surface.
+Eigen::Matrix3d rankineAddedMass(const OuterPanels& panels, double density_kgpm3);
+
 /// Rankine integrals over one straight panel [a, b] with unit normal n (out of the fluid):
 /// source = ∫ ln|P−Q| dS_Q, dipole = ∫ ∂ln|P−Q|/∂n_Q dS_Q (= 0 for P on the panel itself,
 /// the principal value). Exact formulas (docs/outer_flow.md §3).
