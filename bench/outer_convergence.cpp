@@ -1,8 +1,8 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 // Panel convergence of the mean-position outer flow (docs/outer_flow.md §5.1, §7): forced heave
 // and sway of the box B = 2 m, T = 1 m at ω²B/2g = 0.5135 (56 steps of Δt = 0.05 s per period,
-// T_mem = 15 s with the uniform tail), added mass a and damping b by the least-squares Fourier
-// fit of test/core/test_outer_flow.cpp (ramp 3 periods, 14 periods, analysis over the last 2).
+// T_mem = 15 s with the uniform tail), added mass a and damping b from svs::radiationImpedance
+// (forced run: ramp 3 periods, 14 periods, least-squares Fourier fit over the last 2).
 // N ≈ 10, 20, 40, 80, 160 panels (max_panel_length_m = 4 m / N; the box gives 11 for "10").
 // Prints a, b, their change relative to the finest mesh and relative to a Richardson limit
 // (from the last three meshes), and the smallest N whose a and b (heave and sway) are
@@ -21,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-#include "sloshing_vessel_sim/core/diagnostics/record_statistics.hpp"
+#include "sloshing_vessel_sim/core/coupling/hydrodynamic_coefficients.hpp"
 #include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
 
 namespace {
@@ -31,58 +31,20 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kRho = 1025.0;
 constexpr double kB = 2.0, kT = 1.0;
 
-/// Smooth ramp r(u) = u − sin(2πu)/(2π) on [0, 1] (r, r′, r″ continuous), as in the test.
-struct Motion {
-  double amplitude, omega, ramp_s;
-  void eval(double t, double& x, double& a) const {
-    double r = 1.0, r1 = 0.0, r2 = 0.0;
-    if (t < ramp_s) {
-      const double u = t / ramp_s;
-      r = u - std::sin(2 * kPi * u) / (2 * kPi);
-      r1 = (1 - std::cos(2 * kPi * u)) / ramp_s;
-      r2 = 2 * kPi * std::sin(2 * kPi * u) / (ramp_s * ramp_s);
-    }
-    const double s = std::sin(omega * t), c = std::cos(omega * t);
-    x = amplitude * r * s;
-    a = amplitude * (r2 * s + 2 * r1 * omega * c - r * omega * omega * s);
-  }
-};
-
 struct Coefficients {
   double a = 0, b = 0;  // a/(ρBT), b/(ρBTω)
 };
 
+// The forced-run protocol of svs::radiationImpedance (ramp 3 periods, 14 periods, fit over the
+// last 2), at ω = 2π/(steps_per_period Δt); its wall time is added to wall_s.
 Coefficients runHarmonic(const std::shared_ptr<const svs::OuterFlowModel>& model, int mode,
                          int steps_per_period, double& wall_s) {
-  const int ramp_periods = 3, total_periods = 14, analysis_periods = 2;
-  const double dt = model->config().time_step_s;
-  const double omega = 2 * kPi / (steps_per_period * dt);
-  const Motion mo{0.01, omega, ramp_periods * steps_per_period * dt};
-  svs::OuterFlowStepper st(model);
-  const int nsteps = total_periods * steps_per_period;
-  const int first = nsteps - analysis_periods * steps_per_period;
-  std::vector<double> times;
-  for (int s = first; s <= nsteps; ++s) times.push_back(s * dt);
-  // y ≈ c0 + c1 τ + c2 τ² + Re[ŷ e^{iωt}] (the polynomial absorbs the slow start transient).
-  const svs::HarmonicAnalysis h(times, omega, 2);
-  std::vector<double> fs, xs;
+  const double omega = 2 * kPi / (steps_per_period * model->config().time_step_s);
   const auto t0 = std::chrono::steady_clock::now();
-  for (int s = 1; s <= nsteps; ++s) {
-    double x, a;
-    mo.eval(s * dt, x, a);
-    Eigen::Vector3d acc = Eigen::Vector3d::Zero();
-    acc(mode) = a;
-    const double f = st.advance(acc)(mode);
-    if (s >= first) {
-      fs.push_back(f);
-      xs.push_back(x);
-    }
-  }
+  const cd z = svs::radiationImpedance(model, mode, omega)[mode];  // ω²a − iωb
   wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const cd ratio = h.amplitude(fs) / h.amplitude(xs);
   const double area = kB * kT;
-  return {ratio.real() / (omega * omega) / (kRho * area),
-          -ratio.imag() / omega / (kRho * area * omega)};
+  return {z.real() / (omega * omega) / (kRho * area), -z.imag() / omega / (kRho * area * omega)};
 }
 
 }  // namespace

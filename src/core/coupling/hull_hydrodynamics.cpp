@@ -167,26 +167,7 @@ OuterPanels panelsAtPose(const HullSection& hull, const OuterPanels& mean,
   }
   nodes_E.front().y() = 0.0;  // the waterline points exactly on z = 0
   nodes_E.back().y() = 0.0;
-  OuterPanels p;
-  p.start_E.resize(2, np);
-  p.end_E.resize(2, np);
-  p.centre_E.resize(2, np);
-  p.normal_E.resize(2, np);
-  p.length_m.resize(np);
-  p.modes.resize(np, 3);
-  for (int j = 0; j < np; ++j) {
-    const Eigen::Vector2d a = nodes_E[static_cast<std::size_t>(j)];
-    const Eigen::Vector2d b = nodes_E[static_cast<std::size_t>(j) + 1];
-    p.start_E.col(j) = a;
-    p.end_E.col(j) = b;
-    p.centre_E.col(j) = 0.5 * (a + b);
-    p.length_m(j) = (b - a).norm();
-    const Eigen::Vector2d t = (b - a) / p.length_m(j);
-    p.normal_E.col(j) = Eigen::Vector2d(t.y(), -t.x());  // out of the fluid
-    const Eigen::Vector2d rel = p.centre_E.col(j) - q.head<2>();
-    p.modes.row(j) << p.normal_E(0, j), p.normal_E(1, j), cross2(rel, p.normal_E.col(j));
-  }
-  return p;
+  return panelsFromNodes(nodes_E, q.head<2>());
 }
 
 void HullHydrodynamicsConfig::validate(const std::string& p, ConfigErrors& e) const {

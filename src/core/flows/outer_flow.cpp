@@ -106,7 +106,14 @@ OuterPanels makeOuterPanels(const std::vector<Eigen::Vector2d>& c, const OuterFl
       ends.push_back(node(m + 1));
     }
   }
-  const int np = static_cast<int>(starts.size());
+  std::vector<Eigen::Vector2d> nodes = starts;
+  nodes.push_back(ends.back());
+  return panelsFromNodes(nodes, Eigen::Vector2d::Zero());
+}
+
+OuterPanels panelsFromNodes(const std::vector<Eigen::Vector2d>& nodes_E,
+                            const Eigen::Vector2d& origin_E) {
+  const int np = static_cast<int>(nodes_E.size()) - 1;
   OuterPanels p;
   p.start_E.resize(2, np);
   p.end_E.resize(2, np);
@@ -115,14 +122,16 @@ OuterPanels makeOuterPanels(const std::vector<Eigen::Vector2d>& c, const OuterFl
   p.length_m.resize(np);
   p.modes.resize(np, 3);
   for (int j = 0; j < np; ++j) {
-    p.start_E.col(j) = starts[j];
-    p.end_E.col(j) = ends[j];
-    p.centre_E.col(j) = 0.5 * (starts[j] + ends[j]);
-    const Eigen::Vector2d d = ends[j] - starts[j];
+    const Eigen::Vector2d a = nodes_E[static_cast<std::size_t>(j)];
+    const Eigen::Vector2d b = nodes_E[static_cast<std::size_t>(j) + 1];
+    p.start_E.col(j) = a;
+    p.end_E.col(j) = b;
+    p.centre_E.col(j) = 0.5 * (a + b);
+    const Eigen::Vector2d d = b - a;
     p.length_m(j) = d.norm();
     const Eigen::Vector2d t = d / p.length_m(j);
     p.normal_E.col(j) = Eigen::Vector2d(t.y(), -t.x());  // out of the fluid
-    const double y = p.centre_E(0, j), z = p.centre_E(1, j);
+    const double y = p.centre_E(0, j) - origin_E.x(), z = p.centre_E(1, j) - origin_E.y();
     const double ny = p.normal_E(0, j), nz = p.normal_E(1, j);
     p.modes.row(j) << ny, nz, y * nz - z * ny;
   }

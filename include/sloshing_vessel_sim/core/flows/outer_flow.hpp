@@ -127,6 +127,11 @@ struct OuterPanels {
 OuterPanels makeOuterPanels(const std::vector<Eigen::Vector2d>& contour_E,
                             const OuterFlowConfig& config);
 
+/// Panels between consecutive `nodes_E` (N + 1 nodes, fluid-on-the-left order), modes about
+/// `origin_E` (the body origin o in the earth frame). makeOuterPanels() ends here.
+OuterPanels panelsFromNodes(const std::vector<Eigen::Vector2d>& nodes_E,
+                            const Eigen::Vector2d& origin_E);
+
 /// Infinite-frequency added mass A∞ = −ρ Nᵀ W (πI − D0)⁻¹ S0 N of a panel set (the Rankine
 /// problem φ = 0 on z = 0, constant panels, collocation at the midpoints), about the point
 /// the panels' modes were built for [kg/m, kg, kg m²/m]. OuterFlowModel's plain A∞ is this
