@@ -97,17 +97,13 @@ void attachSea(CoupledSimulation* sim, HullHydrodynamics* hydro, bool waves) {
 
 // Excitation (F_y, F_z, M_o) on the fixed section in `waves` (regular, amplitude A):
 // Froude–Krylov (linear) + diffraction, complex amplitudes at ω.
-Eigen::Vector3cd waveExcitation(const HullHydrodynamicsConfig& config,
+// On the outer-flow model of `hydro` (built for `config`), which is not rebuilt.
+Eigen::Vector3cd waveExcitation(const HullHydrodynamics& hydro,
+                                const HullHydrodynamicsConfig& config,
                                 const IncidentWaveField& waves, double omega) {
-  const HullHydrodynamics hydro(config, nullptr);
   return 0.5 * waves.activeConfig().height_m *
          svs::waveExcitation(config, hydro.sharedOuterModel(), omega,
                              waves.activeConfig().direction);
-}
-
-std::complex<double> heaveExcitation(const HullHydrodynamicsConfig& config,
-                                     const IncidentWaveField& waves, double omega) {
-  return waveExcitation(config, waves, omega)[1];
 }
 
 struct DecayMeasurement {
@@ -379,11 +375,10 @@ TEST(HullHydrodynamics, HeaveResponseInRegularWavesMatchesTheLinearPrediction) {
   const int steps = static_cast<int>(std::lround(16 * period / kDt));
   const double fit_from = steps * kDt - 3 * period;
 
-  const std::complex<double> f_exc =
-      heaveExcitation(boxHydro(), waves, omega);
   // Free body: heave from the coupled run; sway and roll held by stiff springs (they do not
   // enter the heave equation of a symmetric section at first order).
   HullHydrodynamics hydro(boxHydro(), &waves);
+  const std::complex<double> f_exc = waveExcitation(hydro, boxHydro(), waves, omega)[1];
   CoupledSimulation sim(boxBody(), {}, kG, CouplingConfig());
   attachSea(&sim, &hydro, true);
   sim.addLoad("springs", [](double, const PlanarMotion& mo) {
@@ -449,7 +444,7 @@ Eigen::Vector3cd swayRollResponse(double period, Eigen::Vector3cd* predicted) {
     }
   }
   const HarmonicAnalysis fit(ts, omega, 2);
-  const Eigen::Vector3cd f = waveExcitation(boxHydro(), waves, omega);
+  const Eigen::Vector3cd f = waveExcitation(hydro, boxHydro(), waves, omega);
   const Eigen::Vector3cd zy = radiationImpedance(hydro, 0, omega);
   const Eigen::Vector3cd zr = radiationImpedance(hydro, 2, omega);
   const RigidBody body(boxBody(), kG);
@@ -548,7 +543,7 @@ TEST(HullHydrodynamics, BargeWithALargeTankHeavesLikeARigidBodyOfTheSameMass) {
   const std::complex<double> z = harmonicAmplitude(ts, zs, omega);
   const double m = kRho * 3.0 * 0.6, c33 = kRho * kG * 3.0;
   const std::pair<double, double> ab = radiationCoefficients(hydro, 1, omega);
-  const std::complex<double> f3 = heaveExcitation(hc, waves, omega);
+  const std::complex<double> f3 = waveExcitation(hydro, hc, waves, omega)[1];
   const std::complex<double> predicted =
       f3 / std::complex<double>(c33 - omega * omega * (m + ab.first), omega * ab.second);
   const CouplingStatistics& st = sim.statistics();
