@@ -14,6 +14,11 @@
 //                           each) per step, which a long run pays.
 //   BM_OuterStepSingle/N/K  BM_OuterStep with memory_precision kSingle.
 //   BM_OuterSetup/N/K       OuterFlowModel construction (Rankine matrices, LU, memory kernels).
+//   BM_ExactStep/N/K        one step of the `exact` memory mode (ExactOuterFlow) of the same
+//                           box in harmonic sway (the panels translated with the body), after
+//                           K warm-up steps: Rankine assembly + LU on S(t), the lag-0 kernels,
+//                           and the memory over the K stored surfaces by direct kernel
+//                           evaluation (counter kernel_evals per step).
 //
 // Counters: panels, memory_steps (K), kernel_MB (W^D and W^S streamed per step: 2 N² K values),
 // RTF (real-time factor Δt / step time), tail_terms (mean number of uniform-tail terms per
@@ -30,6 +35,7 @@
 #include <utility>
 #include <vector>
 
+#include "sloshing_vessel_sim/core/flows/exact_outer_flow.hpp"
 #include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
 
 namespace {
@@ -174,6 +180,50 @@ void BM_OuterSetup(benchmark::State& state) {
 }
 BENCHMARK(BM_OuterSetup)
     ->ArgsProduct({{20, 40, 80}, {100, 200, 400}})
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", minimum);
+
+// The mean panels of the box translated by the sway y (the body-exact surface of a box in sway).
+svs::OuterPanels swayedPanels(const svs::OuterPanels& mean, double y) {
+  std::vector<Eigen::Vector2d> nodes;
+  for (int j = 0; j < mean.size(); ++j) nodes.emplace_back(mean.start_E.col(j));
+  nodes.emplace_back(mean.end_E.col(mean.size() - 1));
+  for (auto& x : nodes) x.x() += y;
+  return svs::panelsFromNodes(nodes, Eigen::Vector2d(y, 0.0));
+}
+
+void BM_ExactStep(benchmark::State& state) {
+  const int panels = static_cast<int>(state.range(0)), K = static_cast<int>(state.range(1));
+  const svs::OuterFlowConfig c = benchConfig(panels, K, false);
+  const svs::OuterPanels mean = svs::makeOuterPanels(box(), c);
+  svs::ExactOuterFlow flow(c, mean.size());
+  const double w = 2 * kPi / kPeriod;
+  auto step = [&]() {
+    const double t = flow.time() + kDt;
+    const svs::OuterPanels p = swayedPanels(mean, 0.05 * std::sin(w * t));
+    const Eigen::Vector3d v(0.05 * w * std::cos(w * t), 0.0, 0.0);
+    return flow.advance(p, p.modes * v).total;
+  };
+  while (flow.steps() < K) step();
+  for (auto _ : state) {
+    const Eigen::Vector3d f = step();
+    benchmark::DoNotOptimize(f.data());
+  }
+  std::size_t evals = 0;  // kernel evaluations of one step: lag 0 and lags 1 … K
+  for (int k = 0; k <= K; ++k) evals += svs::lagSamples(c, k).size();
+  evals *= static_cast<std::size_t>(mean.size()) * (mean.size() * c.space_gauss_points + 2);
+  state.counters["panels"] = mean.size();
+  state.counters["memory_steps"] = K;
+  state.counters["kernel_evals"] = static_cast<double>(evals);
+  state.counters["ns_per_eval"] = benchmark::Counter(
+      static_cast<double>(evals) * static_cast<double>(state.iterations()) * 1e-9,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["RTF"] = benchmark::Counter(kDt * static_cast<double>(state.iterations()),
+                                             benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ExactStep)
+    ->ArgsProduct({{10, 20, 40}, {25, 50, 100}})
+    ->Args({40, 200})
     ->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", minimum);
 

@@ -32,7 +32,7 @@ int runHydroTable(const HydroTableRequest& r, std::ostream& out, std::ostream& s
   try {
     auto params = YamlParamSource::fromFile(r.scenario_path);
     for (const auto& o : r.overrides) params.applyOverride(o);
-    scenario = loadScenarioConfig(params);
+    scenario = loadScenarioConfig(params, ScenarioUse::kForcedMotionTable);
     if (!scenario.vessel.outer_flow_enabled)
       errors.push_back("outer_flow.enabled: value false; the hydro table needs the outer flow "
                        "(true) and body.hull");
@@ -49,6 +49,37 @@ int runHydroTable(const HydroTableRequest& r, std::ostream& out, std::ostream& s
       periods.push_back(p);
   }
   if (r.periods.empty()) errors.push_back("period: no periods given (--values or --range)");
+  const bool exact = scenario.vessel.outer_flow_memory == "exact";
+  Eigen::Vector3d amplitudes = Eigen::Vector3d::Zero();
+  if (exact && scenario.vessel.sea.outer.irregular_frequency_removal != IrregularFrequencyRemoval::kNone)
+    errors.push_back("outer_flow.irregular_frequency_removal: outer_flow.memory: exact supports "
+                     "'none' only in this version (the lid at the instantaneous pose is not built)");
+  if (exact && r.amplitudes.empty())
+    errors.push_back("--amplitudes: outer_flow.memory: exact needs the forced amplitudes Y,Z,R "
+                     "[m, m, rad]");
+  if (!exact && !r.amplitudes.empty())
+    errors.push_back("--amplitudes: '" + r.amplitudes +
+                     "' applies to outer_flow.memory: exact only (mean_position is linear)");
+  if (exact && !r.amplitudes.empty()) {
+    std::stringstream ss(r.amplitudes);
+    std::string item;
+    int k = 0;
+    const char* names[3] = {"sway", "heave", "roll"};
+    const double upper[3] = {100.0, 100.0, 1.0};
+    while (std::getline(ss, item, ',')) {
+      char* end = nullptr;
+      const double a = std::strtod(item.c_str(), &end);
+      if (k < 3 && (end == item.c_str() || *end != '\0' || !(a > 0.0) || !(a <= upper[k])))
+        errors.push_back(std::string("--amplitudes: ") + names[k] + " value '" + item +
+                         "' is outside the allowed range (0, " + formatValue(upper[k]) +
+                         (k == 2 ? "] rad" : "] m"));
+      else if (k < 3)
+        amplitudes[k] = a;
+      ++k;
+    }
+    if (k != 3)
+      errors.push_back("--amplitudes: '" + r.amplitudes + "' must be three values Y,Z,R");
+  }
   if (!errors.empty()) {
     status << ConfigError(errors).what() << "\n";
     return 2;
@@ -57,11 +88,13 @@ int runHydroTable(const HydroTableRequest& r, std::ostream& out, std::ostream& s
   const int direction = scenario.waves.direction;
 
   // 2. One model, the periods on a small pool of threads (the model is read-only).
-  const auto model = HullHydrodynamics(config, nullptr).sharedOuterModel();
+  const HullHydrodynamics sea(config, nullptr);
+  const auto model = sea.sharedOuterModel();
   status << "hydro: model of " << model->panelCount() << " hull panels ("
          << model->systemSize() - model->panelCount() << " lid), " << model->memorySteps()
          << " memory steps, built in " << std::setprecision(3) << model->setupSeconds()
-         << " s\n";
+         << " s" << (exact ? "; memory mode exact (forced runs on the body-exact surface)" : "")
+         << "\n";
   std::vector<HydrodynamicCoefficients> rows(periods.size());
   std::vector<std::string> failures(periods.size());
   const int jobs = r.jobs > 0 ? r.jobs : std::max(1u, std::thread::hardware_concurrency());
@@ -71,7 +104,20 @@ int runHydroTable(const HydroTableRequest& r, std::ostream& out, std::ostream& s
   const auto worker = [&]() {
     for (std::size_t i = next++; i < periods.size(); i = next++) {
       try {
-        rows[i] = hydrodynamicCoefficients(config, model, 2 * kPi / periods[i], direction);
+        const double w = 2 * kPi / periods[i];
+        if (exact) {
+          HydrodynamicCoefficients& c = rows[i];
+          c.omega_rad_s = w;
+          for (int k = 0; k < 3; ++k) {
+            const Eigen::Vector3cd z =
+                exactRadiationImpedance(sea.hull(), config.outer, k, w, amplitudes[k]).impedance;
+            c.added_mass.col(k) = z.real() / (w * w);
+            c.damping.col(k) = -z.imag() / w;
+          }
+          c.excitation = waveExcitation(config, model, w, direction);
+        } else {
+          rows[i] = hydrodynamicCoefficients(config, model, w, direction);
+        }
       } catch (const std::exception& e) {
         failures[i] = e.what();
       }

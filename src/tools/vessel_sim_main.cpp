@@ -6,7 +6,8 @@
 //   vessel_sim sweep SCENARIO.yaml --param dotted.key (--values a,b,c | --range start:stop:count)
 //                    [--jobs N] [--out DIR] [--duration S] [--set dotted.key=value]...
 //   vessel_sim hydro SCENARIO.yaml (--values T1,T2,... | --range start:stop:count) [--jobs N]
-//                    [--out DIR] [--set dotted.key=value]...   (periods [s] -> DIR/hydro.csv)
+//                    [--amplitudes Y,Z,R] [--out DIR] [--set dotted.key=value]...
+//                    (periods [s] -> DIR/hydro.csv; --amplitudes for outer_flow.memory: exact)
 //
 // Exit codes: 0 success, 1 runtime failure, 2 bad usage or invalid scenario.
 #include <unistd.h>
@@ -33,11 +34,13 @@ constexpr const char* kUsage =
     "start:stop:count)\n"
     "                   [--jobs N] [--out DIR] [--duration S] [--set dotted.key=value]...\n"
     "  vessel_sim hydro SCENARIO.yaml (--values T1,T2,... | --range start:stop:count) [--jobs N]\n"
-    "                   [--out DIR] [--set dotted.key=value]...   (wave periods [s])\n";
+    "                   [--amplitudes Y,Z,R] [--out DIR] [--set dotted.key=value]...\n"
+    "                   (wave periods [s]; --amplitudes [m, m, rad] of the forced sway, heave\n"
+    "                   and roll, required with outer_flow.memory: exact)\n";
 
 struct Args {
   std::string command, scenario, out_dir = "out";
-  std::string param, values, range;
+  std::string param, values, range, amplitudes;
   int jobs = 0;
   std::vector<std::string> overrides;
   bool ok = true;
@@ -69,6 +72,8 @@ Args parseArgs(int argc, char** argv) {
       a.values = argv[++i];
     } else if (flag == "--range" && has_value && (a.command == "sweep" || a.command == "hydro")) {
       a.range = argv[++i];
+    } else if (flag == "--amplitudes" && has_value && a.command == "hydro") {
+      a.amplitudes = argv[++i];
     } else if (flag == "--jobs" && has_value && (a.command == "sweep" || a.command == "hydro")) {
       const std::string v = argv[++i];
       a.jobs = v.find_first_not_of("0123456789") == std::string::npos && !v.empty() && v.size() < 5
@@ -129,6 +134,7 @@ int main(int argc, char** argv) {
     req.overrides = args.overrides;
     req.jobs = args.jobs;
     req.out_dir = args.out_dir == "out" ? "out/hydro" : args.out_dir;
+    req.amplitudes = args.amplitudes;
     std::string error;
     if (!svs::parseSweepValues(args.values, args.range, &req.periods, &error)) {
       std::cerr << "vessel_sim: " << error << "\n" << kUsage;

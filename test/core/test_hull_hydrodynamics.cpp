@@ -632,7 +632,7 @@ TEST(HullHydrodynamics, CoefficientTableObeysHaskindAndReciprocity) {
 }
 
 TEST(HullHydrodynamics, PanelsAtPoseFollowTheBodyExactWettedSurface) {
-  // The building block of the body-exact instantaneous part (docs/outer_flow.md §8): the mean
+  // The building block of the body-exact instantaneous part (docs/outer_flow.md §9): the mean
   // panels carried to the wetted surface at pose q.
   const HullHydrodynamics hydro(boxHydro(), nullptr);
   const OuterPanels& mean = hydro.outerModel().panels();

@@ -75,7 +75,7 @@ outer_flow: {enabled: true, memory: exact, memory_length: 0.01, density: 0, max_
   } catch (const ConfigError& e) {
     const std::string all = e.what();
     for (const char* msg :
-         {"outer_flow.memory: value 'exact' is not available in this version",
+         {"outer_flow.memory: value 'exact' runs forced-motion tables only in this version",
           "outer_flow.memory_length: value 0.01 is outside the allowed range [0.05, 100000]",
           "outer_flow.density: value 0 is outside the allowed range [1, 20000] kg/m^3",
           "outer_flow.max_panel_length: value -1 is outside the allowed range (0, 1000] m",
@@ -231,6 +231,73 @@ TEST(RunnerCli, HydroTableWritesTheCoefficientsAndRefusesBadInput) {
     EXPECT_NEAR(v[21 + 2 * j], std::arg(c.excitation[j]), 1e-8);
   }
   EXPECT_GT(c.added_mass(1, 1), 0.5 * 1025.0 * 2.0);  // a33 of the B/T = 2 box ≈ 0.82 ρBT
+}
+
+// Reads the one data row of DIR/hydro.csv.
+std::vector<double> hydroRow(const std::string& dir) {
+  const std::string csv = readFile(dir + "/hydro.csv");
+  std::istringstream row(csv.substr(csv.find('\n') + 1));
+  std::vector<double> v;
+  for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
+  return v;
+}
+
+TEST(RunnerCli, HydroTableInTheExactMemoryMode) {
+  const std::string dir = tempDir("hydro_exact");
+  const std::string base = std::string(SVS_VESSEL_SIM) + " hydro " SVS_SOURCE_DIR
+                           "/config/validation_box.yaml --values 2.5 --jobs 1 "
+                           "--set outer_flow.memory_length=4 --set outer_flow.max_panel_length=0.4 "
+                           "--set simulation.time_step=0.1 --set output.interval=0.1 ";
+  auto run = [&](const std::string& args, const std::string& out) {
+    const int rc = std::system((base + args + " --out " + dir + "/" + out + " >/dev/null 2>" +
+                                dir + "/" + out + ".err").c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  };
+  // Refusals: exact without amplitudes or with the lid, amplitudes for the linear mode, bad
+  // amplitudes; and exact in a time-domain run.
+  EXPECT_EQ(run("--set outer_flow.memory=exact", "no_amp"), 2);
+  EXPECT_NE(readFile(dir + "/no_amp.err").find("--amplitudes: outer_flow.memory: exact needs"),
+            std::string::npos);
+  EXPECT_NE(readFile(dir + "/no_amp.err")
+                .find("outer_flow.irregular_frequency_removal: outer_flow.memory: exact supports "
+                      "'none' only"),
+            std::string::npos);
+  EXPECT_EQ(run("--amplitudes 0.01,0.01,0.01", "mean_amp"), 2);
+  EXPECT_NE(readFile(dir + "/mean_amp.err").find("applies to outer_flow.memory: exact only"),
+            std::string::npos);
+  EXPECT_EQ(run("--set outer_flow.memory=exact --set outer_flow.irregular_frequency_removal=none "
+                "--amplitudes 0.01,-1,2",
+                "bad_amp"),
+            2);
+  const std::string bad = readFile(dir + "/bad_amp.err");
+  EXPECT_NE(bad.find("--amplitudes: heave value '-1' is outside the allowed range (0, 100] m"),
+            std::string::npos) << bad;
+  EXPECT_NE(bad.find("--amplitudes: roll value '2' is outside the allowed range (0, 1] rad"),
+            std::string::npos) << bad;
+  EXPECT_FALSE(exists(dir + "/bad_amp"));
+  const int rc = std::system((std::string(SVS_VESSEL_SIM) + " check " SVS_SOURCE_DIR
+                              "/config/validation_box.yaml --set outer_flow.memory=exact 2>" +
+                              dir + "/check.err").c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
+  EXPECT_NE(readFile(dir + "/check.err")
+                .find("outer_flow.memory: value 'exact' runs forced-motion tables only"),
+            std::string::npos);
+  // Small amplitudes: the exact table is the mean one within 1 % (a_jj, b_jj), and the
+  // excitation (fixed body) is the same.
+  ASSERT_EQ(run("--set outer_flow.irregular_frequency_removal=none", "mean"), 0);
+  ASSERT_EQ(run("--set outer_flow.irregular_frequency_removal=none --set outer_flow.memory=exact "
+                "--amplitudes 0.01,0.01,0.01",
+                "exact"),
+            0);
+  const std::vector<double> m = hydroRow(dir + "/mean"), e = hydroRow(dir + "/exact");
+  ASSERT_EQ(m.size(), 26u);
+  ASSERT_EQ(e.size(), 26u);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR(e[2 + 4 * j], m[2 + 4 * j], 0.01 * std::abs(m[2 + 4 * j])) << "a" << j;
+    EXPECT_NEAR(e[11 + 4 * j], m[11 + 4 * j], 0.01 * std::abs(m[11 + 4 * j])) << "b" << j;
+    EXPECT_NEAR(e[20 + 2 * j], m[20 + 2 * j], 1e-9 * std::abs(m[21])) << "F" << j;
+  }
 }
 
 TEST(RunnerCli, SameScenarioAndSeedReproduceIdenticalCsv) {

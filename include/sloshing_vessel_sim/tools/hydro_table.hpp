@@ -11,7 +11,10 @@
 /// metre of section; F_j the excitation per metre of wave amplitude, phase in rad of
 /// F e^{iωt} against the wave elevation at y = 0; the wave direction is `waves.direction`).
 /// The scenario's `body.hull`, `outer_flow.*` and `simulation.time_step` define the model;
-/// `outer_flow.enabled` must be true.
+/// `outer_flow.enabled` must be true. With `outer_flow.memory: exact` (and
+/// `irregular_frequency_removal: none`) a_jk and b_jk come from forced runs of the body-exact
+/// mode (exactRadiationImpedance()) at the requested amplitudes, the first harmonic of the load
+/// over that of the motion; F_j is the fixed body's, the same in both modes.
 #pragma once
 
 #include <ostream>
@@ -25,6 +28,9 @@ struct HydroTableRequest {
   std::vector<std::string> overrides;  ///< --set, applied before the model is built
   std::vector<std::string> periods;    ///< wave periods [s] (YAML scalars)
   int jobs = 0;                        ///< worker threads; 0 = all cores
+  /// "Y,Z,R": forced sway and heave amplitudes [m] and roll [rad], each in (0, 100] (roll
+  /// (0, 1]); required with outer_flow.memory: exact, refused otherwise.
+  std::string amplitudes;
   std::string out_dir = "out/hydro";
 };
 

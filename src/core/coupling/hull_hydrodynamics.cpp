@@ -19,6 +19,8 @@ const HullHydrodynamicsConfig& validated(const HullHydrodynamicsConfig& c) {
   return c;
 }
 
+}  // namespace
+
 std::vector<Eigen::Vector2d> meanContour(const HullSection& hull, const OuterFlowConfig& cfg) {
   const WettedSurface w = computeWettedSurface(hull, Eigen::Vector3d::Zero());
   if (!w.ok())
@@ -49,7 +51,6 @@ std::vector<Eigen::Vector2d> meanContour(const HullSection& hull, const OuterFlo
   return out;
 }
 
-}  // namespace
 
 namespace {
 

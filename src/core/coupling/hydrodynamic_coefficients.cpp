@@ -2,6 +2,7 @@
 #include "sloshing_vessel_sim/core/coupling/hydrodynamic_coefficients.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -39,6 +40,23 @@ Eigen::Vector3cd fitColumns(const std::vector<double>& t, const std::vector<doub
 
 }  // namespace
 
+// The forced motion x = X r(t/T_r) sin ωt of radiationImpedance() with its velocity and
+// acceleration (unit amplitude).
+struct ForcedMotion {
+  double omega, ramp_time;
+  void at(double t, double* x, double* v, double* a) const {
+    const double u = std::min(1.0, t / ramp_time);
+    const bool ramp = t < ramp_time;
+    const double r = ramp ? u - std::sin(2 * kPi * u) / (2 * kPi) : 1.0;
+    const double r1 = ramp ? (1 - std::cos(2 * kPi * u)) / ramp_time : 0.0;
+    const double r2 = ramp ? 2 * kPi * std::sin(2 * kPi * u) / (ramp_time * ramp_time) : 0.0;
+    const double s = std::sin(omega * t), c = std::cos(omega * t);
+    *x = r * s;
+    *v = r1 * s + r * omega * c;
+    *a = r2 * s + 2 * r1 * omega * c - r * omega * omega * s;
+  }
+};
+
 Eigen::Vector3cd radiationImpedance(const std::shared_ptr<const OuterFlowModel>& model, int mode,
                                     double omega, const ForcedRunOptions& options) {
   if (mode < 0 || mode > 2)
@@ -50,25 +68,80 @@ Eigen::Vector3cd radiationImpedance(const std::shared_ptr<const OuterFlowModel>&
   const double period = 2 * kPi / omega, tr = options.ramp_periods * period;
   const int steps = static_cast<int>(std::ceil(options.total_periods * period / dt));
   const double fit_from = steps * dt - options.fit_periods * period;
+  const ForcedMotion motion{omega, tr};
   std::vector<double> ts, xs;
   std::vector<double> fs[3];
   for (int n = 1; n <= steps; ++n) {
-    const double t = n * dt, u = std::min(1.0, t / tr);
-    const double r = t < tr ? u - std::sin(2 * kPi * u) / (2 * kPi) : 1.0;
-    const double r1 = t < tr ? (1 - std::cos(2 * kPi * u)) / tr : 0.0;
-    const double r2 = t < tr ? 2 * kPi * std::sin(2 * kPi * u) / (tr * tr) : 0.0;
-    const double s = std::sin(omega * t), c = std::cos(omega * t);
+    const double t = n * dt;
+    double x, v;
     Eigen::Vector3d acc = Eigen::Vector3d::Zero();
-    acc[mode] = r2 * s + 2 * r1 * omega * c - r * omega * omega * s;  // unit amplitude
+    motion.at(t, &x, &v, &acc[mode]);  // unit amplitude
     const Eigen::Vector3d f = stepper.advance(acc);
     if (t >= fit_from) {
       ts.push_back(t);
-      xs.push_back(r * s);
+      xs.push_back(x);
       for (int j = 0; j < 3; ++j) fs[j].push_back(f[j]);
     }
   }
   const std::complex<double> x = HarmonicAnalysis(ts, omega, 2).amplitude(xs);
   return fitColumns(ts, fs, omega) / x;
+}
+
+ExactForcedRun exactRadiationImpedance(const HullSection& hull, const OuterFlowConfig& outer,
+                                       int mode, double omega, double amplitude,
+                                       const ForcedRunOptions& options,
+                                       const ExactOuterFlowOptions& exact) {
+  if (mode < 0 || mode > 2)
+    throw std::invalid_argument("exactRadiationImpedance: mode " + std::to_string(mode) +
+                                " is not 0 (sway), 1 (heave) or 2 (roll)");
+  if (!(amplitude > 0.0) || !std::isfinite(amplitude))
+    throw std::invalid_argument("exactRadiationImpedance: amplitude " + formatValue(amplitude) +
+                                " must be positive");
+  checkRun(omega, options);
+  const OuterPanels mean = makeOuterPanels(meanContour(hull, outer), outer);
+  ExactOuterFlow flow(outer, mean.size(), exact);
+  const double dt = outer.time_step_s;
+  const double period = 2 * kPi / omega;
+  const ForcedMotion motion{omega, options.ramp_periods * period};
+  const int steps = static_cast<int>(std::ceil(options.total_periods * period / dt));
+  const double fit_from = steps * dt - options.fit_periods * period;
+  std::vector<double> ts, xs;
+  std::vector<double> fs[3];
+  ExactForcedRun run;
+  double seconds = 0.0;
+  for (int n = 1; n <= steps; ++n) {
+    const double t = n * dt;
+    double x, v, a;
+    motion.at(t, &x, &v, &a);
+    Eigen::Vector3d q = Eigen::Vector3d::Zero(), qd = Eigen::Vector3d::Zero();
+    q[mode] = amplitude * x;
+    qd[mode] = amplitude * v;
+    const OuterPanels panels = panelsAtPose(hull, mean, q);
+    const Eigen::VectorXd b = panels.modes * qd;
+    const auto t0 = std::chrono::steady_clock::now();
+    const Eigen::Vector3d f = flow.advance(panels, b).total;
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (t >= fit_from) {
+      ts.push_back(t);
+      xs.push_back(amplitude * x);
+      for (int j = 0; j < 3; ++j) fs[j].push_back(f[j]);
+    }
+  }
+  const std::complex<double> xh = HarmonicAnalysis(ts, omega, 2).amplitude(xs);
+  const Eigen::Vector3cd f1 = fitColumns(ts, fs, omega);
+  run.impedance = f1 / xh;
+  // The mean: the average after removing the first and second harmonics (the fit window is
+  // whole periods only to within a step).
+  const Eigen::Vector3cd f2 = fitColumns(ts, fs, 2 * omega);
+  for (std::size_t m = 0; m < ts.size(); ++m) {
+    const std::complex<double> e1 = std::polar(1.0, omega * ts[m]), e2 = e1 * e1;
+    for (int j = 0; j < 3; ++j)
+      run.mean_load[j] += fs[j][m] - (f1[j] * e1).real() - (f2[j] * e2).real();
+  }
+  run.mean_load /= static_cast<double>(ts.size());
+  run.seconds_per_step = seconds / steps;
+  run.steps = steps;
+  return run;
 }
 
 Eigen::Vector3cd waveExcitation(const HullHydrodynamicsConfig& config,

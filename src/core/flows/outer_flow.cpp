@@ -19,13 +19,6 @@ constexpr double kPi = 3.14159265358979323846;
 /// panels make the extended step unstable; 1.5 keeps a margin).
 constexpr double kLidPanelFactor = 1.5;
 
-/// ∫_{k−1}^{k+1} hat(u − k)/u du = (k+1) ln((k+1)/k) − (k−1) ln(k/(k−1)), k ≥ 2: the lag-k
-/// weight of the uniform −4/t part of F (times −4 L_j).
-double uniformTailWeight(int k) {
-  const double kd = k;
-  return (kd + 1.0) * std::log1p(1.0 / kd) + (kd - 1.0) * std::log1p(-1.0 / kd);
-}
-
 }  // namespace
 
 void OuterFlowConfig::validate(const std::string& p, ConfigErrors& e) const {
@@ -281,10 +274,6 @@ void OuterFlowModel::placeLid(const std::vector<Eigen::Vector2d>& c) {
   e.throwIfAny();
 }
 
-namespace {
-
-// πI − D0 and S0 of the Rankine problem on `panels` (D0_ij = ∫_j ∂G0/∂n_Q, S0_ij = ∫_j G0,
-// G0 = ln r − ln r₁, collocation at the panel midpoints).
 void rankineMatrices(const OuterPanels& panels, Eigen::MatrixXd* lhs, Eigen::MatrixXd* source) {
   const int n = panels.size();
   *lhs = kPi * Eigen::MatrixXd::Identity(n, n);
@@ -302,6 +291,39 @@ void rankineMatrices(const OuterPanels& panels, Eigen::MatrixXd* lhs, Eigen::Mat
     }
   }
 }
+
+double uniformTailWeight(int k) {
+  const double kd = k;
+  return (kd + 1.0) * std::log1p(1.0 / kd) + (kd - 1.0) * std::log1p(-1.0 / kd);
+}
+
+std::vector<LagSample> lagSamples(const OuterFlowConfig& config, int k) {
+  const double dt = config.time_step_s;
+  std::vector<LagSample> samples;
+  if (k == 0 || k * dt <= config.fine_kernel_time_s + 1e-12) {
+    // The product rule: Gauss in time against the hat on each half-interval.
+    std::vector<double> tx, tw;
+    gaussLegendreSymmetric(config.time_gauss_points, &tx, &tw);
+    const double tk = k * dt;
+    auto addGauss = [&](double lo, double hi) {
+      for (std::size_t m = 0; m < tx.size(); ++m) {
+        const double s = 0.5 * (lo + hi) + 0.5 * (hi - lo) * tx[m];
+        const double hat = 1.0 - std::abs(s - tk) / dt;
+        samples.push_back({s, 0.5 * (hi - lo) * tw[m] * hat});
+      }
+    };
+    if (k > 0) addGauss(tk - dt, tk);
+    addGauss(tk, tk + dt);
+    return samples;
+  }
+  // Δt [K_k + (K_{k+1} − 2K_k + K_{k−1})/12] (the hat's second moment, docs §5.5).
+  samples.push_back({(k - 1) * dt, dt / 12.0});
+  samples.push_back({k * dt, dt * 10.0 / 12.0});
+  samples.push_back({(k + 1) * dt, dt / 12.0});
+  return samples;
+}
+
+namespace {
 
 Eigen::Matrix3d addedMassOf(const OuterPanels& panels, const Eigen::MatrixXd& lhs,
                             const Eigen::MatrixXd& source, double density) {
@@ -323,56 +345,98 @@ void OuterFlowModel::assembleRankine() {
   added_mass_inf_ = addedMassOf(panels_, rankine_lhs_, rankine_source_, config_.density_kgpm3);
 }
 
-void OuterFlowModel::assembleKernels() {
-  const int n = panels_.size();
-  weighted_modes_ = panels_.length_m.asDiagonal() * panels_.modes;
-  if (!extended()) {
-    memoryKernels(panels_.centre_E, &dipole_kernels_, &source_kernels_);
+namespace {
 
-    // Implicit step matrices with the lag-0 weights folded in (docs §4, (O.8)).
-    const Eigen::MatrixXd lhs = rankine_lhs_ - dipole_kernels_.leftCols(n);
-    step_lu_.compute(lhs);
-    step_source_ = rankine_source_ + source_kernels_.leftCols(n);
-    pressure_to_force_ = config_.density_kgpm3 * weighted_modes_.transpose() * step_lu_.inverse();
-    added_mass_step_ = -pressure_to_force_ * step_source_ * panels_.modes;
+// The Rankine matrices of the extended system (docs §5.4, (O.11)) for a hull panel set with its
+// lid and interior points: rows = hull collocation points (c = π) and interior points (c = 0),
+// columns (hull panels, lid panels) for r_lhs and hull panels for r_src. kNone: lid and
+// interior points empty, the plain system.
+void extendedRankine(const OuterPanels& hull, const OuterPanels& lid,
+                     const Eigen::Matrix2Xd& interior, Eigen::MatrixXd* r_lhs,
+                     Eigen::MatrixXd* r_src) {
+  const int n = hull.size(), m = lid.size(), nz = n + m;
+  Eigen::MatrixXd lhs, src;
+  rankineMatrices(hull, &lhs, &src);
+  if (m == 0) {
+    *r_lhs = std::move(lhs);
+    *r_src = std::move(src);
     return;
   }
-  // Extended system (docs §5.4, (O.11)): rows = hull collocation points (c = π) and interior
-  // points (c = 0); unknowns z = (x on the hull, x' on the lid). The lid has no "b" data: its
-  // one layer, with the kernel (∂/∂η + β∂/∂t + α) G, sits with the dipoles.
-  const int m = lid_.size(), nz = n + m;
-  Eigen::Matrix2Xd field(2, nz);
-  field << panels_.centre_E, interior_points_;
-  Eigen::MatrixXd r_lhs(nz, nz), r_src(nz, n);
-  r_lhs.topLeftCorner(n, n) = rankine_lhs_;
-  r_src.topRows(n) = rankine_source_;
+  r_lhs->resize(nz, nz);
+  r_src->resize(nz, n);
+  r_lhs->topLeftCorner(n, n) = lhs;
+  r_src->topRows(n) = src;
   for (int i = 0; i < nz; ++i) {
-    const Eigen::Vector2d p = field.col(i);
+    const Eigen::Vector2d p = i < n ? Eigen::Vector2d(hull.centre_E.col(i))
+                                    : Eigen::Vector2d(interior.col(i - n));
     const Eigen::Vector2d p_image(p.x(), -p.y());
     for (int j = 0; j < nz; ++j) {
       if (i < n && j < n) continue;  // the hull block, already assembled
-      const OuterPanels& pp = j < n ? panels_ : lid_;
+      const OuterPanels& pp = j < n ? hull : lid;
       const int jj = j < n ? j : j - n;
       const Eigen::Vector2d a = pp.start_E.col(jj), b = pp.end_E.col(jj), nn = pp.normal_E.col(jj);
       const RankinePanelIntegrals direct = integrateRankinePanel(p, a, b, nn, false);
       const RankinePanelIntegrals image = integrateRankinePanel(p_image, a, b, nn, false);
       // c(P) = 0 off the hull. On the lid (η = 0) G0 = ln r − ln r₁ ≡ 0, so the lid's α G
       // part has no Rankine term.
-      r_lhs(i, j) = -(direct.dipole - image.dipole);
-      if (j < n) r_src(i, j) = direct.source - image.source;
+      (*r_lhs)(i, j) = -(direct.dipole - image.dipole);
+      if (j < n) (*r_src)(i, j) = direct.source - image.source;
     }
   }
-  memoryKernels(field, &dipole_kernels_, &source_kernels_);
-  const Eigen::MatrixXd lhs = r_lhs - dipole_kernels_.leftCols(nz);
-  step_lu_.compute(lhs);
-  step_source_ = r_src + source_kernels_.leftCols(n);
+}
+
+}  // namespace
+
+OuterStepSystem OuterFlowModel::stepSystem(const Eigen::MatrixXd& r_lhs,
+                                           const Eigen::MatrixXd& r_src,
+                                           const Eigen::MatrixX3d& modes,
+                                           const Eigen::VectorXd& lengths) const {
+  // Implicit step matrices with the lag-0 weights folded in (docs §4, (O.8); §5.4 with the lid).
+  const int n = panels_.size(), nz = systemSize();
+  OuterStepSystem s;
+  s.lu.compute(r_lhs - dipole_kernels_.leftCols(nz));
+  s.source = r_src + source_kernels_.leftCols(n);
+  s.modes = modes;
+  s.weighted_modes = lengths.asDiagonal() * modes;
   Eigen::MatrixXd wm = Eigen::MatrixXd::Zero(nz, 3);
-  wm.topRows(n) = weighted_modes_;
-  pressure_to_force_ = config_.density_kgpm3 * wm.transpose() * step_lu_.inverse();
-  added_mass_step_ = -pressure_to_force_ * step_source_ * panels_.modes;
-  // A∞ from the Rankine part of the extended system (the Δt → 0 limit of A_step).
-  const Eigen::MatrixXd response = r_lhs.partialPivLu().solve(r_src * panels_.modes);
-  added_mass_inf_ = -config_.density_kgpm3 * weighted_modes_.transpose() * response.topRows(n);
+  wm.topRows(n) = s.weighted_modes;
+  s.pressure_to_force = config_.density_kgpm3 * wm.transpose() * s.lu.inverse();
+  s.added_mass = -s.pressure_to_force * s.source * modes;
+  return s;
+}
+
+void OuterFlowModel::assembleKernels() {
+  const int n = panels_.size();
+  Eigen::Matrix2Xd field(2, systemSize());
+  field << panels_.centre_E, interior_points_;
+  memoryKernels(field, &dipole_kernels_, &source_kernels_);
+  Eigen::MatrixXd r_lhs, r_src;
+  extendedRankine(panels_, lid_, interior_points_, &r_lhs, &r_src);
+  mean_system_ = stepSystem(r_lhs, r_src, panels_.modes, panels_.length_m);
+  if (extended()) {
+    // A∞ from the Rankine part of the extended system (the Δt → 0 limit of A_step).
+    const Eigen::MatrixXd response = r_lhs.partialPivLu().solve(r_src * panels_.modes);
+    added_mass_inf_ = -config_.density_kgpm3 * mean_system_.weighted_modes.transpose() *
+                      response.topRows(n);
+  }
+}
+
+OuterStepSystem OuterFlowModel::posedStepSystem(const OuterPanels& posed,
+                                                double lid_shift_m) const {
+  if (posed.size() != panels_.size())
+    throw std::invalid_argument("posedStepSystem: " + std::to_string(posed.size()) +
+                                " panels for a model of " + std::to_string(panels_.size()));
+  OuterPanels lid = lid_;
+  Eigen::Matrix2Xd interior = interior_points_;
+  if (lid.size() > 0) {
+    lid.start_E.row(0).array() += lid_shift_m;
+    lid.end_E.row(0).array() += lid_shift_m;
+    lid.centre_E.row(0).array() += lid_shift_m;
+    interior.row(0).array() += lid_shift_m;
+  }
+  Eigen::MatrixXd r_lhs, r_src;
+  extendedRankine(posed, lid, interior, &r_lhs, &r_src);
+  return stepSystem(r_lhs, r_src, posed.modes, posed.length_m);
 }
 
 void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixXd* dipole,
@@ -382,9 +446,8 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
   const int K = memory_steps_;
   const int ng = config_.space_gauss_points;
   const double dt = config_.time_step_s;
-  std::vector<double> gx, gw, tx, tw;
+  std::vector<double> gx, gw;
   gaussLegendreSymmetric(ng, &gx, &gw);
-  gaussLegendreSymmetric(config_.time_gauss_points, &tx, &tw);
 
   // Source quadrature points: for panel j (hull panels, then lid panels), node g at index
   // j*ng + g.
@@ -415,16 +478,9 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
     }
   std::vector<TransientGreenValue> out(nq);
 
-  // Lag-k time samples (s, weight) of ∫ hat_k(s) K(s) ds, accumulated into the column blocks
-  // (dk, sk) of one lag.
-  std::vector<std::pair<double, double>> samples;
-  auto addGauss = [&](double lo, double hi, double centre) {
-    for (std::size_t m = 0; m < tx.size(); ++m) {
-      const double s = 0.5 * (lo + hi) + 0.5 * (hi - lo) * tx[m];
-      const double hat = 1.0 - std::abs(s - centre) / dt;
-      samples.emplace_back(s, 0.5 * (hi - lo) * tw[m] * hat);
-    }
-  };
+  // Lag-k time samples (s, weight) of ∫ hat_k(s) K(s) ds (lagSamples()), accumulated into the
+  // column blocks (dk, sk) of one lag.
+  std::vector<LagSample> samples;
   auto accumulate = [&](double* dk, double* sk) {
     for (const auto& [s, ws] : samples) {
       for (int i = 0; i < np; ++i) {
@@ -468,14 +524,7 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
       break;
     }
   for (int k = 0; k < first_sampled && k <= K; ++k) {
-    samples.clear();
-    const double tk = k * dt;
-    if (k == 0) {
-      addGauss(0.0, dt, 0.0);
-    } else {
-      addGauss(tk - dt, tk, tk);
-      addGauss(tk, tk + dt, tk);
-    }
+    samples = lagSamples(config_, k);
     accumulate(dipole->data() + static_cast<std::size_t>(k) * np * nz,
                source->data() + static_cast<std::size_t>(k) * np * n);
   }
@@ -484,7 +533,7 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
   Eigen::MatrixXd raw_d = Eigen::MatrixXd::Zero(np, static_cast<Eigen::Index>(nz) * raw_count);
   Eigen::MatrixXd raw_s = Eigen::MatrixXd::Zero(np, static_cast<Eigen::Index>(n) * raw_count);
   for (int r = 0; r < raw_count; ++r) {
-    samples.assign(1, {(first_sampled - 1 + r) * dt, 1.0});
+    samples.assign(1, LagSample{(first_sampled - 1 + r) * dt, 1.0});
     accumulate(raw_d.data() + static_cast<std::size_t>(r) * np * nz,
                raw_s.data() + static_cast<std::size_t>(r) * np * n);
   }
@@ -571,27 +620,30 @@ void OuterFlowStepper::updateMemoryRhs() {
   }
 }
 
-OuterForceSplit OuterFlowStepper::predict(const Eigen::VectorXd* extra_normal) const {
+OuterForceSplit OuterFlowStepper::predict(const Eigen::VectorXd* extra_normal,
+                                          const OuterStepSystem* system) const {
+  const OuterStepSystem& y = sys(system);
   OuterForceSplit s;
-  s.memory_force = -model_->pressure_to_force_ * memory_rhs_;
-  if (extra_normal != nullptr)
-    s.memory_force += model_->pressure_to_force_ * (model_->step_source_ * (*extra_normal));
-  s.added_mass = model_->added_mass_step_;
+  s.memory_force = -y.pressure_to_force * memory_rhs_;
+  if (extra_normal != nullptr) s.memory_force += y.pressure_to_force * (y.source * (*extra_normal));
+  s.added_mass = y.added_mass;
   return s;
 }
 
 Eigen::Vector3d OuterFlowStepper::advance(const Eigen::Vector3d& accel,
-                                          const Eigen::VectorXd* extra_normal) {
+                                          const Eigen::VectorXd* extra_normal,
+                                          const OuterStepSystem* system) {
+  const OuterStepSystem& y = sys(system);
   const int n = model_->panelCount();
   const int nz = model_->systemSize();
   const int K = model_->memorySteps();
-  b_now_.noalias() = model_->panels_.modes * accel;
+  b_now_.noalias() = y.modes * accel;
   if (extra_normal != nullptr) b_now_ += *extra_normal;
   rhs_ = memory_rhs_;
-  rhs_.noalias() -= model_->step_source_ * b_now_;
-  z_now_ = model_->step_lu_.solve(rhs_);
+  rhs_.noalias() -= y.source * b_now_;
+  z_now_ = y.lu.solve(rhs_);
   x_now_ = z_now_.head(n);
-  const Eigen::Vector3d force = -model_->pressure_to_force_ * rhs_;
+  const Eigen::Vector3d force = -y.pressure_to_force * rhs_;
 
   // Push into the doubled ring: new newest slot head_−1 (mod K), written twice.
   head_ = (head_ + K - 1) % K;
@@ -615,28 +667,30 @@ Eigen::Vector3d OuterFlowStepper::advance(const Eigen::Vector3d& accel,
   return force;
 }
 
-OuterForceSplit OuterFlowStepper::stageSplit(double theta,
-                                             const Eigen::VectorXd* extra_normal) const {
+OuterForceSplit OuterFlowStepper::stageSplit(double theta, const Eigen::VectorXd* extra_normal,
+                                             const OuterStepSystem* system) const {
+  const OuterStepSystem& y = sys(system);
   OuterForceSplit s;
-  s.memory_force.noalias() = -(1.0 - theta) * (model_->pressure_to_force_ * memory_now_);
-  s.memory_force.noalias() -= theta * (model_->pressure_to_force_ * memory_rhs_);
-  if (extra_normal != nullptr)
-    s.memory_force += model_->pressure_to_force_ * (model_->step_source_ * (*extra_normal));
-  s.added_mass = model_->added_mass_step_;
+  s.memory_force.noalias() = -(1.0 - theta) * (y.pressure_to_force * memory_now_);
+  s.memory_force.noalias() -= theta * (y.pressure_to_force * memory_rhs_);
+  if (extra_normal != nullptr) s.memory_force += y.pressure_to_force * (y.source * (*extra_normal));
+  s.added_mass = y.added_mass;
   return s;
 }
 
 Eigen::Vector3d OuterFlowStepper::stageForce(double theta, const Eigen::Vector3d& accel,
-                                             const Eigen::VectorXd* extra_normal) {
-  stage_b_.noalias() = model_->panels_.modes * accel;
+                                             const Eigen::VectorXd* extra_normal,
+                                             const OuterStepSystem* system) {
+  const OuterStepSystem& y = sys(system);
+  stage_b_.noalias() = y.modes * accel;
   if (extra_normal != nullptr) stage_b_ += *extra_normal;
   stage_rhs_ = (1.0 - theta) * memory_now_ + theta * memory_rhs_;
-  stage_rhs_.noalias() -= model_->step_source_ * stage_b_;
-  stage_x_ = model_->step_lu_.solve(stage_rhs_);
+  stage_rhs_.noalias() -= y.source * stage_b_;
+  stage_x_ = y.lu.solve(stage_rhs_);
   // f = −ρ Nᵀ W φ_S,t (pressure −ρ φ_S,t integrated against the generalised normals; the
   // lid unknowns x' carry no pressure).
   return -model_->config_.density_kgpm3 *
-         (model_->weighted_modes_.transpose() * stage_x_.head(model_->panelCount()));
+         (y.weighted_modes.transpose() * stage_x_.head(model_->panelCount()));
 }
 
 }  // namespace svs

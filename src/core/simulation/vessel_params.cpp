@@ -305,11 +305,6 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
   const bool has_hull = p.has("body.hull.type");
   if (has_hull) s.sea.hull = loadHull(p, errors);
   if (s.outer_flow_enabled) {
-    // Honest limit of this version: the body-exact memory mode is not built yet.
-    if (s.outer_flow_memory == "exact")
-      errors.add("outer_flow.memory",
-                 "value 'exact' is not available in this version (past-geometry memory is not "
-                 "built yet); use mean_position");
     if (!has_hull) errors.add("body.hull", "is required when outer_flow.enabled is true");
     if (b.motion == BodyMotionMode::kPrescribed)
       errors.add("outer_flow.enabled",

@@ -53,8 +53,14 @@ struct HullHydrodynamicsConfig {
   void validate(const std::string& prefix, ConfigErrors& errors) const;
 };
 
+/// The calm upright wetted contour of `hull` resampled for the outer-flow panels (nodes from
+/// the +y waterline point round to the −y one, ends exactly on z = 0): what the
+/// OuterFlowModel of a HullHydrodynamics is built on.
+/// @throws ConfigError if the upright section does not cut z = 0 exactly twice.
+std::vector<Eigen::Vector2d> meanContour(const HullSection& hull, const OuterFlowConfig& config);
+
 /// The mean panels carried to the body-exact wetted surface at pose q (a building block of the
-/// body-exact instantaneous part and the `exact` memory mode, docs/outer_flow.md §8): the same
+/// body-exact instantaneous part and the `exact` memory mode, docs/outer_flow.md §8, §9): the same
 /// number of panels in the same order, each node moved along the hull outline. Arclength σ
 /// along the outline is mapped piecewise linearly with knots at the waterline points (which
 /// move to the instantaneous waterline) and at the outline's corners (turning > 20°, which stay

@@ -18,6 +18,7 @@
 #include <memory>
 
 #include "sloshing_vessel_sim/core/coupling/hull_hydrodynamics.hpp"
+#include "sloshing_vessel_sim/core/flows/exact_outer_flow.hpp"
 #include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
 
 namespace svs {
@@ -35,6 +36,27 @@ struct ForcedRunOptions {
 /// stepper on `model`. @throws std::invalid_argument for a bad mode, ω or options.
 Eigen::Vector3cd radiationImpedance(const std::shared_ptr<const OuterFlowModel>& model, int mode,
                                     double omega_rad_s, const ForcedRunOptions& options = {});
+
+/// A forced run of the `exact` memory mode (ExactOuterFlow on panelsAtPose() of the hull).
+struct ExactForcedRun {
+  /// First harmonic of the load over that of the motion, column `mode` of Z(ω) at this
+  /// amplitude (→ radiationImpedance() as the amplitude → 0).
+  Eigen::Vector3cd impedance = Eigen::Vector3cd::Zero();
+  /// Mean load over the fit periods (second order in the amplitude) [N/m, N/m, N m/m].
+  Eigen::Vector3d mean_load = Eigen::Vector3d::Zero();
+  double seconds_per_step = 0.0;  ///< wall clock of ExactOuterFlow::advance (information)
+  int steps = 0;
+};
+
+/// Forced harmonic motion of `mode` with amplitude X [m or rad] (the protocol of
+/// radiationImpedance()) in the `exact` memory mode: the wetted surface and its memory follow
+/// the body. `outer` must use IrregularFrequencyRemoval::kNone.
+/// @throws std::invalid_argument for a bad mode, ω, amplitude or options, or a pose whose wetted
+///         surface changes topology (panelsAtPose()); ConfigError for a bad `outer`.
+ExactForcedRun exactRadiationImpedance(const HullSection& hull, const OuterFlowConfig& outer,
+                                       int mode, double omega_rad_s, double amplitude,
+                                       const ForcedRunOptions& options = {},
+                                       const ExactOuterFlowOptions& exact = {});
 
 /// Excitation per unit wave amplitude (FK on the upright wetted surface + diffraction on the
 /// mean panels) from a run of the fixed section in a regular wave of period 2π/ω ramped in over

@@ -132,6 +132,25 @@ OuterPanels makeOuterPanels(const std::vector<Eigen::Vector2d>& contour_E,
 OuterPanels panelsFromNodes(const std::vector<Eigen::Vector2d>& nodes_E,
                             const Eigen::Vector2d& origin_E);
 
+/// The Rankine matrices of a panel set: lhs = πI − D0, source = S0, D0_ij = ∫_j ∂G0/∂n_Q,
+/// S0_ij = ∫_j G0, G0 = ln r − ln r₁ (the φ = 0 on z = 0 problem), collocation at the panel
+/// midpoints, exact panel integrals.
+void rankineMatrices(const OuterPanels& panels, Eigen::MatrixXd* lhs, Eigen::MatrixXd* source);
+
+/// One time sample of the lag-k weight ∫ hat_k(s) K(s) ds ≈ Σ w K(s) of a memory kernel K.
+struct LagSample {
+  double s = 0.0;  ///< lag time [s]
+  double w = 0.0;  ///< weight [s]
+};
+/// The time rule of lag k (OuterFlowModel::dipoleKernel): for k Δt ≤ fine_kernel_time_s (and
+/// k = 0, whose hat is the half [0, Δt]) time_gauss_points Gauss points per half hat times the
+/// hat; beyond, the three samples Δt [K_k + (K_{k+1} − 2K_k + K_{k−1})/12].
+std::vector<LagSample> lagSamples(const OuterFlowConfig& config, int k);
+
+/// ∫_{k−1}^{k+1} hat(u − k)/u du = (k+1) ln((k+1)/k) − (k−1) ln(k/(k−1)), k ≥ 2: the lag-k
+/// weight of the spatially uniform −4/t part of F beyond T_mem (times −4 × the net flux).
+double uniformTailWeight(int k);
+
 /// Infinite-frequency added mass A∞ = −ρ Nᵀ W (πI − D0)⁻¹ S0 N of a panel set (the Rankine
 /// problem φ = 0 on z = 0, constant panels, collocation at the midpoints), about the point
 /// the panels' modes were built for [kg/m, kg, kg m²/m]. OuterFlowModel's plain A∞ is this
@@ -148,6 +167,18 @@ struct RankinePanelIntegrals {
 RankinePanelIntegrals integrateRankinePanel(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                                             const Eigen::Vector2d& b, const Eigen::Vector2d& n,
                                             bool p_on_panel);
+
+/// The implicit (lag-0) step of the φ_S,t problem on one instantaneous surface: the mean
+/// surface S_0 (OuterFlowModel::meanStepSystem()) or the body-exact surface at a pose
+/// (OuterFlowModel::posedStepSystem()), with the lag-0 memory weights of S_0.
+struct OuterStepSystem {
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;  ///< of πI − D0 − W^D_0 ((N+M)² with the lid)
+  Eigen::MatrixXd source;                   ///< S0 + W^S_0, (N+M) × N
+  Eigen::MatrixXd pressure_to_force;        ///< 3 × (N+M): ρ [Nᵀ W, 0] (step matrix)⁻¹
+  Eigen::MatrixX3d modes;                   ///< N × 3: generalised normals of the surface
+  Eigen::MatrixX3d weighted_modes;          ///< N × 3: W N (panel length × n_k)
+  Eigen::Matrix3d added_mass = Eigen::Matrix3d::Zero();  ///< A_step
+};
 
 /// Constant part of the mean-position problem: panels, Rankine matrices, factorisation and the
 /// precomputed convolution (memory) kernels. Immutable after construction; share it between
@@ -174,7 +205,18 @@ class OuterFlowModel {
   const Eigen::Matrix3d& infiniteFrequencyAddedMass() const { return added_mass_inf_; }
   /// The discrete instantaneous added mass used by the stepper (A∞ plus the lag-0 memory
   /// weights, → A∞ as Δt → 0).
-  const Eigen::Matrix3d& stepAddedMass() const { return added_mass_step_; }
+  const Eigen::Matrix3d& stepAddedMass() const { return mean_system_.added_mass; }
+
+  /// The step system on S_0 (what the stepper uses by default).
+  const OuterStepSystem& meanStepSystem() const { return mean_system_; }
+  /// The step system on the body-exact wetted surface (the body-exact instantaneous part of
+  /// the mean mode, docs/outer_flow.md §9): the Rankine matrices of `posed` (the mean panels
+  /// carried to the surface at the pose, same count and order, e.g. panelsAtPose(); modes about
+  /// the body origin at the pose), with the lid panels and interior points translated by
+  /// `lid_shift_m` along y (the sway), and the lag-0 memory weights of S_0. At the rest pose it
+  /// is meanStepSystem() to rounding. Cost ~(N+M)(N+M) panel integrals and one LU.
+  /// @throws std::invalid_argument if `posed` has another panel count.
+  OuterStepSystem posedStepSystem(const OuterPanels& posed, double lid_shift_m) const;
 
   /// Lag-k weights (k = 0 … K) of the memory terms: W^D_k = ∫ hat_k ∫_j ∂F/∂n_Q,
   /// W^S_k = ∫ hat_k ∫_j F, [N × N] blocks (hull collocation points × hull panels, in both
@@ -217,17 +259,17 @@ class OuterFlowModel {
   Eigen::MatrixXd source_kernels_;  ///< [W^S_0 | … | W^S_K], N × N(K+1); (N+M) rows with lid
   /// kSingle: [W^D_1 | … | W^D_K] and [W^S_1 | … | W^S_K] in single precision (empty otherwise).
   Eigen::MatrixXf dipole_memory_f_, source_memory_f_;
-  /// Of the lag-0 step matrix πI − D0 − W^D_0; kExtendedLid: of the extended (N+M)² one.
-  Eigen::PartialPivLU<Eigen::MatrixXd> step_lu_;
-  Eigen::MatrixXd step_source_;        ///< S0 + W^S_0 (N × N; (N+M) × N with lid)
-  Eigen::MatrixXd pressure_to_force_;  ///< 3 × (N+M): ρ [Nᵀ W, 0] (step matrix)⁻¹
-  Eigen::MatrixXd weighted_modes_;     ///< N × 3: W N (panel length × n_k)
+  /// The step system on S_0 (lag-0 matrix πI − D0 − W^D_0; kExtendedLid: the extended one).
+  OuterStepSystem mean_system_;
+  /// The step system for Rankine matrices r_lhs ((N+M)²) and r_src ((N+M) × N) of a surface
+  /// with generalised normals `modes` and panel lengths `lengths`.
+  OuterStepSystem stepSystem(const Eigen::MatrixXd& r_lhs, const Eigen::MatrixXd& r_src,
+                             const Eigen::MatrixX3d& modes, const Eigen::VectorXd& lengths) const;
   OuterPanels lid_;                    ///< kExtendedLid only
   double lid_alpha_ = 0.0;  ///< α [1/m] of the lid kernel (∂/∂η + β∂/∂t + α) G
   double lid_beta_ = 0.0;   ///< β [s/m]
   Eigen::Matrix2Xd interior_points_;  ///< kExtendedLid only
   Eigen::Matrix3d added_mass_inf_ = Eigen::Matrix3d::Zero();
-  Eigen::Matrix3d added_mass_step_ = Eigen::Matrix3d::Zero();
   double setup_seconds_ = 0.0;
 };
 
@@ -255,12 +297,17 @@ class OuterFlowStepper {
 
   /// Force split at t + Δt for prescribed extra normal data d (per panel) of ∂φ_S,t/∂n at
   /// t + Δt, e.g. d = −∂²φ_I/∂n∂t for diffraction (nullptr = radiation only).
-  OuterForceSplit predict(const Eigen::VectorXd* extra_normal = nullptr) const;
+  /// `system` (all four calls): the instantaneous surface of this step or stage (nullptr = S_0;
+  /// OuterFlowModel::posedStepSystem() for the body-exact instantaneous part). The memory
+  /// stays that of S_0, carried panel by panel.
+  OuterForceSplit predict(const Eigen::VectorXd* extra_normal = nullptr,
+                          const OuterStepSystem* system = nullptr) const;
 
   /// Advances to t + Δt with body acceleration a = (ÿ, z̈, α̈) at t + Δt; ∂φ_S,t/∂n = N a + d.
   /// Returns the hydrodynamic force/moment f = −ρ ∫ φ_S,t n_k dS on S_0 about the origin.
   Eigen::Vector3d advance(const Eigen::Vector3d& accel,
-                          const Eigen::VectorXd* extra_normal = nullptr);
+                          const Eigen::VectorXd* extra_normal = nullptr,
+                          const OuterStepSystem* system = nullptr);
 
   /// Within the coming step (time() + θΔt, θ ∈ [0, 1]) for a coupler that evaluates loads at
   /// Runge–Kutta stages: the memory right-hand side is interpolated linearly between its values
@@ -270,8 +317,10 @@ class OuterFlowStepper {
   /// ISITIMFB route; stageSplit() gives the same load as f_mem(θ) − A_step a (mode
   /// decomposition). Neither changes the state; advance() completes the step.
   Eigen::Vector3d stageForce(double theta, const Eigen::Vector3d& accel,
-                             const Eigen::VectorXd* extra_normal = nullptr);
-  OuterForceSplit stageSplit(double theta, const Eigen::VectorXd* extra_normal = nullptr) const;
+                             const Eigen::VectorXd* extra_normal = nullptr,
+                             const OuterStepSystem* system = nullptr);
+  OuterForceSplit stageSplit(double theta, const Eigen::VectorXd* extra_normal = nullptr,
+                             const OuterStepSystem* system = nullptr) const;
 
   /// φ_S,t and ∂φ_S,t/∂n on the panels at time() [m²/s², m/s²].
   const Eigen::VectorXd& phiT() const { return x_now_; }
@@ -287,6 +336,9 @@ class OuterFlowStepper {
 
  private:
   void updateMemoryRhs();
+  const OuterStepSystem& sys(const OuterStepSystem* s) const {
+    return s != nullptr ? *s : model_->mean_system_;
+  }
 
   std::shared_ptr<const OuterFlowModel> model_;
   int steps_ = 0;

@@ -1,0 +1,163 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+// Tests of the `exact` memory mode (docs/outer_flow.md §8): on a fixed surface it is the
+// mean-position stepper fed with velocities, to rounding; in forced harmonic motion of small
+// amplitude its added mass and damping are the mean mode's; the difference grows linearly with
+// the amplitude (a second-order effect); large motion is reported.
+#include "sloshing_vessel_sim/core/coupling/hydrodynamic_coefficients.hpp"
+#include "sloshing_vessel_sim/core/coupling/hull_hydrodynamics.hpp"
+#include "sloshing_vessel_sim/core/flows/exact_outer_flow.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <memory>
+
+namespace svs {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+HullConfig box(double breadth, double draught) {
+  HullConfig h;
+  h.type = HullType::kBox;
+  h.breadth_m = breadth;
+  h.draught_m = draught;
+  h.depth_m = 2.0 * draught;
+  return h;
+}
+
+// Coarse but complete: 16 panels, Δt = 0.1 s, 6 s of memory (60 lags). Both modes run the same
+// discretisation, so they are compared to each other, not to the converged coefficients.
+OuterFlowConfig coarseConfig() {
+  OuterFlowConfig c;
+  c.time_step_s = 0.1;
+  c.memory_length_s = 6.0;
+  c.max_panel_length_m = 0.25;
+  c.fine_kernel_time_s = 0.5;
+  c.space_gauss_points = 3;
+  c.density_kgpm3 = 1025.0;
+  return c;
+}
+
+ForcedRunOptions shortRun() {
+  ForcedRunOptions o;
+  o.ramp_periods = 2;
+  o.total_periods = 8;
+  o.fit_periods = 2;
+  return o;
+}
+
+TEST(ExactOuterFlow, FixedSurfaceIsTheMeanModeFedWithVelocities) {
+  // A surface that does not move: (O.12) is the mean mode's φ equation, the lag weights the
+  // same rule. Fed the same normal velocities, the two give the same φ to rounding.
+  OuterFlowConfig c = coarseConfig();
+  c.memory_length_s = 2.0;  // 20 lags, and 80 steps, so the uniform tail is used
+  const HullSection hull(box(2.0, 1.0));
+  const auto model = std::make_shared<const OuterFlowModel>(c, meanContour(hull, c));
+  OuterFlowStepper mean(model);
+  ExactOuterFlow exact(c, model->panelCount());
+  const OuterPanels& p = model->panels();
+  double worst = 0.0, peak = 0.0;
+  const double w = 2.5;
+  for (int n = 1; n <= 80; ++n) {
+    const double t = n * c.time_step_s;
+    const double r = std::min(1.0, t / 2.0);
+    const Eigen::Vector3d v(0.3 * r * std::cos(w * t), 0.2 * r * std::sin(1.3 * w * t),
+                            0.1 * r * std::cos(0.7 * w * t));
+    mean.advance(v);
+    const Eigen::VectorXd& phi_mean = mean.phiT();  // fed with velocities: φ
+    exact.advance(p, p.modes * v);
+    worst = std::max(worst, (exact.phi() - phi_mean).cwiseAbs().maxCoeff());
+    peak = std::max(peak, phi_mean.cwiseAbs().maxCoeff());
+  }
+  std::printf("[ MEASURED ] fixed surface: max |φ_exact − φ_mean| = %.3e of max |φ| = %.3e\n",
+              worst, peak);
+  EXPECT_LT(worst, 1e-11 * peak);
+}
+
+// Relative differences of a and b (the diagonal term of `mode`) of an exact run from the mean
+// mode's impedance zm.
+struct Difference {
+  double a, b;
+};
+Difference relative(const Eigen::Vector3cd& zm, const ExactForcedRun& run, int mode) {
+  return {run.impedance[mode].real() / zm[mode].real() - 1.0,
+          run.impedance[mode].imag() / zm[mode].imag() - 1.0};
+}
+
+class ExactOuterFlowBox : public ::testing::Test {
+ protected:
+  static constexpr double kOmega = 2.5;  // below the first irregular frequency (~4 rad/s)
+  void SetUp() override {
+    model_ = std::make_shared<const OuterFlowModel>(config_, meanContour(hull_, config_));
+  }
+  Eigen::Vector3cd meanImpedance(int mode) const {
+    return radiationImpedance(model_, mode, kOmega, shortRun());
+  }
+  ExactForcedRun exactRun(int mode, double amplitude, bool waterline_term = true) const {
+    ExactOuterFlowOptions o;
+    o.waterline_term = waterline_term;
+    return exactRadiationImpedance(hull_, config_, mode, kOmega, amplitude, shortRun(), o);
+  }
+  const OuterFlowConfig config_ = coarseConfig();
+  const HullSection hull_{box(2.0, 1.0)};
+  std::shared_ptr<const OuterFlowModel> model_;
+};
+
+TEST_F(ExactOuterFlowBox, SmallMotionAgreesWithTheMeanMode) {
+  // The issue's requirement: within 1 % at small motion (1 % of the draught, 0.01 rad). What
+  // remains at amplitude → 0 is φ_t by fourth-order backward differences, (ωΔt)⁴/5 ≈ 8e-4.
+  const char* names[3] = {"sway", "heave", "roll"};
+  for (int mode = 0; mode < 3; ++mode) {
+    const ExactForcedRun run = exactRun(mode, 0.01);
+    const Difference d = relative(meanImpedance(mode), run, mode);
+    std::printf("[ MEASURED ] %s amplitude 0.01: exact vs mean a %+.3f %%, b %+.3f %%; "
+                "%.1f ms per step (%d panels, %d lags)\n",
+                names[mode], 100 * d.a, 100 * d.b, 1e3 * run.seconds_per_step,
+                model_->panelCount(), model_->memorySteps());
+    EXPECT_LT(std::abs(d.a), 0.01) << names[mode];
+    EXPECT_LT(std::abs(d.b), 0.01) << names[mode];
+  }
+}
+
+TEST_F(ExactOuterFlowBox, WaterlineTermIsSecondOrderAndCarriesLargeSway) {
+  // The waterline term (σ V± [φ F_s + F φ_τ]) is a product of two first-order quantities:
+  // without it, small sway is unchanged; at X = 0.1 B the memory over the moved surfaces alone
+  // is far from the linear result, and the term brings it back (measured: a +22 % → +3 %).
+  const Eigen::Vector3cd zm = meanImpedance(0);
+  const Difference small_on = relative(zm, exactRun(0, 0.01), 0);
+  const Difference small_off = relative(zm, exactRun(0, 0.01, false), 0);
+  const Difference large_on = relative(zm, exactRun(0, 0.2), 0);
+  const Difference large_off = relative(zm, exactRun(0, 0.2, false), 0);
+  std::printf("[ MEASURED ] sway X = 0.01 m: a %+.3f %% (waterline term off %+.3f %%), b %+.3f %% "
+              "(off %+.3f %%)\n",
+              100 * small_on.a, 100 * small_off.a, 100 * small_on.b, 100 * small_off.b);
+  std::printf("[ MEASURED ] sway X = 0.2 m:  a %+.3f %% (waterline term off %+.3f %%), b %+.3f %% "
+              "(off %+.3f %%)\n",
+              100 * large_on.a, 100 * large_off.a, 100 * large_on.b, 100 * large_off.b);
+  EXPECT_LT(std::abs(small_on.a - small_off.a), 2e-4);
+  EXPECT_LT(std::abs(small_on.b - small_off.b), 2e-4);
+  EXPECT_GT(std::abs(large_off.a - large_on.a), 0.05);
+  EXPECT_LT(std::abs(large_on.a), std::abs(large_off.a));
+  EXPECT_LT(std::abs(large_on.b), std::abs(large_off.b));
+}
+
+TEST_F(ExactOuterFlowBox, LargeHeaveAndRollAreReported) {
+  // Reported, not asserted (the issue): 0.2 T heave and 0.2 rad roll against the mean mode,
+  // and the mean (second-order) loads.
+  for (int mode : {1, 2}) {
+    const double x = 0.2;
+    const ExactForcedRun run = exactRun(mode, x);
+    const Difference d = relative(meanImpedance(mode), run, mode);
+    std::printf("[ MEASURED ] %s amplitude %.1f: exact vs mean a %+.2f %%, b %+.2f %%; mean load "
+                "(%.4g N/m, %.4g N/m, %.4g N m/m)\n",
+                mode == 1 ? "heave" : "roll", x, 100 * d.a, 100 * d.b, run.mean_load[0],
+                run.mean_load[1], run.mean_load[2]);
+    EXPECT_TRUE(run.impedance.allFinite());
+  }
+}
+
+}  // namespace
+}  // namespace svs
