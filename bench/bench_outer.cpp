@@ -14,6 +14,10 @@
 //                           each) per step, which a long run pays.
 //   BM_OuterStepSingle/N/K  BM_OuterStep with memory_precision kSingle.
 //   BM_OuterSetup/N/K       OuterFlowModel construction (Rankine matrices, LU, memory kernels).
+//   BM_PosedStepSystem/N    OuterFlowModel::posedStepSystem() of the same box with the extended
+//                           lid (vessel default) for panels translated by a sway: the per-stage
+//                           cost of outer_flow.instantaneous_surface: body_exact (panel
+//                           integrals of the (N+M)² Rankine system, one LU and its inverse).
 //   BM_ExactStep/N/K        one step of the `exact` memory mode (ExactOuterFlow) of the same
 //                           box in harmonic sway (the panels translated with the body), after
 //                           K warm-up steps: Rankine assembly + LU on S(t), the lag-0 kernels,
@@ -191,6 +195,22 @@ svs::OuterPanels swayedPanels(const svs::OuterPanels& mean, double y) {
   for (auto& x : nodes) x.x() += y;
   return svs::panelsFromNodes(nodes, Eigen::Vector2d(y, 0.0));
 }
+
+void BM_PosedStepSystem(benchmark::State& state) {
+  const int panels = static_cast<int>(state.range(0));
+  svs::OuterFlowConfig c = benchConfig(panels, 20, false);
+  c.irregular_frequency_removal = svs::IrregularFrequencyRemoval::kExtendedLid;
+  c.fine_kernel_time_s = 1.0;
+  const svs::OuterFlowModel model(c, box());
+  const svs::OuterPanels posed = swayedPanels(model.panels(), 0.01);
+  for (auto _ : state) {
+    const svs::OuterStepSystem s = model.posedStepSystem(posed, 0.01);
+    benchmark::DoNotOptimize(s.added_mass.data());
+  }
+  state.counters["panels"] = model.panelCount();
+  state.counters["system"] = model.systemSize();
+}
+BENCHMARK(BM_PosedStepSystem)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMicrosecond);
 
 void BM_ExactStep(benchmark::State& state) {
   const int panels = static_cast<int>(state.range(0)), K = static_cast<int>(state.range(1));

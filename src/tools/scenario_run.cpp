@@ -387,6 +387,14 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
          << ", \"max_residual\": " << st.max_residual
          << ", \"max_cross_check_difference\": " << st.max_cross_check_difference << "},\n";
   }
+  if (const HullHydrodynamics* h = vessel.hull()) {
+    // Stages whose pose could not carry the wetted surface (body_exact; the calm one was used).
+    json << "  \"outer_flow\": {\"body_exact_fallbacks\": " << h->bodyExactFallbacks() << "},\n";
+    if (h->bodyExactFallbacks() > 0)
+      out << "outer flow: " << h->bodyExactFallbacks()
+          << " stages used the calm wetted surface for the instantaneous part (the pose changed "
+             "the wetted surface's topology)\n";
+  }
   const double rtf = wall > 0 ? sc.duration_s / wall : 0.0;
   out << "run:       " << steps << " steps of " << sc.time_step_s << " s in " << wall
       << " s wall time, real-time factor " << rtf << "\n";

@@ -152,14 +152,15 @@ DecayMeasurement fitDecay(const std::vector<double>& t, const std::vector<double
 // heave memory has a slow 1/t part that shifts the mean) over 0.5 … 4.5 cycles: damped period
 // 2π/ω_d and logarithmic decrement 2πσ/ω_d.
 DecayMeasurement heaveDecay(CouplingMethod method, double* cross_check, double* mean_iterations,
-                            std::vector<double>* times = nullptr) {
-  HullHydrodynamics hydro(boxHydro(), nullptr);
+                            std::vector<double>* times = nullptr,
+                            const HullHydrodynamicsConfig& config = boxHydro(), double z0 = 0.01,
+                            long* fallbacks = nullptr) {
+  HullHydrodynamics hydro(config, nullptr);
   CouplingConfig cc;
   cc.method = method;
   cc.cross_check = cross_check != nullptr;
   CoupledSimulation sim(boxBody(), {}, kG, cc);
   attachSea(&sim, &hydro, false);
-  const double z0 = 0.01;
   sim.setState(Eigen::Vector3d(0, z0, 0), Eigen::Vector3d::Zero(), 0.0);
   std::vector<double> t, z;
   for (int n = 0; n < 250; ++n) {
@@ -174,6 +175,7 @@ DecayMeasurement heaveDecay(CouplingMethod method, double* cross_check, double* 
   if (times) *times = t;
   if (cross_check) *cross_check = sim.statistics().max_cross_check_difference;
   if (mean_iterations) *mean_iterations = sim.statistics().meanIterations();
+  if (fallbacks) *fallbacks = hydro.bodyExactFallbacks();
   return d;
 }
 
@@ -689,6 +691,58 @@ TEST(HullHydrodynamics, PanelsAtPoseFollowTheBodyExactWettedSurface) {
   // A pose that immerses the deck corner (heel 1.2 rad) changes the topology: refused.
   EXPECT_THROW(panelsAtPose(hydro.hull(), mean, Eigen::Vector3d(0, 0, 1.2)),
                std::invalid_argument);
+}
+
+TEST(HullHydrodynamics, BodyExactInstantaneousPartFollowsThePose) {
+  // outer_flow.instantaneous_surface: body_exact. At the rest pose the posed step system is the
+  // mean one; at a heave offset its instantaneous added mass is that of a model built at the
+  // new draught (the reference), which the mean surface misses.
+  const HullHydrodynamics hydro(boxHydro(), nullptr);
+  const OuterFlowModel& model = hydro.outerModel();
+  const OuterStepSystem rest =
+      model.posedStepSystem(panelsAtPose(hydro.hull(), model.panels(), Eigen::Vector3d::Zero()), 0);
+  const OuterStepSystem& mean = model.meanStepSystem();
+  EXPECT_LT((rest.added_mass - mean.added_mass).norm(), 1e-10 * mean.added_mass.norm());
+  EXPECT_LT((rest.pressure_to_force - mean.pressure_to_force).norm(),
+            1e-10 * mean.pressure_to_force.norm());
+  const Eigen::Vector3d down(0.0, -0.1, 0.0);
+  const OuterStepSystem deep =
+      model.posedStepSystem(panelsAtPose(hydro.hull(), model.panels(), down), 0.0);
+  HullHydrodynamicsConfig at11 = boxHydro();
+  at11.hull.draught_m = 1.1;
+  const HullHydrodynamics deeper(at11, nullptr);
+  const Eigen::Matrix3d& ref = deeper.outerModel().stepAddedMass();
+  std::printf("[ MEASURED ] body-exact A_step at heave -0.1 m: A33/(rho B T) %.5f vs the "
+              "T = 1.1 m model %.5f (%+.2e), mean surface %.5f; A22 %.5f vs %.5f (%+.2e), mean "
+              "%.5f\n",
+              deep.added_mass(1, 1) / (kRho * kB), ref(1, 1) / (kRho * kB),
+              deep.added_mass(1, 1) / ref(1, 1) - 1, mean.added_mass(1, 1) / (kRho * kB),
+              deep.added_mass(0, 0) / (kRho * kB), ref(0, 0) / (kRho * kB),
+              deep.added_mass(0, 0) / ref(0, 0) - 1, mean.added_mass(0, 0) / (kRho * kB));
+  EXPECT_NEAR(deep.added_mass(1, 1) / ref(1, 1), 1.0, 5e-3);
+  EXPECT_NEAR(deep.added_mass(0, 0) / ref(0, 0), 1.0, 5e-3);
+  EXPECT_GT(std::abs(mean.added_mass(0, 0) / ref(0, 0) - 1), 0.05);
+
+  // Coupled free heave decay: the same as the mean surface at small amplitude; at 0.2 T the
+  // difference is reported.
+  HullHydrodynamicsConfig exact = boxHydro();
+  exact.instantaneous_surface = InstantaneousSurface::kBodyExact;
+  long fallbacks = -1;
+  for (double z0 : {0.01, 0.2}) {
+    const DecayMeasurement m = heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr,
+                                          nullptr, boxHydro(), z0);
+    const DecayMeasurement e = heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr,
+                                          nullptr, exact, z0, &fallbacks);
+    std::printf("[ MEASURED ] free heave decay from %.2f m: body-exact instantaneous part period "
+                "%.4f s vs mean surface %.4f s (%+.3f%%), log decrement %.4f vs %.4f (%+.3f%%)\n",
+                z0, e.period_s, m.period_s, 100 * (e.period_s / m.period_s - 1), e.log_decrement,
+                m.log_decrement, 100 * (e.log_decrement / m.log_decrement - 1));
+    EXPECT_EQ(fallbacks, 0);
+    if (z0 < 0.05) {
+      EXPECT_NEAR(e.period_s / m.period_s, 1.0, 2e-3);
+      EXPECT_NEAR(e.log_decrement / m.log_decrement, 1.0, 1e-2);
+    }
+  }
 }
 
 TEST(HullHydrodynamics, StepMustMatchTheOuterFlowTimeStep) {

@@ -67,7 +67,8 @@ TEST(ScenarioYaml, OuterFlowErrorsNameTheScenarioKeys) {
 simulation: {time_step: 0.05}
 body: {motion: free, mass: 900, hull: {type: box, breadth: 2.0, draught: 1.0, depth: 2.0}}
 outer_flow: {enabled: true, memory: exact, memory_length: 0.01, density: 0, max_panel_length: -1,
-             irregular_frequency_removal: chief, lid_fraction: 1.5, memory_precision: half}
+             irregular_frequency_removal: chief, lid_fraction: 1.5, memory_precision: half,
+             instantaneous_surface: exactly}
 )");
   try {
     loadScenarioConfig(p);
@@ -81,7 +82,8 @@ outer_flow: {enabled: true, memory: exact, memory_length: 0.01, density: 0, max_
           "outer_flow.max_panel_length: value -1 is outside the allowed range (0, 1000] m",
           "outer_flow.irregular_frequency_removal: value 'chief' is not one of extended_lid | none",
           "outer_flow.lid_fraction: value 1.5 is outside the allowed range (0, 1]",
-          "outer_flow.memory_precision: value 'half' is not one of double | single"})
+          "outer_flow.memory_precision: value 'half' is not one of double | single",
+          "outer_flow.instantaneous_surface: value 'exactly' is not one of mean | body_exact"})
       EXPECT_NE(all.find(msg), std::string::npos) << msg << "\n" << all;
   }
   // A section that would not float at its draught: the mass error gives the value to use.
@@ -298,6 +300,27 @@ TEST(RunnerCli, HydroTableInTheExactMemoryMode) {
     EXPECT_NEAR(e[11 + 4 * j], m[11 + 4 * j], 0.01 * std::abs(m[11 + 4 * j])) << "b" << j;
     EXPECT_NEAR(e[20 + 2 * j], m[20 + 2 * j], 1e-9 * std::abs(m[21])) << "F" << j;
   }
+}
+
+TEST(RunnerCli, BodyExactInstantaneousSurfaceReportsItsFallbacks) {
+  // outer_flow.instantaneous_surface: body_exact; a heel past deck-edge immersion (45° for this
+  // box) cannot carry the wetted surface: those stages use the calm one and are counted.
+  const std::string dir = tempDir("body_exact");
+  auto fallbacks = [&](const char* roll, const std::string& out) {
+    const std::string cmd = std::string(SVS_VESSEL_SIM) + " run " SVS_SOURCE_DIR
+                            "/config/validation_box.yaml --duration 0.5 --set "
+                            "outer_flow.instantaneous_surface=body_exact --set body.initial.roll=" +
+                            roll + " --out " + dir + "/" + out + " >" + dir + "/" + out + ".txt 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << readFile(dir + "/" + out + ".txt");
+    const std::string json = readFile(dir + "/" + out + "/summary.json");
+    const std::size_t at = json.find("\"body_exact_fallbacks\": ");
+    EXPECT_NE(at, std::string::npos) << json;
+    return at == std::string::npos ? -1L : std::stol(json.substr(at + 24));
+  };
+  EXPECT_EQ(fallbacks("0.1", "small"), 0);
+  EXPECT_GT(fallbacks("0.9", "deck_edge"), 0);
+  EXPECT_NE(readFile(dir + "/deck_edge.txt").find("stages used the calm wetted surface"),
+            std::string::npos);
 }
 
 TEST(RunnerCli, SameScenarioAndSeedReproduceIdenticalCsv) {

@@ -257,16 +257,47 @@ void HullHydrodynamics::beginStep(double t0, double dt) {
   t_start_ = t0;
 }
 
-Eigen::Vector3d HullHydrodynamics::loadAt(double t, const PlanarMotion& m) {
-  const double theta = fraction(t);
-  const Eigen::VectorXd& d = diffractionData(t);
-  return stepper_.stageForce(theta, m.a, waves_ ? &d : nullptr);
+const OuterStepSystem* HullHydrodynamics::systemAt(const Eigen::Vector3d& q) {
+  if (config_.instantaneous_surface != InstantaneousSurface::kBodyExact) return nullptr;
+  if (q != cached_pose_q_) {
+    cached_pose_q_ = q;
+    cached_pose_d_t_ = -1e300;
+    try {
+      posed_ = panelsAtPose(hull_, model_->panels(), q);
+      posed_system_ = model_->posedStepSystem(posed_, q[0]);
+      posed_y_ = posed_.centre_E.row(0).transpose();
+      posed_z_ = posed_.centre_E.row(1).transpose().cwiseMin(0.0);
+      cached_pose_ok_ = true;
+    } catch (const std::invalid_argument&) {
+      cached_pose_ok_ = false;  // topology change: the mean surface for this pose
+      ++fallbacks_;
+    }
+  }
+  return cached_pose_ok_ ? &posed_system_ : nullptr;
 }
 
-TankLoads HullHydrodynamics::affineLoad(double t, const PlanarMotion&) {
+const Eigen::VectorXd* HullHydrodynamics::normalData(double t, const OuterStepSystem* system) {
+  if (waves_ == nullptr) return nullptr;
+  if (system == nullptr) return &diffractionData(t);
+  if (t != cached_pose_d_t_) {
+    waves_->kinematics(posed_y_, posed_z_, t, &kin_);
+    posed_d_ = -(posed_.normal_E.row(0).transpose().cwiseProduct(kin_.phi_yt) +
+                 posed_.normal_E.row(1).transpose().cwiseProduct(kin_.phi_zt));
+    cached_pose_d_t_ = t;
+  }
+  return &posed_d_;
+}
+
+Eigen::Vector3d HullHydrodynamics::loadAt(double t, const PlanarMotion& m) {
   const double theta = fraction(t);
-  const Eigen::VectorXd& d = diffractionData(t);
-  const OuterForceSplit s = stepper_.stageSplit(theta, waves_ ? &d : nullptr);
+  const OuterStepSystem* system = systemAt(m.q);
+  return stepper_.stageForce(theta, m.a, normalData(t, system), system);
+}
+
+TankLoads HullHydrodynamics::affineLoad(double t, const PlanarMotion& m) {
+  const double theta = fraction(t);
+  const OuterStepSystem* system = systemAt(m.q);
+  const OuterForceSplit s = stepper_.stageSplit(theta, normalData(t, system), system);
   TankLoads l;
   l.f0 = s.memory_force;
   l.df_da = -s.added_mass;
@@ -274,8 +305,8 @@ TankLoads HullHydrodynamics::affineLoad(double t, const PlanarMotion&) {
 }
 
 void HullHydrodynamics::endStep(double t1, const PlanarMotion& m) {
-  const Eigen::VectorXd& d = diffractionData(t1);
-  stepper_.advance(m.a, waves_ ? &d : nullptr);
+  const OuterStepSystem* system = systemAt(m.q);
+  stepper_.advance(m.a, normalData(t1, system), system);
   t_start_ = t1;
 }
 
@@ -285,14 +316,15 @@ void HullHydrodynamics::restore(const Checkpoint& c) {
   stepper_ = c.stepper;
   t_origin_ = c.t_origin;
   t_start_ = c.t_start;
-  cached_pressure_t_ = cached_d_t_ = -1e300;
+  cached_pressure_t_ = cached_d_t_ = cached_pose_d_t_ = -1e300;
 }
 
 void HullHydrodynamics::reset(double t) {
   stepper_.reset();
   t_origin_ = t;
   t_start_ = t;
-  cached_pressure_t_ = cached_d_t_ = -1e300;
+  cached_pressure_t_ = cached_d_t_ = cached_pose_d_t_ = -1e300;
+  fallbacks_ = 0;
 }
 
 }  // namespace svs

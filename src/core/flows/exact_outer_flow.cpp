@@ -40,7 +40,7 @@ ExactOuterFlow::ExactOuterFlow(const OuterFlowConfig& config, int panel_count,
   if (config_.irregular_frequency_removal != IrregularFrequencyRemoval::kNone)
     e.add("outer_flow.irregular_frequency_removal",
           "memory_mode exact supports 'none' only (the lid at the instantaneous pose is not "
-          "built, docs/outer_flow.md §9)");
+          "built, docs/outer_flow.md §10)");
   if (panel_count < 2) e.add("outer_flow", "exact mode needs at least 2 hull panels, got " +
                                                std::to_string(panel_count));
   e.throwIfAny();

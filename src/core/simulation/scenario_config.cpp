@@ -46,7 +46,7 @@ ScenarioConfig loadScenarioConfig(ParamSource& p, ScenarioUse use) {
     errors.add("outer_flow.memory",
                "value 'exact' runs forced-motion tables only in this version (vessel_sim hydro "
                "SCENARIO --amplitudes Y,Z,R ...); the coupled time stepping needs its "
-               "acceleration-linear split, not built yet (docs/outer_flow.md §9): use "
+               "acceleration-linear split, not built yet (docs/outer_flow.md §10): use "
                "mean_position");
   for (const auto& key : p.unusedKeys())
     errors.add(key, "unknown key (misspelt, or not used by this version)");

@@ -297,6 +297,10 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
               {"none", IrregularFrequencyRemoval::kNone}},
              &of.irregular_frequency_removal, errors);
   of.lid_fraction = p.getDouble("outer_flow.lid_fraction", of.lid_fraction);
+  readChoice(p, "outer_flow.instantaneous_surface",
+             {{"mean", InstantaneousSurface::kMean},
+              {"body_exact", InstantaneousSurface::kBodyExact}},
+             &s.sea.instantaneous_surface, errors);
   readChoice(p, "outer_flow.memory_precision",
              {{"double", MemoryPrecision::kDouble}, {"single", MemoryPrecision::kSingle}},
              &of.memory_precision, errors);

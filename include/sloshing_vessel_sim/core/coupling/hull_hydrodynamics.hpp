@@ -11,6 +11,13 @@
 ///   `mean_position` memory mode (OuterFlowStepper on the mean wetted contour S_0), with the
 ///   body condition ∂φ_S,t/∂n = Σ a_k n_k − ∂φ_I,t/∂n on S_0 (radiation + diffraction).
 ///
+/// With InstantaneousSurface::kBodyExact the instantaneous (lag-0, Rankine) part of f_S is
+/// solved on the body-exact wetted surface at the stage pose instead (panelsAtPose(), the
+/// lid translated with the sway; OuterFlowModel::posedStepSystem()), with the body condition
+/// and the diffraction data at the posed panels and the pressure integrated there; the memory
+/// stays that of S_0, carried panel by panel (method.md §4: "the instantaneous part …
+/// body-exact"; docs/outer_flow.md §9).
+///
 /// f_S is affine in the body acceleration a, so it is an AcceleratedLoad: ISITIMFB solves the
 /// outer φ_t problem at every trial acceleration, mode decomposition uses f_mem − A_step a.
 /// The memory advances once per coupled step, whose Δt must be the outer model's time step.
@@ -42,8 +49,16 @@ inline OuterFlowConfig vesselOuterFlowDefaults() {
   return c;
 }
 
+/// Where the instantaneous part of the scattered + radiated flow is solved.
+enum class InstantaneousSurface {
+  kMean,       ///< `mean`: on S_0 (precomputed; the default)
+  kBodyExact,  ///< `body_exact`: on the wetted surface at the pose, assembled per stage
+};
+
 struct HullHydrodynamicsConfig {
   HullConfig hull;
+  /// `outer_flow.instantaneous_surface`.
+  InstantaneousSurface instantaneous_surface = InstantaneousSurface::kMean;
   /// Outer flow numerics and sea-water properties; density_kgpm3 and gravity_mps2 are also
   /// used for the hydrostatic and Froude–Krylov pressures.
   OuterFlowConfig outer = vesselOuterFlowDefaults();
@@ -116,8 +131,17 @@ class HullHydrodynamics : public AcceleratedLoad {
   /// −∂²φ_I/∂n∂t on the mean panels at t (the diffraction data), [m/s²].
   const Eigen::VectorXd& diffractionData(double t_s);
 
+  /// kBodyExact: stages at which the wetted surface could not be carried to the pose (a corner
+  /// entering or leaving it, several pieces) and the mean surface was used instead; 0 with
+  /// kMean.
+  long bodyExactFallbacks() const { return fallbacks_; }
+
  private:
   double fraction(double t_s) const;
+  /// kBodyExact: the step system at q (cached), or nullptr for S_0 (kMean, or a fallback).
+  const OuterStepSystem* systemAt(const Eigen::Vector3d& q);
+  /// The diffraction data at t for `system`'s surface (the mean one for nullptr).
+  const Eigen::VectorXd* normalData(double t_s, const OuterStepSystem* system);
 
   HullHydrodynamicsConfig config_;
   HullSection hull_;
@@ -136,6 +160,15 @@ class HullHydrodynamics : public AcceleratedLoad {
   Eigen::VectorXd d_;
   Eigen::VectorXd centre_y_, centre_z_;
   WaveKinematics kin_;
+  // kBodyExact caches: the posed panels and step system at cached_pose_q_, the diffraction
+  // data on them at cached_pose_d_t_.
+  Eigen::Vector3d cached_pose_q_ = Eigen::Vector3d::Constant(1e300);
+  bool cached_pose_ok_ = false;
+  OuterPanels posed_;
+  OuterStepSystem posed_system_;
+  double cached_pose_d_t_ = -1e300;
+  Eigen::VectorXd posed_d_, posed_y_, posed_z_;
+  long fallbacks_ = 0;
 };
 
 }  // namespace svs
