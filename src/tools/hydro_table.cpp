@@ -32,7 +32,7 @@ int runHydroTable(const HydroTableRequest& r, std::ostream& out, std::ostream& s
   try {
     auto params = YamlParamSource::fromFile(r.scenario_path);
     for (const auto& o : r.overrides) params.applyOverride(o);
-    scenario = loadScenarioConfig(params, ScenarioUse::kForcedMotionTable);
+    scenario = loadScenarioConfig(params);
     if (!scenario.vessel.outer_flow_enabled)
       errors.push_back("outer_flow.enabled: value false; the hydro table needs the outer flow "
                        "(true) and body.hull");
@@ -51,9 +51,6 @@ int runHydroTable(const HydroTableRequest& r, std::ostream& out, std::ostream& s
   if (r.periods.empty()) errors.push_back("period: no periods given (--values or --range)");
   const bool exact = scenario.vessel.outer_flow_memory == "exact";
   Eigen::Vector3d amplitudes = Eigen::Vector3d::Zero();
-  if (exact && scenario.vessel.sea.outer.irregular_frequency_removal != IrregularFrequencyRemoval::kNone)
-    errors.push_back("outer_flow.irregular_frequency_removal: outer_flow.memory: exact supports "
-                     "'none' only in this version (the lid at the instantaneous pose is not built)");
   if (exact && r.amplitudes.empty())
     errors.push_back("--amplitudes: outer_flow.memory: exact needs the forced amplitudes Y,Z,R "
                      "[m, m, rad]");

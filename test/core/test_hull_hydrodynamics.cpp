@@ -745,6 +745,37 @@ TEST(HullHydrodynamics, BodyExactInstantaneousPartFollowsThePose) {
   }
 }
 
+TEST(HullHydrodynamics, ExactMemoryModeInAFreeHeaveDecay) {
+  // outer_flow.memory: exact in the coupled stepping: the mean-mode load plus the lagged
+  // body-exact correction f_exact − f_mean. Coarse (16 panels, 6 s of memory, no lid) so that
+  // the exact flow costs ~50 ms per step; the mean mode on the same numerics is the reference
+  // at small motion, the large-motion difference is reported.
+  HullHydrodynamicsConfig mean = boxHydro();
+  mean.outer.max_panel_length_m = 0.25;
+  mean.outer.memory_length_s = 6.0;
+  mean.outer.space_gauss_points = 3;
+  mean.outer.irregular_frequency_removal = IrregularFrequencyRemoval::kNone;
+  HullHydrodynamicsConfig exact = mean;
+  exact.memory_mode = OuterMemoryMode::kExact;
+  for (double z0 : {0.01, 0.2}) {
+    const DecayMeasurement m =
+        heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr, nullptr, mean, z0);
+    const DecayMeasurement e =
+        heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr, nullptr, exact, z0);
+    std::printf("[ MEASURED ] free heave decay from %.2f m, exact memory mode: period %.4f s vs "
+                "mean %.4f s (%+.3f%%), log decrement %.4f vs %.4f (%+.3f%%)\n",
+                z0, e.period_s, m.period_s, 100 * (e.period_s / m.period_s - 1), e.log_decrement,
+                m.log_decrement, 100 * (e.log_decrement / m.log_decrement - 1));
+    if (z0 < 0.05) {
+      EXPECT_NEAR(e.period_s / m.period_s, 1.0, 0.01);
+      EXPECT_NEAR(e.log_decrement / m.log_decrement, 1.0, 0.01);
+    }
+  }
+  // The lid is refused for the exact mode (not built at the instantaneous pose).
+  exact.outer.irregular_frequency_removal = IrregularFrequencyRemoval::kExtendedLid;
+  EXPECT_THROW(HullHydrodynamics(exact, nullptr), ConfigError);
+}
+
 TEST(HullHydrodynamics, StepMustMatchTheOuterFlowTimeStep) {
   HullHydrodynamics hydro(boxHydro(), nullptr);
   EXPECT_THROW(hydro.beginStep(0.0, 0.5 * kDt), std::invalid_argument);

@@ -76,7 +76,7 @@ outer_flow: {enabled: true, memory: exact, memory_length: 0.01, density: 0, max_
   } catch (const ConfigError& e) {
     const std::string all = e.what();
     for (const char* msg :
-         {"outer_flow.memory: value 'exact' runs forced-motion tables only in this version",
+         {"outer_flow.irregular_frequency_removal: outer_flow.memory: exact supports 'none' only",
           "outer_flow.memory_length: value 0.01 is outside the allowed range [0.05, 100000]",
           "outer_flow.density: value 0 is outside the allowed range [1, 20000] kg/m^3",
           "outer_flow.max_panel_length: value -1 is outside the allowed range (0, 1000] m",
@@ -255,14 +255,17 @@ TEST(RunnerCli, HydroTableInTheExactMemoryMode) {
                                 dir + "/" + out + ".err").c_str());
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   };
-  // Refusals: exact without amplitudes or with the lid, amplitudes for the linear mode, bad
-  // amplitudes; and exact in a time-domain run.
-  EXPECT_EQ(run("--set outer_flow.memory=exact", "no_amp"), 2);
-  EXPECT_NE(readFile(dir + "/no_amp.err").find("--amplitudes: outer_flow.memory: exact needs"),
-            std::string::npos);
-  EXPECT_NE(readFile(dir + "/no_amp.err")
+  // Refusals: exact with the lid or without amplitudes, amplitudes for the linear mode, bad
+  // amplitudes; and exact with the lid in a time-domain check.
+  EXPECT_EQ(run("--set outer_flow.memory=exact --amplitudes 0.01,0.01,0.01", "lid"), 2);
+  EXPECT_NE(readFile(dir + "/lid.err")
                 .find("outer_flow.irregular_frequency_removal: outer_flow.memory: exact supports "
                       "'none' only"),
+            std::string::npos);
+  EXPECT_EQ(run("--set outer_flow.memory=exact --set outer_flow.irregular_frequency_removal=none",
+                "no_amp"),
+            2);
+  EXPECT_NE(readFile(dir + "/no_amp.err").find("--amplitudes: outer_flow.memory: exact needs"),
             std::string::npos);
   EXPECT_EQ(run("--amplitudes 0.01,0.01,0.01", "mean_amp"), 2);
   EXPECT_NE(readFile(dir + "/mean_amp.err").find("applies to outer_flow.memory: exact only"),
@@ -283,8 +286,17 @@ TEST(RunnerCli, HydroTableInTheExactMemoryMode) {
   ASSERT_TRUE(WIFEXITED(rc));
   EXPECT_EQ(WEXITSTATUS(rc), 2);
   EXPECT_NE(readFile(dir + "/check.err")
-                .find("outer_flow.memory: value 'exact' runs forced-motion tables only"),
+                .find("outer_flow.irregular_frequency_removal: outer_flow.memory: exact supports "
+                      "'none' only"),
             std::string::npos);
+  // A coupled run in the exact mode goes through the same keys (docs/outer_flow.md §8.5).
+  const int run_rc = std::system((std::string(SVS_VESSEL_SIM) + " run " SVS_SOURCE_DIR
+                                  "/config/validation_box.yaml --duration 0.3 --set "
+                                  "outer_flow.memory=exact --set "
+                                  "outer_flow.irregular_frequency_removal=none --out " +
+                                  dir + "/coupled >/dev/null 2>&1").c_str());
+  EXPECT_EQ(run_rc, 0);
+  EXPECT_TRUE(exists(dir + "/coupled/summary.json"));
   // Small amplitudes: the exact table is the mean one within 1 % (a_jj, b_jj), and the
   // excitation (fixed body) is the same.
   ASSERT_EQ(run("--set outer_flow.irregular_frequency_removal=none", "mean"), 0);

@@ -207,6 +207,10 @@ HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
   centre_y_ = p.centre_E.row(0).transpose();
   centre_z_ = p.centre_E.row(1).transpose();
   d_.setZero(p.size());
+  if (config_.memory_mode == OuterMemoryMode::kExact) {
+    exact_.emplace(mc, p.size());
+    shadow_.emplace(model_);
+  }
 }
 
 const HullPressureLoads& HullHydrodynamics::pressureLoads(double t, const Eigen::Vector3d& q) {
@@ -291,7 +295,7 @@ const Eigen::VectorXd* HullHydrodynamics::normalData(double t, const OuterStepSy
 Eigen::Vector3d HullHydrodynamics::loadAt(double t, const PlanarMotion& m) {
   const double theta = fraction(t);
   const OuterStepSystem* system = systemAt(m.q);
-  return stepper_.stageForce(theta, m.a, normalData(t, system), system);
+  return stepper_.stageForce(theta, m.a, normalData(t, system), system) + exact_correction_;
 }
 
 TankLoads HullHydrodynamics::affineLoad(double t, const PlanarMotion& m) {
@@ -299,7 +303,7 @@ TankLoads HullHydrodynamics::affineLoad(double t, const PlanarMotion& m) {
   const OuterStepSystem* system = systemAt(m.q);
   const OuterForceSplit s = stepper_.stageSplit(theta, normalData(t, system), system);
   TankLoads l;
-  l.f0 = s.memory_force;
+  l.f0 = s.memory_force + exact_correction_;
   l.df_da = -s.added_mass;
   return l;
 }
@@ -307,6 +311,45 @@ TankLoads HullHydrodynamics::affineLoad(double t, const PlanarMotion& m) {
 void HullHydrodynamics::endStep(double t1, const PlanarMotion& m) {
   const OuterStepSystem* system = systemAt(m.q);
   stepper_.advance(m.a, normalData(t1, system), system);
+  if (exact_) {
+    // The body-exact flow at the completed step: ∂φ_S/∂n = V·n − ∂φ_I/∂n on S(t1); and the
+    // same on S_0 by the shadow stepper.
+    OuterPanels posed;
+    try {
+      posed = panelsAtPose(hull_, model_->panels(), m.q);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error("outer_flow.memory exact: at t = " + formatValue(t1) +
+                               " s the wetted surface cannot follow the body (" + e.what() +
+                               "); the exact memory needs one wetted piece with fixed corners");
+    }
+    const OuterPanels& mean = model_->panels();
+    Eigen::VectorXd b = posed.modes * m.v;
+    Eigen::VectorXd b0 = Eigen::VectorXd::Zero(mean.size());
+    if (waves_ != nullptr) {
+      const Eigen::VectorXd y = posed.centre_E.row(0).transpose();
+      const Eigen::VectorXd z = posed.centre_E.row(1).transpose().cwiseMin(0.0);
+      waves_->kinematics(y, z, t1, &kin_);
+      b -= posed.normal_E.row(0).transpose().cwiseProduct(kin_.phi_y) +
+           posed.normal_E.row(1).transpose().cwiseProduct(kin_.phi_z);
+      waves_->kinematics(centre_y_, centre_z_, t1, &kin_);
+      b0 = -(mean.normal_E.row(0).transpose().cwiseProduct(kin_.phi_y) +
+             mean.normal_E.row(1).transpose().cwiseProduct(kin_.phi_z));
+    }
+    const Eigen::Vector3d f_exact = exact_->advance(posed, b).total;
+    shadow_->advance(m.v, &b0);  // fed with velocities: φ_S on S_0
+    shadow_phi_.insert(shadow_phi_.begin(), shadow_->phiT());
+    if (shadow_phi_.size() > 5) shadow_phi_.pop_back();
+    // φ_t by the exact flow's backward difference (its order: the steps before this one).
+    const std::vector<double> c =
+        backwardDifference(std::min(static_cast<int>(shadow_phi_.size()) - 1, 4));
+    Eigen::VectorXd phi_t = Eigen::VectorXd::Zero(mean.size());
+    for (std::size_t k = 0; k < c.size() && k < shadow_phi_.size(); ++k)
+      phi_t += c[k] * shadow_phi_[k];
+    phi_t /= model_->config().time_step_s;
+    const Eigen::Vector3d f_shadow = -config_.outer.density_kgpm3 *
+                                     (mean.modes.transpose() * mean.length_m.cwiseProduct(phi_t));
+    exact_correction_ = f_exact - f_shadow;
+  }
   t_start_ = t1;
 }
 
@@ -316,11 +359,19 @@ void HullHydrodynamics::restore(const Checkpoint& c) {
   stepper_ = c.stepper;
   t_origin_ = c.t_origin;
   t_start_ = c.t_start;
+  exact_ = c.exact;
+  shadow_ = c.shadow;
+  shadow_phi_ = c.shadow_phi;
+  exact_correction_ = c.exact_correction;
   cached_pressure_t_ = cached_d_t_ = cached_pose_d_t_ = -1e300;
 }
 
 void HullHydrodynamics::reset(double t) {
   stepper_.reset();
+  if (exact_) exact_->reset();
+  if (shadow_) shadow_->reset();
+  shadow_phi_.clear();
+  exact_correction_.setZero();
   t_origin_ = t;
   t_start_ = t;
   cached_pressure_t_ = cached_d_t_ = cached_pose_d_t_ = -1e300;

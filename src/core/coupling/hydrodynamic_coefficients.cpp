@@ -163,7 +163,11 @@ Eigen::Vector3cd waveExcitation(const HullHydrodynamicsConfig& config,
   sea.ramp_time_s = 2 * period;
   sea.gravity_m_s2 = config.outer.gravity_mps2;
   const IncidentWaveField waves(sea, 0.0);
-  HullHydrodynamics hydro(config, &waves, model);
+  // The linear excitation: the fixed body's wetted surface is S_0, where the exact memory mode
+  // adds only the quadratic pressure (second order in the wave amplitude).
+  HullHydrodynamicsConfig linear = config;
+  linear.memory_mode = OuterMemoryMode::kMeanPosition;
+  HullHydrodynamics hydro(linear, &waves, model);
   const PlanarMotion rest;
   const double dt = model->config().time_step_s;
   const int steps = static_cast<int>(std::ceil(options.total_periods * period / dt));

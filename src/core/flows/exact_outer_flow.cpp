@@ -11,10 +11,7 @@
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
 
 namespace svs {
-namespace {
 
-/// Weights c_m of the backward difference dy/dt ≈ (1/Δt) Σ c_m y_{n−m} of order p (≤ 4), the
-/// derivative of the interpolating polynomial at the newest point.
 std::vector<double> backwardDifference(int order) {
   switch (order) {
     case 0: return {0.0};
@@ -24,8 +21,6 @@ std::vector<double> backwardDifference(int order) {
     default: return {25.0 / 12.0, -4.0, 3.0, -4.0 / 3.0, 0.25};
   }
 }
-
-}  // namespace
 
 ExactOuterFlow::ExactOuterFlow(const OuterFlowConfig& config, int panel_count,
                                const ExactOuterFlowOptions& options)

@@ -26,7 +26,7 @@ void ScenarioConfig::validate(ConfigErrors& errors) const {
                           -1e4, 1e4, "m");
 }
 
-ScenarioConfig loadScenarioConfig(ParamSource& p, ScenarioUse use) {
+ScenarioConfig loadScenarioConfig(ParamSource& p) {
   ScenarioConfig c;
   ConfigErrors& errors = p.errors();
   c.gravity_m_s2 = p.getDouble("gravity", c.gravity_m_s2);
@@ -41,13 +41,6 @@ ScenarioConfig loadScenarioConfig(ParamSource& p, ScenarioUse use) {
   c.vessel = loadVesselScenario(p, c.gravity_m_s2, errors);
   c.vessel.sea.outer.time_step_s = c.time_step_s;  // the outer flow steps with the coupler
   c.validate(errors);
-  if (use == ScenarioUse::kTimeDomainRun && c.vessel.outer_flow_enabled &&
-      c.vessel.outer_flow_memory == "exact")
-    errors.add("outer_flow.memory",
-               "value 'exact' runs forced-motion tables only in this version (vessel_sim hydro "
-               "SCENARIO --amplitudes Y,Z,R ...); the coupled time stepping needs its "
-               "acceleration-linear split, not built yet (docs/outer_flow.md §10): use "
-               "mean_position");
   for (const auto& key : p.unusedKeys())
     errors.add(key, "unknown key (misspelt, or not used by this version)");
   errors.throwIfAny();

@@ -286,6 +286,8 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
   if (s.outer_flow_memory != "mean_position" && s.outer_flow_memory != "exact")
     errors.add("outer_flow.memory",
                "value '" + s.outer_flow_memory + "' is not one of mean_position | exact");
+  s.sea.memory_mode =
+      s.outer_flow_memory == "exact" ? OuterMemoryMode::kExact : OuterMemoryMode::kMeanPosition;
   OuterFlowConfig& of = s.sea.outer;
   of.memory_length_s = p.getDouble("outer_flow.memory_length", of.memory_length_s);
   of.max_panel_length_m = p.getDouble("outer_flow.max_panel_length", of.max_panel_length_m);
@@ -310,6 +312,11 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
   if (has_hull) s.sea.hull = loadHull(p, errors);
   if (s.outer_flow_enabled) {
     if (!has_hull) errors.add("body.hull", "is required when outer_flow.enabled is true");
+    if (s.sea.memory_mode == OuterMemoryMode::kExact &&
+        of.irregular_frequency_removal != IrregularFrequencyRemoval::kNone)
+      errors.add("outer_flow.irregular_frequency_removal",
+                 "outer_flow.memory: exact supports 'none' only in this version (the lid at the "
+                 "instantaneous pose is not built, docs/outer_flow.md §10)");
     if (b.motion == BodyMotionMode::kPrescribed)
       errors.add("outer_flow.enabled",
                  "true needs body.motion: free (prescribed-motion runs are tank-only in this "

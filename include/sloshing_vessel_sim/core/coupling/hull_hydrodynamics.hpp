@@ -18,6 +18,17 @@
 /// stays that of S_0, carried panel by panel (method.md §4: "the instantaneous part …
 /// body-exact"; docs/outer_flow.md §9).
 ///
+/// With OuterMemoryMode::kExact (`outer_flow.memory: exact`, an offline mode) an ExactOuterFlow
+/// (body-exact S(t), memory over the past surfaces, docs/outer_flow.md §8) is advanced after each
+/// completed step with the step's final pose and velocity, and its difference from the
+/// mean-mode load at that instant is added to f_S during the next step: the acceleration-linear
+/// part stays the mean (stable) one, the body-exact correction is lagged by one step
+/// (docs/outer_flow.md §8.5). The mean-mode load in that difference is computed the way the
+/// exact one is, from φ_S on S_0 (a second mean stepper fed with velocities, identical to the
+/// exact flow on a fixed surface) with the same backward difference for φ_t: so Δf_n vanishes to
+/// rounding at small motion, and the differencing's high-frequency gain cancels instead of
+/// feeding back through the lag (with f_mean from the φ_t stepper it does, and the run diverges).
+///
 /// f_S is affine in the body acceleration a, so it is an AcceleratedLoad: ISITIMFB solves the
 /// outer φ_t problem at every trial acceleration, mode decomposition uses f_mem − A_step a.
 /// The memory advances once per coupled step, whose Δt must be the outer model's time step.
@@ -25,9 +36,11 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
+#include "sloshing_vessel_sim/core/flows/exact_outer_flow.hpp"
 #include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
 #include "sloshing_vessel_sim/core/hull/hull_section.hpp"
 #include "sloshing_vessel_sim/core/hull/hydrostatics.hpp"
@@ -55,8 +68,13 @@ enum class InstantaneousSurface {
   kBodyExact,  ///< `body_exact`: on the wetted surface at the pose, assembled per stage
 };
 
+/// `outer_flow.memory`.
+enum class OuterMemoryMode { kMeanPosition, kExact };
+
 struct HullHydrodynamicsConfig {
   HullConfig hull;
+  /// kExact needs outer.irregular_frequency_removal = kNone.
+  OuterMemoryMode memory_mode = OuterMemoryMode::kMeanPosition;
   /// `outer_flow.instantaneous_surface`.
   InstantaneousSurface instantaneous_surface = InstantaneousSurface::kMean;
   /// Outer flow numerics and sea-water properties; density_kgpm3 and gravity_mps2 are also
@@ -124,8 +142,17 @@ class HullHydrodynamics : public AcceleratedLoad {
     std::shared_ptr<const OuterFlowModel> model;  ///< whose memory this is
     OuterFlowStepper stepper;
     double t_origin = 0, t_start = 0;
+    std::optional<ExactOuterFlow> exact;  ///< kExact only
+    std::optional<OuterFlowStepper> shadow;
+    std::vector<Eigen::VectorXd> shadow_phi;
+    Eigen::Vector3d exact_correction = Eigen::Vector3d::Zero();
   };
-  Checkpoint checkpoint() const { return {model_, stepper_, t_origin_, t_start_}; }
+  Checkpoint checkpoint() const {
+    return {model_, stepper_, t_origin_, t_start_, exact_, shadow_, shadow_phi_,
+            exact_correction_};
+  }
+  /// kExact: the correction Δf_n = f_exact − f_mean added during the current step.
+  const Eigen::Vector3d& exactCorrection() const { return exact_correction_; }
   void restore(const Checkpoint& c);
 
   /// −∂²φ_I/∂n∂t on the mean panels at t (the diffraction data), [m/s²].
@@ -169,6 +196,11 @@ class HullHydrodynamics : public AcceleratedLoad {
   double cached_pose_d_t_ = -1e300;
   Eigen::VectorXd posed_d_, posed_y_, posed_z_;
   long fallbacks_ = 0;
+  std::optional<ExactOuterFlow> exact_;  ///< kExact
+  /// kExact: the mean stepper fed with velocities (φ_S on S_0) and its last φ, newest first.
+  std::optional<OuterFlowStepper> shadow_;
+  std::vector<Eigen::VectorXd> shadow_phi_;
+  Eigen::Vector3d exact_correction_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace svs

@@ -26,10 +26,11 @@
 /// point from φ along the panel index by backward differences (order ≤ 4) minus V_c·∇φ (V_c
 /// the velocity of the midpoint), ∇φ = (∂φ/∂s) t + b n.
 ///
-/// Scope of this version: prescribed motion (forced-motion runs, `vessel_sim hydro` with
-/// `outer_flow.memory_mode: exact`); IrregularFrequencyRemoval::kNone only; no incident
-/// wave. Cost per step O(N² n_g K × samples) kernel evaluations (no precomputed matrices):
-/// an offline mode.
+/// Use: forced-motion runs (exactRadiationImpedance(), `vessel_sim hydro --amplitudes`) and the
+/// coupled stepping through HullHydrodynamics (`outer_flow.memory: exact`, a lagged correction
+/// to the mean mode, docs/outer_flow.md §8.5). The normal data b may include the incident wave
+/// (−∂φ_I/∂n). IrregularFrequencyRemoval::kNone only. Cost per step O(N² n_g × samples of the K
+/// lags) kernel evaluations (no precomputed matrices): an offline mode.
 #pragma once
 
 #include <Eigen/Core>
@@ -40,6 +41,11 @@
 #include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
 
 namespace svs {
+
+/// Weights c_m of the backward difference dy/dt ≈ (1/Δt) Σ_m c_m y_{n−m} of order p ∈ [0, 4]
+/// (the derivative of the interpolating polynomial at the newest point; p = 0 gives {0}), the
+/// φ_t rule of ExactOuterFlow.
+std::vector<double> backwardDifference(int order);
 
 struct ExactOuterFlowOptions {
   /// The waterline term of (O.12); off only to measure its effect (it is second order in the

@@ -26,14 +26,8 @@ struct ScenarioConfig {
   void validate(ConfigErrors& errors) const;
 };
 
-/// What the scenario is loaded for: a time-domain run (vessel_sim run / sweep / check, the node)
-/// or a forced-motion coefficient table (vessel_sim hydro), which alone accepts
-/// `outer_flow.memory: exact` in this version.
-enum class ScenarioUse { kTimeDomainRun, kForcedMotionTable };
-
 /// Reads and validates every key. Unknown keys are errors. @throws ConfigError listing every
 /// problem found (type errors, bad enum names, ranges, unknown keys).
-ScenarioConfig loadScenarioConfig(ParamSource& params,
-                                  ScenarioUse use = ScenarioUse::kTimeDomainRun);
+ScenarioConfig loadScenarioConfig(ParamSource& params);
 
 }  // namespace svs
