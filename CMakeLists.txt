@@ -54,6 +54,7 @@ add_library(svs_core
   src/core/coupling/hull_hydrodynamics.cpp
   src/core/coupling/hydrodynamic_coefficients.cpp
   src/core/diagnostics/record_statistics.cpp
+  src/core/flows/bspline_hull_rankine.cpp
   src/core/flows/exact_outer_flow.cpp
   src/core/flows/linear_sloshing.cpp
   src/core/flows/outer_flow.cpp
@@ -140,6 +141,7 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_core
     test/core/test_bspline_curve.cpp
+    test/core/test_bspline_hull_rankine.cpp
     test/core/test_coupled_simulation.cpp
     test/core/test_exact_outer_flow.cpp
     test/core/test_hull_hydrodynamics.cpp

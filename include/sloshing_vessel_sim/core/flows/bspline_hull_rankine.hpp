@@ -1,0 +1,57 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+/// @file
+/// Higher-order (quadratic B-spline) representation of φ on the hull for the Rankine
+/// (instantaneous, φ = 0 on z = 0) problem of the outer flow: the building block of B-spline
+/// hull panels (docs/outer_flow.md §10). Not used by the time stepper yet.
+///
+/// The wetted contour of an OuterPanels set (its straight panels are the knot spans) is split
+/// into smooth segments at the corners (turning > 20°) and at the waterline ends. On each
+/// segment φ = Σ_m c_m B_m(σ), B_m the clamped quadratic B-splines on the panel nodes
+/// (n spans → n + 2 functions; φ is C¹ inside a segment and discontinuous at corners, like the
+/// constant panels). Collocation at the Greville points, except the two at the segment ends
+/// (a corner or the waterline, where the boundary equation's coefficient is not π and F has no
+/// limit on z = 0), which move a quarter span inwards. The panel integrals of G0 B_m and
+/// ∂G0/∂n B_m are exact: on a straight span B_m is a quadratic in the arclength, and the moments
+/// ∫ x^k ln r dx, ∫ x^k ∂(ln r)/∂n dx, k ≤ 2, have closed forms (docs/outer_flow.md §10).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+
+#include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
+
+namespace svs {
+
+/// ∫_{x1}^{x2} x^k ln r dx and ∫_{x1}^{x2} x^k ∂(ln r)/∂n_Q dx, k = 0, 1, 2, over a straight
+/// panel, x along it from the foot of the perpendicular from the field point, v the field
+/// point's signed distance along the panel normal n (as integrateRankinePanel: ∂(ln r)/∂n_Q =
+/// −v/r²), r² = x² + v². Closed forms; v = 0 (the point on the panel's line) is the principal
+/// value (dipole 0).
+struct RankineSpanMoments {
+  std::array<double, 3> source{}, dipole{};
+};
+RankineSpanMoments rankineSpanMoments(double x1, double x2, double v);
+
+/// The B-spline discretisation of one panel set.
+struct BsplineHullBasis {
+  int unknowns = 0;               ///< basis functions (= collocation points)
+  Eigen::Matrix2Xd collocation;   ///< collocation points [m]
+  Eigen::Matrix2Xd normal;        ///< unit normals there (out of the fluid)
+  Eigen::MatrixX3d modes;         ///< generalised normals n_k at the collocation points
+  Eigen::MatrixXd values;         ///< B_m(P_i), unknowns²
+  Eigen::MatrixX3d weighted_modes;  ///< ∫ B_m n_k dS, unknowns × 3
+  Eigen::MatrixXd lhs;            ///< π B − D0, D0_im = ∫ ∂G0/∂n_Q B_m dS
+  Eigen::MatrixXd source;         ///< S0_im = ∫ G0 B_m dS
+};
+
+/// @param origin_E the body origin the modes are taken about (as for OuterPanels::modes)
+/// @throws std::invalid_argument for fewer than 1 panel.
+BsplineHullBasis bsplineHullBasis(const OuterPanels& panels,
+                                  const Eigen::Vector2d& origin_E = Eigen::Vector2d::Zero());
+
+/// Infinite-frequency added mass A∞ = −ρ Mᵀ (πB − D0)⁻¹ S0 B⁻¹ N of the quadratic B-spline
+/// discretisation (compare rankineAddedMass() of the constant panels on the same panel set).
+Eigen::Matrix3d bsplineRankineAddedMass(const OuterPanels& panels, double density_kgpm3,
+                                        int* unknowns = nullptr);
+
+}  // namespace svs

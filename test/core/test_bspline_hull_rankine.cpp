@@ -1,0 +1,175 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+// Quadratic B-spline Rankine problem on the hull (docs/outer_flow.md §10): the exact span
+// moments against the constant-panel integrals (partition of unity) and dense quadrature, and the
+// convergence of the box's A∞ against the constant panels.
+#include "sloshing_vessel_sim/core/flows/bspline_hull_rankine.hpp"
+
+#include <gtest/gtest.h>
+
+#include "reference_gauss_legendre.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace svs {
+namespace {
+
+constexpr double kRho = 1025.0;
+
+std::vector<Eigen::Vector2d> box() { return {{1.0, 0.0}, {1.0, -1.0}, {-1.0, -1.0}, {-1.0, 0.0}}; }
+
+OuterPanels boxPanels(int n, double clustering) {
+  OuterFlowConfig c;
+  c.max_panel_length_m = 4.0 / n;
+  c.panel_clustering = clustering;
+  return makeOuterPanels(box(), c);
+}
+
+TEST(BsplineHullRankine, SpanMomentsMatchQuadrature) {
+  // Closed-form moments against composite Gauss–Legendre (split at x = 0 for v = 0, where
+  // ln|x| is integrable; 400 cells of 8 points, graded towards the split).
+  struct Case {
+    double x1, x2, v;
+  };
+  for (const Case& c : {Case{-0.3, 0.7, 0.2}, Case{0.5, 2.0, -0.4}, Case{-2.0, -0.1, 0.05},
+                        Case{-0.25, 0.75, 0.0}, Case{0.1, 0.6, 0.0}, Case{3.0, 3.2, 1.5}}) {
+    const RankineSpanMoments m = rankineSpanMoments(c.x1, c.x2, c.v);
+    const test::ReferenceGaussLegendre gl(8);  // the tests' own Newton-iterated rule
+    double s[3] = {0, 0, 0}, d[3] = {0, 0, 0};
+    auto cellSum = [&](double a, double b, double sign) {
+      for (int g = 0; g < 8; ++g) {
+        const double xg = gl.x[static_cast<std::size_t>(g)], wg = gl.w[static_cast<std::size_t>(g)];
+        const double x = 0.5 * (a + b) + 0.5 * (b - a) * xg, w = sign * 0.5 * (b - a) * wg;
+        const double r2 = x * x + c.v * c.v;
+        for (int k = 0; k < 3; ++k) {
+          s[k] += w * std::pow(x, k) * 0.5 * std::log(r2);
+          d[k] += w * std::pow(x, k) * (-c.v / r2);
+        }
+      }
+    };
+    // Geometric grading towards x = 0 where it lies inside (the log singularity for v = 0,
+    // the near-singularity for small v).
+    // ∫_a^b, a the end at the singular point (a > b allowed: the integral changes sign).
+    auto graded = [&](double a, double b, double sign) {
+      const int cells = 400;
+      for (int q = 0; q < cells; ++q) {
+        const double f0 = std::pow(static_cast<double>(q) / cells, 4.0),
+                     f1 = std::pow(static_cast<double>(q + 1) / cells, 4.0);
+        cellSum(a + f0 * (b - a), a + f1 * (b - a), sign);
+      }
+    };
+    if (c.x1 < 0.0 && c.x2 > 0.0) {
+      graded(0.0, c.x2, 1.0);   // ∫_0^{x2}
+      graded(0.0, c.x1, -1.0);  // − ∫_0^{x1} = ∫_{x1}^0
+    } else if (c.x2 <= 0.0) {
+      graded(c.x2, c.x1, -1.0);  // nearest end to x = 0 first
+    } else {
+      graded(c.x1, c.x2, 1.0);
+    }
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(m.source[k], s[k], 1e-11) << c.x1 << " " << c.x2 << " " << c.v << " k " << k;
+      EXPECT_NEAR(m.dipole[k], d[k], 1e-11) << c.x1 << " " << c.x2 << " " << c.v << " k " << k;
+    }
+  }
+}
+
+TEST(BsplineHullRankine, SpanMomentsMatchTheConstantPanelIntegralsAndQuadrature) {
+  const OuterPanels p = boxPanels(12, 0.5);
+  const BsplineHullBasis b = bsplineHullBasis(p);
+  EXPECT_EQ(b.unknowns, p.size() + 2 * 3);  // three segments, n + 2 functions each
+  // Partition of unity: Σ_m B_m = 1, so the row sums are the constant-panel integrals of G0
+  // and ∂G0/∂n over the whole contour (integrateRankinePanel, exact), and B(P) sums to 1.
+  for (int i = 0; i < b.unknowns; ++i) {
+    const Eigen::Vector2d x = b.collocation.col(i), xi(x.x(), -x.y());
+    double s = 0.0, d = 0.0;
+    for (int j = 0; j < p.size(); ++j) {
+      const Eigen::Vector2d a = p.start_E.col(j), e = p.end_E.col(j), n = p.normal_E.col(j);
+      const bool on = std::abs((x - a).dot(n)) < 1e-12;
+      const RankinePanelIntegrals direct = integrateRankinePanel(x, a, e, n, on);
+      const RankinePanelIntegrals image = integrateRankinePanel(xi, a, e, n, false);
+      s += direct.source - image.source;
+      d += direct.dipole - image.dipole;
+    }
+    EXPECT_NEAR(b.values.row(i).sum(), 1.0, 1e-13) << i;
+    EXPECT_NEAR(b.source.row(i).sum(), s, 1e-12) << i;
+    EXPECT_NEAR(b.lhs.row(i).sum(), 3.14159265358979323846 - d, 1e-12) << i;
+  }
+  // The first moments through the linear-reproduction identity Σ_m ξ_m B_m(σ) = σ (ξ_m the
+  // Greville abscissae) on the bottom segment: Σ_m ξ_m S_im = ∫ σ G0 dσ, against a
+  // 20000-point midpoint sum.
+  const int i = 0;  // the first collocation point (on the +y side)
+  const Eigen::Vector2d x = b.collocation.col(i), xi(x.x(), -x.y());
+  // Bottom segment: from (1, −1) to (−1, −1), panels between those corners.
+  int first = -1, last = -1;
+  for (int j = 0; j < p.size(); ++j)
+    if (std::abs(p.start_E(1, j) + 1.0) < 1e-12 && std::abs(p.end_E(1, j) + 1.0) < 1e-12) {
+      if (first < 0) first = j;
+      last = j;
+    }
+  ASSERT_GE(first, 0);
+  const int spans = last - first + 1;
+  // Its basis columns: after the first segment's functions.
+  const int seg0 = first + 2;  // first segment: `first` spans → first + 2 functions
+  std::vector<double> knots{0, 0, 0};
+  double acc = 0.0;
+  for (int j = first; j <= last; ++j) knots.push_back(acc += p.length_m(j));
+  knots.push_back(acc);
+  knots.push_back(acc);
+  double identity = 0.0;
+  for (int m = 0; m < spans + 2; ++m)
+    identity += 0.5 * (knots[m + 1] + knots[m + 2]) * b.source(i, seg0 + m);
+  double quad = 0.0;
+  const int nq = 20000;
+  for (int q = 0; q < nq; ++q) {
+    const double sg = (q + 0.5) * acc / nq;
+    const Eigen::Vector2d y(1.0 - sg, -1.0);
+    quad += sg * (std::log((y - x).norm()) - std::log((y - xi).norm())) * acc / nq;
+  }
+  std::printf("[ MEASURED ] linear reproduction on the bottom: moments %.12f, midpoint sum %.12f\n",
+              identity, quad);
+  EXPECT_NEAR(identity, quad, 1e-8 * std::abs(quad));
+}
+
+TEST(BsplineHullRankine, BoxAddedMassConvergesFasterThanConstantPanels) {
+  // A∞ of the box B/T = 2 (exact geometry: straight sides) with cosine-clustered panels.
+  // Reference: the B-spline result on 640 panels. The constant panels on 1280 (a second
+  // method) agree with it to their own error there (≈ 6e-6 in a33 and a22, 2.4e-5 in a44 by
+  // their convergence), below every B-spline error asserted here but the last one.
+  const Eigen::Matrix3d ref = bsplineRankineAddedMass(boxPanels(640, 1.0), kRho);
+  const Eigen::Matrix3d ref_c = rankineAddedMass(boxPanels(1280, 1.0), kRho);
+  std::printf("[ MEASURED ] references: constant 1280 / B-spline 640 − 1: a22 %.2e, a33 %.2e, "
+              "a44 %.2e\n",
+              ref_c(0, 0) / ref(0, 0) - 1, ref_c(1, 1) / ref(1, 1) - 1, ref_c(2, 2) / ref(2, 2) - 1);
+  EXPECT_NEAR(ref_c(0, 0) / ref(0, 0), 1.0, 1e-5);
+  EXPECT_NEAR(ref_c(1, 1) / ref(1, 1), 1.0, 1e-5);
+  EXPECT_NEAR(ref_c(2, 2) / ref(2, 2), 1.0, 5e-5);
+  double prev_b = 0.0;
+  for (int n : {20, 40, 80, 160}) {
+    const OuterPanels p = boxPanels(n, 1.0);
+    int nb = 0;
+    const Eigen::Matrix3d ab = bsplineRankineAddedMass(p, kRho, &nb);
+    const Eigen::Matrix3d ac = rankineAddedMass(p, kRho);
+    const double eb = std::abs(ab(1, 1) / ref(1, 1) - 1), ec = std::abs(ac(1, 1) / ref(1, 1) - 1);
+    const double eb22 = std::abs(ab(0, 0) / ref(0, 0) - 1), ec22 = std::abs(ac(0, 0) / ref(0, 0) - 1);
+    std::printf("[ MEASURED ] box A_inf, %3d panels: a33 error constant %.2e, B-spline (%d "
+                "unknowns) %.2e; a22 %.2e vs %.2e\n",
+                p.size(), ec, nb, eb, ec22, eb22);
+    if (n == 40) {
+      EXPECT_LT(eb, 0.1 * ec);
+      EXPECT_LT(eb22, 0.1 * ec22);
+    }
+    if (prev_b > 0.0) {
+      const double order = std::log2(prev_b / eb);
+      std::printf("[ MEASURED ]   observed order (a33, B-spline) %.2f\n", order);
+      EXPECT_GT(order, 2.3);
+    }
+    prev_b = eb;
+    // Symmetric section: no sway–heave coupling.
+    EXPECT_LT(std::abs(ab(0, 1)), 1e-9 * ab(1, 1));
+  }
+}
+
+}  // namespace
+}  // namespace svs
