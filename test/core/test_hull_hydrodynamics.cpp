@@ -776,6 +776,35 @@ TEST(HullHydrodynamics, ExactMemoryModeInAFreeHeaveDecay) {
   EXPECT_THROW(HullHydrodynamics(exact, nullptr), ConfigError);
 }
 
+TEST(HullHydrodynamics, BsplineHullElementsInACoupledHeaveDecay) {
+  // outer_flow.hull_elements: quadratic_bspline with the extended lid (the vessel default) in
+  // the coupled stepping: free heave decay with 20 B-spline panels against 80 constant panels
+  // (both cosine-clustered), and 20 constant panels for scale.
+  auto decay = [](int panels, HullElements el) {
+    HullHydrodynamicsConfig c = boxHydro();
+    c.outer.max_panel_length_m = 4.0 / panels;
+    c.outer.panel_clustering = 1.0;
+    c.outer.hull_elements = el;
+    return heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr, nullptr, c);
+  };
+  const DecayMeasurement ref = decay(80, HullElements::kConstant);
+  const DecayMeasurement b20 = decay(20, HullElements::kQuadraticBspline);
+  const DecayMeasurement c20 = decay(20, HullElements::kConstant);
+  std::printf("[ MEASURED ] free heave decay: 80 constant panels period %.4f s, log decrement "
+              "%.4f; 20 B-spline panels %+.3f%%, %+.3f%%; 20 constant panels %+.3f%%, %+.3f%%\n",
+              ref.period_s, ref.log_decrement, 100 * (b20.period_s / ref.period_s - 1),
+              100 * (b20.log_decrement / ref.log_decrement - 1),
+              100 * (c20.period_s / ref.period_s - 1),
+              100 * (c20.log_decrement / ref.log_decrement - 1));
+  EXPECT_NEAR(b20.period_s / ref.period_s, 1.0, 2e-3);
+  EXPECT_NEAR(b20.log_decrement / ref.log_decrement, 1.0, 1e-2);
+  // Not with the posed or exact paths (constant panels only there).
+  HullHydrodynamicsConfig bad = boxHydro();
+  bad.outer.hull_elements = HullElements::kQuadraticBspline;
+  bad.instantaneous_surface = InstantaneousSurface::kBodyExact;
+  EXPECT_THROW(HullHydrodynamics(bad, nullptr), ConfigError);
+}
+
 TEST(HullHydrodynamics, StepMustMatchTheOuterFlowTimeStep) {
   HullHydrodynamics hydro(boxHydro(), nullptr);
   EXPECT_THROW(hydro.beginStep(0.0, 0.5 * kDt), std::invalid_argument);

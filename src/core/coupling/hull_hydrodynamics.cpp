@@ -174,6 +174,14 @@ OuterPanels panelsAtPose(const HullSection& hull, const OuterPanels& mean,
 void HullHydrodynamicsConfig::validate(const std::string& p, ConfigErrors& e) const {
   hull.validate("body.hull", e);
   outer.validate(p, e);
+  if (outer.hull_elements != HullElements::kConstant) {
+    if (instantaneous_surface != InstantaneousSurface::kMean)
+      e.add(p + ".hull_elements", "quadratic_bspline needs instantaneous_surface: mean in this "
+                                  "version (the posed B-spline system is not built)");
+    if (memory_mode != OuterMemoryMode::kMeanPosition)
+      e.add(p + ".hull_elements", "quadratic_bspline needs memory: mean_position in this version "
+                                  "(the exact mode uses constant panels)");
+  }
   e.requireIntInRange(p + ".froude_krylov_gauss_points", froude_krylov_gauss_points, 1, 16);
 }
 
@@ -203,12 +211,12 @@ HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
   pressure_options_.density_kg_m3 = config_.outer.density_kgpm3;
   pressure_options_.gravity_m_s2 = config_.outer.gravity_mps2;
   pressure_options_.gauss_points = config_.froude_krylov_gauss_points;
-  const OuterPanels& p = model_->panels();
-  centre_y_ = p.centre_E.row(0).transpose();
-  centre_z_ = p.centre_E.row(1).transpose();
+  const OuterHullElements& p = model_->elements();
+  centre_y_ = p.point_E.row(0).transpose();
+  centre_z_ = p.point_E.row(1).transpose();
   d_.setZero(p.size());
   if (config_.memory_mode == OuterMemoryMode::kExact) {
-    exact_.emplace(mc, p.size());
+    exact_.emplace(mc, model_->panelCount());
     shadow_.emplace(model_);
   }
 }
@@ -230,7 +238,7 @@ const Eigen::VectorXd& HullHydrodynamics::diffractionData(double t) {
   if (t != cached_d_t_) {
     // ∂φ_S,t/∂n = a·n_k − ∂φ_I,t/∂n on S_0, n out of the fluid.
     waves_->kinematics(centre_y_, centre_z_, t, &kin_);
-    const OuterPanels& p = model_->panels();
+    const OuterHullElements& p = model_->elements();
     d_ = -(p.normal_E.row(0).transpose().cwiseProduct(kin_.phi_yt) +
            p.normal_E.row(1).transpose().cwiseProduct(kin_.phi_zt));
     cached_d_t_ = t;

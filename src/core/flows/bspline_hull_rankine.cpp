@@ -1,5 +1,5 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
-// Quadratic B-spline Rankine problem on the hull (docs/outer_flow.md §10).
+// Quadratic B-spline Rankine problem on the hull (docs/outer_flow.md §9b).
 #include "sloshing_vessel_sim/core/flows/bspline_hull_rankine.hpp"
 
 #include <Eigen/Dense>
@@ -94,6 +94,14 @@ BsplineHullBasis bsplineHullBasis(const OuterPanels& p, const Eigen::Vector2d& o
   }
   BsplineHullBasis b;
   b.unknowns = nb;
+  for (const Segment& sg : segs) {
+    for (int k = 0; k < sg.spans; ++k) {
+      b.panel_first_basis.push_back(sg.first_basis + k);
+      b.panel_segment.push_back(static_cast<int>(b.segment_knots.size()));
+      b.panel_span.push_back(k);
+    }
+    b.segment_knots.push_back(sg.knots);
+  }
   b.collocation.resize(2, nb);
   b.normal.resize(2, nb);
   b.modes.resize(nb, 3);
@@ -140,44 +148,60 @@ BsplineHullBasis bsplineHullBasis(const OuterPanels& p, const Eigen::Vector2d& o
           b.weighted_modes.row(s.first_basis + k + r) += 0.5 * L * gw[g] * v[static_cast<std::size_t>(r)] * nk;
       }
     }
-  // Rankine matrices with exact moments: B on span = c0 + c1 σ + c2 σ² (σ from the span start).
-  b.lhs = kPi * b.values;
-  b.source.setZero(nb, nb);
-  for (const Segment& s : segs)
-    for (int k = 0; k < s.spans; ++k) {
-      const int j = s.first_panel + k;
-      const double L = p.length_m(j), s0 = s.knots[static_cast<std::size_t>(k + 2)];
-      const Eigen::Vector2d a = p.start_E.col(j), t = (p.end_E.col(j) - a) / L,
-                            n = p.normal_E.col(j);
-      const auto f0 = basisOnSpan(s.knots, k, s0), fh = basisOnSpan(s.knots, k, s0 + 0.5 * L),
-                 fl = basisOnSpan(s.knots, k, s0 + L);
-      std::array<std::array<double, 3>, 3> c;  // c[r] = (c0, c1, c2) of B_{k+r}
-      for (int r = 0; r < 3; ++r) {
-        const double c2 = 2.0 * (f0[r] - 2.0 * fh[r] + fl[r]) / (L * L);
-        c[static_cast<std::size_t>(r)] = {f0[r], (fl[r] - f0[r]) / L - c2 * L, c2};
-      }
-      for (int i = 0; i < nb; ++i) {
-        const Eigen::Vector2d x = b.collocation.col(i);
-        for (int image = 0; image < 2; ++image) {
-          const Eigen::Vector2d xp = image ? Eigen::Vector2d(x.x(), -x.y()) : x;
-          const double u = (xp - a).dot(t);
-          double v = (xp - a).dot(n);
-          if (std::abs(v) < 1e-12 * L) v = 0.0;
-          const RankineSpanMoments mo = rankineSpanMoments(-u, L - u, v);
-          const double sign = image ? -1.0 : 1.0;  // G0 = ln r − ln r₁
-          for (int r = 0; r < 3; ++r) {
-            const auto& cc = c[static_cast<std::size_t>(r)];
-            // In x = σ − u: q0 + q1 x + q2 x².
-            const double q0 = cc[0] + cc[1] * u + cc[2] * u * u, q1 = cc[1] + 2.0 * cc[2] * u,
-                         q2 = cc[2];
-            const int m = s.first_basis + k + r;
-            b.source(i, m) += sign * (q0 * mo.source[0] + q1 * mo.source[1] + q2 * mo.source[2]);
-            b.lhs(i, m) -= sign * (q0 * mo.dipole[0] + q1 * mo.dipole[1] + q2 * mo.dipole[2]);
-          }
+  Eigen::MatrixXd dipole;
+  bsplineRankineRows(p, b, b.collocation, &b.source, &dipole);
+  b.lhs = kPi * b.values - dipole;
+  return b;
+}
+
+std::array<double, 3> BsplineHullBasis::basisOnPanel(const OuterPanels& p, int j,
+                                                     double u) const {
+  const std::vector<double>& t =
+      segment_knots[static_cast<std::size_t>(panel_segment[static_cast<std::size_t>(j)])];
+  const int k = panel_span[static_cast<std::size_t>(j)];
+  return basisOnSpan(t, k, t[static_cast<std::size_t>(k + 2)] + u * p.length_m(j));
+}
+
+void bsplineRankineRows(const OuterPanels& p, const BsplineHullBasis& b,
+                        const Eigen::Matrix2Xd& field, Eigen::MatrixXd* source,
+                        Eigen::MatrixXd* dipole) {
+  // Exact moments: B on a span = c0 + c1 σ + c2 σ² (σ from the span start).
+  const Eigen::Index nf = field.cols();
+  source->setZero(nf, b.unknowns);
+  dipole->setZero(nf, b.unknowns);
+  for (int j = 0; j < p.size(); ++j) {
+    const double L = p.length_m(j);
+    const Eigen::Vector2d a = p.start_E.col(j), t = (p.end_E.col(j) - a) / L, n = p.normal_E.col(j);
+    const auto f0 = b.basisOnPanel(p, j, 0.0), fh = b.basisOnPanel(p, j, 0.5),
+               fl = b.basisOnPanel(p, j, 1.0);
+    std::array<std::array<double, 3>, 3> c;  // c[r] = (c0, c1, c2) of B_{first + r}
+    for (int r = 0; r < 3; ++r) {
+      const double c2 = 2.0 * (f0[r] - 2.0 * fh[r] + fl[r]) / (L * L);
+      c[static_cast<std::size_t>(r)] = {f0[r], (fl[r] - f0[r]) / L - c2 * L, c2};
+    }
+    const int first = b.panel_first_basis[static_cast<std::size_t>(j)];
+    for (Eigen::Index i = 0; i < nf; ++i) {
+      const Eigen::Vector2d x = field.col(i);
+      for (int image = 0; image < 2; ++image) {
+        const Eigen::Vector2d xp = image ? Eigen::Vector2d(x.x(), -x.y()) : x;
+        const double u = (xp - a).dot(t);
+        double v = (xp - a).dot(n);
+        if (std::abs(v) < 1e-12 * L) v = 0.0;
+        const RankineSpanMoments mo = rankineSpanMoments(-u, L - u, v);
+        const double sign = image ? -1.0 : 1.0;  // G0 = ln r − ln r₁
+        for (int r = 0; r < 3; ++r) {
+          const auto& cc = c[static_cast<std::size_t>(r)];
+          // In x = σ − u: q0 + q1 x + q2 x².
+          const double q0 = cc[0] + cc[1] * u + cc[2] * u * u, q1 = cc[1] + 2.0 * cc[2] * u,
+                       q2 = cc[2];
+          (*source)(i, first + r) +=
+              sign * (q0 * mo.source[0] + q1 * mo.source[1] + q2 * mo.source[2]);
+          (*dipole)(i, first + r) +=
+              sign * (q0 * mo.dipole[0] + q1 * mo.dipole[1] + q2 * mo.dipole[2]);
         }
       }
     }
-  return b;
+  }
 }
 
 Eigen::Matrix3d bsplineRankineAddedMass(const OuterPanels& panels, double density,

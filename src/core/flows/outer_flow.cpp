@@ -4,6 +4,7 @@
 #include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
 
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
+#include "sloshing_vessel_sim/core/flows/bspline_hull_rankine.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -38,6 +39,9 @@ void OuterFlowConfig::validate(const std::string& p, ConfigErrors& e) const {
       memory_length_s / time_step_s > 2e5)
     e.add(p + ".memory_length_s",
           "more than 200000 memory steps (" + formatValue(memory_length_s / time_step_s) + ")");
+  if (hull_elements != HullElements::kConstant && hull_elements != HullElements::kQuadraticBspline)
+    e.add(p + ".hull_elements", "value " + std::to_string(static_cast<int>(hull_elements)) +
+                                    " is not one of constant | quadratic_bspline");
   switch (irregular_frequency_removal) {
     case IrregularFrequencyRemoval::kNone:
       break;
@@ -164,6 +168,7 @@ OuterFlowModel::OuterFlowModel(const OuterFlowConfig& config,
   config_.validate("outer", e);
   e.throwIfAny();
   panels_ = makeOuterPanels(contour_E, config_);
+  buildElements();
   if (config_.irregular_frequency_removal == IrregularFrequencyRemoval::kExtendedLid)
     placeLid(contour_E);
   memory_steps_ = std::max(
@@ -172,7 +177,7 @@ OuterFlowModel::OuterFlowModel(const OuterFlowConfig& config,
   assembleRankine();
   assembleKernels();
   if (config_.memory_precision == MemoryPrecision::kSingle) {
-    const Eigen::Index nz = systemSize(), n = panels_.size(), K = memory_steps_;
+    const Eigen::Index nz = systemSize(), n = unknownCount(), K = memory_steps_;
     dipole_memory_f_ = dipole_kernels_.rightCols(nz * K).cast<float>();
     source_memory_f_ = source_kernels_.rightCols(n * K).cast<float>();
   }
@@ -340,49 +345,97 @@ Eigen::Matrix3d rankineAddedMass(const OuterPanels& panels, double density_kgpm3
   return addedMassOf(panels, lhs, source, density_kgpm3);
 }
 
+void OuterFlowModel::buildElements() {
+  OuterHullElements& e = elements_;
+  if (config_.hull_elements == HullElements::kConstant) {
+    e.point_E = panels_.centre_E;
+    e.normal_E = panels_.normal_E;
+    e.modes = panels_.modes;
+    e.weighted_modes = panels_.length_m.asDiagonal() * panels_.modes;
+    e.flux_weights = panels_.length_m;
+    return;
+  }
+  const BsplineHullBasis b = bsplineHullBasis(panels_);
+  e.point_E = b.collocation;
+  e.normal_E = b.normal;
+  e.modes = b.modes;
+  e.weighted_modes = b.weighted_modes;
+  bspline_values_ = b.values;
+  bspline_first_ = b.panel_first_basis;
+  // ∫ b dS = Σ_m c_m ∫ B_m with c = B⁻¹ b: weights B⁻ᵀ ∫ B_m (2-point Gauss per panel: exact).
+  Eigen::VectorXd integral = Eigen::VectorXd::Zero(b.unknowns);
+  for (int j = 0; j < panels_.size(); ++j)
+    for (double u : {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)}) {
+      const auto v = b.basisOnPanel(panels_, j, u);
+      for (int r = 0; r < 3; ++r) integral(bspline_first_[static_cast<std::size_t>(j)] + r) +=
+          0.5 * panels_.length_m(j) * v[static_cast<std::size_t>(r)];
+    }
+  e.flux_weights = bspline_values_.transpose().partialPivLu().solve(integral);
+}
+
 void OuterFlowModel::assembleRankine() {
-  rankineMatrices(panels_, &rankine_lhs_, &rankine_source_);
-  added_mass_inf_ = addedMassOf(panels_, rankine_lhs_, rankine_source_, config_.density_kgpm3);
+  if (config_.hull_elements == HullElements::kConstant) {
+    rankineMatrices(panels_, &rankine_lhs_, &rankine_source_);
+    added_mass_inf_ = addedMassOf(panels_, rankine_lhs_, rankine_source_, config_.density_kgpm3);
+    return;
+  }
+  // B-splines: lhs = πB − D0 on the coefficients, source S0 B⁻¹ on the values of b.
+  const BsplineHullBasis b = bsplineHullBasis(panels_);
+  rankine_lhs_ = b.lhs;
+  rankine_source_ = bspline_values_.transpose().partialPivLu().solve(b.source.transpose()).transpose();
+  const Eigen::MatrixXd response =
+      rankine_lhs_.partialPivLu().solve(rankine_source_ * elements_.modes);
+  added_mass_inf_ = -config_.density_kgpm3 * elements_.weighted_modes.transpose() * response;
 }
 
 namespace {
 
-// The Rankine matrices of the extended system (docs §5.4, (O.11)) for a hull panel set with its
-// lid and interior points: rows = hull collocation points (c = π) and interior points (c = 0),
-// columns (hull panels, lid panels) for r_lhs and hull panels for r_src. kNone: lid and
+// Rankine rows of field points against constant panels: lhs part −(∫∂G0/∂n) and ∫G0 (the
+// field points off the panels).
+void constantRows(const OuterPanels& panels, const Eigen::Matrix2Xd& field, Eigen::MatrixXd* lhs,
+                  Eigen::MatrixXd* src) {
+  lhs->resize(field.cols(), panels.size());
+  src->resize(field.cols(), panels.size());
+  for (Eigen::Index i = 0; i < field.cols(); ++i) {
+    const Eigen::Vector2d p = field.col(i), p_image(p.x(), -p.y());
+    for (int j = 0; j < panels.size(); ++j) {
+      const Eigen::Vector2d a = panels.start_E.col(j), b = panels.end_E.col(j),
+                            nn = panels.normal_E.col(j);
+      const RankinePanelIntegrals direct = integrateRankinePanel(p, a, b, nn, false);
+      const RankinePanelIntegrals image = integrateRankinePanel(p_image, a, b, nn, false);
+      (*lhs)(i, j) = -(direct.dipole - image.dipole);
+      (*src)(i, j) = direct.source - image.source;
+    }
+  }
+}
+
+// The Rankine matrices of the extended system (docs §5.4, (O.11)): rows = hull collocation
+// points (c = π, the given hull block hh) and interior points (c = 0, the given interior-hull
+// block ih), columns (hull unknowns, lid panels) for r_lhs and hull unknowns for r_src. On the
+// lid (η = 0) G0 = ln r − ln r₁ ≡ 0, so the lid's α G part has no Rankine term. kNone: lid and
 // interior points empty, the plain system.
-void extendedRankine(const OuterPanels& hull, const OuterPanels& lid,
+void extendedRankine(const Eigen::MatrixXd& hh_lhs, const Eigen::MatrixXd& hh_src,
+                     const Eigen::Matrix2Xd& hull_points, const Eigen::MatrixXd& ih_lhs,
+                     const Eigen::MatrixXd& ih_src, const OuterPanels& lid,
                      const Eigen::Matrix2Xd& interior, Eigen::MatrixXd* r_lhs,
                      Eigen::MatrixXd* r_src) {
-  const int n = hull.size(), m = lid.size(), nz = n + m;
-  Eigen::MatrixXd lhs, src;
-  rankineMatrices(hull, &lhs, &src);
+  const Eigen::Index n = hh_lhs.rows(), m = lid.size(), nz = n + m;
   if (m == 0) {
-    *r_lhs = std::move(lhs);
-    *r_src = std::move(src);
+    *r_lhs = hh_lhs;
+    *r_src = hh_src;
     return;
   }
   r_lhs->resize(nz, nz);
   r_src->resize(nz, n);
-  r_lhs->topLeftCorner(n, n) = lhs;
-  r_src->topRows(n) = src;
-  for (int i = 0; i < nz; ++i) {
-    const Eigen::Vector2d p = i < n ? Eigen::Vector2d(hull.centre_E.col(i))
-                                    : Eigen::Vector2d(interior.col(i - n));
-    const Eigen::Vector2d p_image(p.x(), -p.y());
-    for (int j = 0; j < nz; ++j) {
-      if (i < n && j < n) continue;  // the hull block, already assembled
-      const OuterPanels& pp = j < n ? hull : lid;
-      const int jj = j < n ? j : j - n;
-      const Eigen::Vector2d a = pp.start_E.col(jj), b = pp.end_E.col(jj), nn = pp.normal_E.col(jj);
-      const RankinePanelIntegrals direct = integrateRankinePanel(p, a, b, nn, false);
-      const RankinePanelIntegrals image = integrateRankinePanel(p_image, a, b, nn, false);
-      // c(P) = 0 off the hull. On the lid (η = 0) G0 = ln r − ln r₁ ≡ 0, so the lid's α G
-      // part has no Rankine term.
-      (*r_lhs)(i, j) = -(direct.dipole - image.dipole);
-      if (j < n) (*r_src)(i, j) = direct.source - image.source;
-    }
-  }
+  r_lhs->topLeftCorner(n, n) = hh_lhs;
+  r_src->topRows(n) = hh_src;
+  r_lhs->bottomLeftCorner(m, n) = ih_lhs;
+  r_src->bottomRows(m) = ih_src;
+  Eigen::MatrixXd lid_lhs, lid_src;
+  constantRows(lid, hull_points, &lid_lhs, &lid_src);
+  r_lhs->topRightCorner(n, m) = lid_lhs;
+  constantRows(lid, interior, &lid_lhs, &lid_src);
+  r_lhs->bottomRightCorner(m, m) = lid_lhs;
 }
 
 }  // namespace
@@ -390,14 +443,14 @@ void extendedRankine(const OuterPanels& hull, const OuterPanels& lid,
 OuterStepSystem OuterFlowModel::stepSystem(const Eigen::MatrixXd& r_lhs,
                                            const Eigen::MatrixXd& r_src,
                                            const Eigen::MatrixX3d& modes,
-                                           const Eigen::VectorXd& lengths) const {
+                                           const Eigen::MatrixX3d& weighted_modes) const {
   // Implicit step matrices with the lag-0 weights folded in (docs §4, (O.8); §5.4 with the lid).
-  const int n = panels_.size(), nz = systemSize();
+  const int n = unknownCount(), nz = systemSize();
   OuterStepSystem s;
   s.lu.compute(r_lhs - dipole_kernels_.leftCols(nz));
   s.source = r_src + source_kernels_.leftCols(n);
   s.modes = modes;
-  s.weighted_modes = lengths.asDiagonal() * modes;
+  s.weighted_modes = weighted_modes;
   Eigen::MatrixXd wm = Eigen::MatrixXd::Zero(nz, 3);
   wm.topRows(n) = s.weighted_modes;
   s.pressure_to_force = config_.density_kgpm3 * wm.transpose() * s.lu.inverse();
@@ -406,16 +459,33 @@ OuterStepSystem OuterFlowModel::stepSystem(const Eigen::MatrixXd& r_lhs,
 }
 
 void OuterFlowModel::assembleKernels() {
-  const int n = panels_.size();
+  const int n = unknownCount();
   Eigen::Matrix2Xd field(2, systemSize());
-  field << panels_.centre_E, interior_points_;
+  field << elements_.point_E, interior_points_;
   memoryKernels(field, &dipole_kernels_, &source_kernels_);
+  Eigen::MatrixXd ih_lhs, ih_src;
+  if (config_.hull_elements == HullElements::kConstant) {
+    constantRows(panels_, interior_points_, &ih_lhs, &ih_src);
+  } else {
+    // B-splines: the source kernels (all lags) and the interior rows act on b's values.
+    const Eigen::PartialPivLU<Eigen::MatrixXd> bt(Eigen::MatrixXd(bspline_values_.transpose()));
+    for (int k = 0; k <= memory_steps_; ++k) {
+      auto block = source_kernels_.middleCols(static_cast<Eigen::Index>(k) * n, n);
+      block = bt.solve(Eigen::MatrixXd(block.transpose())).transpose();
+    }
+    const BsplineHullBasis b = bsplineHullBasis(panels_);
+    Eigen::MatrixXd dip, src;
+    bsplineRankineRows(panels_, b, interior_points_, &src, &dip);
+    ih_lhs = -dip;
+    ih_src = bt.solve(Eigen::MatrixXd(src.transpose())).transpose();
+  }
   Eigen::MatrixXd r_lhs, r_src;
-  extendedRankine(panels_, lid_, interior_points_, &r_lhs, &r_src);
-  mean_system_ = stepSystem(r_lhs, r_src, panels_.modes, panels_.length_m);
+  extendedRankine(rankine_lhs_, rankine_source_, elements_.point_E, ih_lhs, ih_src, lid_,
+                  interior_points_, &r_lhs, &r_src);
+  mean_system_ = stepSystem(r_lhs, r_src, elements_.modes, elements_.weighted_modes);
   if (extended()) {
     // A∞ from the Rankine part of the extended system (the Δt → 0 limit of A_step).
-    const Eigen::MatrixXd response = r_lhs.partialPivLu().solve(r_src * panels_.modes);
+    const Eigen::MatrixXd response = r_lhs.partialPivLu().solve(r_src * elements_.modes);
     added_mass_inf_ = -config_.density_kgpm3 * mean_system_.weighted_modes.transpose() *
                       response.topRows(n);
   }
@@ -426,6 +496,8 @@ OuterStepSystem OuterFlowModel::posedStepSystem(const OuterPanels& posed,
   if (posed.size() != panels_.size())
     throw std::invalid_argument("posedStepSystem: " + std::to_string(posed.size()) +
                                 " panels for a model of " + std::to_string(panels_.size()));
+  if (config_.hull_elements != HullElements::kConstant)
+    throw std::invalid_argument("posedStepSystem: constant hull elements only");
   OuterPanels lid = lid_;
   Eigen::Matrix2Xd interior = interior_points_;
   if (lid.size() > 0) {
@@ -434,14 +506,17 @@ OuterStepSystem OuterFlowModel::posedStepSystem(const OuterPanels& posed,
     lid.centre_E.row(0).array() += lid_shift_m;
     interior.row(0).array() += lid_shift_m;
   }
-  Eigen::MatrixXd r_lhs, r_src;
-  extendedRankine(posed, lid, interior, &r_lhs, &r_src);
-  return stepSystem(r_lhs, r_src, posed.modes, posed.length_m);
+  Eigen::MatrixXd hh_lhs, hh_src, ih_lhs, ih_src, r_lhs, r_src;
+  rankineMatrices(posed, &hh_lhs, &hh_src);
+  constantRows(posed, interior, &ih_lhs, &ih_src);
+  extendedRankine(hh_lhs, hh_src, posed.centre_E, ih_lhs, ih_src, lid, interior, &r_lhs, &r_src);
+  return stepSystem(r_lhs, r_src, posed.modes, posed.length_m.asDiagonal() * posed.modes);
 }
 
 void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixXd* dipole,
                                    Eigen::MatrixXd* source) const {
-  const int n = panels_.size();
+  const int ns = panels_.size();   // hull panels (spans)
+  const int n = unknownCount();    // hull unknowns (columns)
   const int np = static_cast<int>(field.cols());
   const int K = memory_steps_;
   const int ng = config_.space_gauss_points;
@@ -449,14 +524,33 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
   std::vector<double> gx, gw;
   gaussLegendreSymmetric(ng, &gx, &gw);
 
+  // Hull panel j's Gauss point g feeds `per` columns: its own (constant elements) or the three
+  // B-splines on it (weights B_r at the point).
+  const bool bspline = config_.hull_elements == HullElements::kQuadraticBspline;
+  const int per = bspline ? 3 : 1;
+  std::vector<double> bw(static_cast<std::size_t>(ns) * ng * per, 1.0);
+  std::vector<int> bcol(static_cast<std::size_t>(ns) * per);
+  const BsplineHullBasis basis = bspline ? bsplineHullBasis(panels_) : BsplineHullBasis{};
+  for (int j = 0; j < ns; ++j) {
+    for (int r = 0; r < per; ++r)
+      bcol[static_cast<std::size_t>(j * per + r)] =
+          bspline ? bspline_first_[static_cast<std::size_t>(j)] + r : j;
+    if (bspline)
+      for (int g = 0; g < ng; ++g) {
+        const auto v = basis.basisOnPanel(panels_, j, 0.5 * (1.0 + gx[g]));
+        for (int r = 0; r < 3; ++r)
+          bw[static_cast<std::size_t>((j * ng + g) * per + r)] = v[static_cast<std::size_t>(r)];
+      }
+  }
+
   // Source quadrature points: for panel j (hull panels, then lid panels), node g at index
   // j*ng + g.
-  const int nl = lid_.size(), nz = n + nl;
-  const int nq = nz * ng;
+  const int nl = lid_.size(), nz = n + nl, npan = ns + nl;
+  const int nq = npan * ng;
   std::vector<double> qy(nq), qz(nq), qw(nq), qny(nq), qnz(nq);
-  for (int j = 0; j < nz; ++j) {
-    const OuterPanels& pp = j < n ? panels_ : lid_;
-    const int jj = j < n ? j : j - n;
+  for (int j = 0; j < npan; ++j) {
+    const OuterPanels& pp = j < ns ? panels_ : lid_;
+    const int jj = j < ns ? j : j - ns;
     const Eigen::Vector2d a = pp.start_E.col(jj), d = pp.end_E.col(jj) - a;
     for (int g = 0; g < ng; ++g) {
       const Eigen::Vector2d q = a + 0.5 * (1.0 + gx[g]) * d;
@@ -486,26 +580,35 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
       for (int i = 0; i < np; ++i) {
         green_.evaluateBatch(&dy[static_cast<std::size_t>(i) * nq],
                              &ds[static_cast<std::size_t>(i) * nq], s, nq, out.data());
-        for (int j = 0; j < nz; ++j) {
-          double sum_s = 0.0, sum_d = 0.0;
+        for (int j = 0; j < npan; ++j) {
+          if (j < ns) {
+            for (int r = 0; r < per; ++r) {
+              double sum_s = 0.0, sum_d = 0.0;
+              for (int g = 0; g < ng; ++g) {
+                const int q = j * ng + g;
+                const double w = qw[q] * bw[static_cast<std::size_t>(q * per + r)];
+                sum_s += w * out[q].F;
+                // ∂F/∂n_Q = n_ξ ∂F/∂ξ + n_η ∂F/∂η = −n_y F_y + n_z F_z.
+                sum_d += w * (qny[q] * out[q].dF_dxi() + qnz[q] * out[q].dF_deta());
+              }
+              // Column-major block: element (i, c) at c*np + i.
+              const std::size_t c = static_cast<std::size_t>(bcol[static_cast<std::size_t>(j * per + r)]);
+              sk[c * np + i] += ws * sum_s;
+              dk[c * np + i] += ws * sum_d;
+            }
+            continue;
+          }
+          // Lid panel: one layer with the kernel (∂/∂η + β ∂/∂t + α) F, kept with the
+          // dipoles (its Rankine part is the dipole's alone: G0 ≡ 0 on η = 0).
+          double sum_s = 0.0, sum_d = 0.0, sum_t = 0.0;
           for (int g = 0; g < ng; ++g) {
             const int q = j * ng + g;
             sum_s += qw[q] * out[q].F;
-            // ∂F/∂n_Q = n_ξ ∂F/∂ξ + n_η ∂F/∂η = −n_y F_y + n_z F_z.
             sum_d += qw[q] * (qny[q] * out[q].dF_dxi() + qnz[q] * out[q].dF_deta());
+            sum_t += qw[q] * out[q].dF_dt;
           }
-          // Column-major block: element (i, j) at j*np + i.
-          if (j < n) {
-            sk[static_cast<std::size_t>(j) * np + i] += ws * sum_s;
-            dk[static_cast<std::size_t>(j) * np + i] += ws * sum_d;
-          } else {
-            // Lid panel: one layer with the kernel (∂/∂η + β ∂/∂t + α) F, kept with the
-            // dipoles (its Rankine part is the dipole's alone: G0 ≡ 0 on η = 0).
-            double sum_t = 0.0;
-            for (int g = 0; g < ng; ++g) sum_t += qw[j * ng + g] * out[j * ng + g].dF_dt;
-            dk[static_cast<std::size_t>(j) * np + i] +=
-                ws * (sum_d + lid_beta_ * sum_t + lid_alpha_ * sum_s);
-          }
+          const std::size_t c = static_cast<std::size_t>(n + j - ns);
+          dk[c * np + i] += ws * (sum_d + lid_beta_ * sum_t + lid_alpha_ * sum_s);
         }
       }
     }
@@ -552,12 +655,12 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
 }
 
 Eigen::Ref<const Eigen::MatrixXd> OuterFlowModel::dipoleKernel(int k) const {
-  const int n = panelCount();
+  const int n = unknownCount();
   return dipole_kernels_.block(0, static_cast<Eigen::Index>(k) * systemSize(), n, n);
 }
 
 Eigen::Ref<const Eigen::MatrixXd> OuterFlowModel::sourceKernel(int k) const {
-  const int n = panelCount();
+  const int n = unknownCount();
   return source_kernels_.block(0, static_cast<Eigen::Index>(k) * n, n, n);
 }
 
@@ -569,7 +672,7 @@ OuterFlowStepper::OuterFlowStepper(std::shared_ptr<const OuterFlowModel> model)
 }
 
 void OuterFlowStepper::reset() {
-  const int n = model_->panelCount();
+  const int n = model_->unknownCount();
   const int nz = model_->systemSize();
   const int K = model_->memorySteps();
   steps_ = 0;
@@ -595,7 +698,7 @@ void OuterFlowStepper::reset() {
 
 void OuterFlowStepper::updateMemoryRhs() {
   // Memory of step n+1 (n = steps_): lags 1…K, window = z_n, z_{n−1}, …, z_{n−K+1}.
-  const int n = model_->panelCount();
+  const int n = model_->unknownCount();
   const int nz = model_->systemSize();
   const int K = model_->memorySteps();
   const Eigen::Index head = head_;
@@ -634,7 +737,7 @@ Eigen::Vector3d OuterFlowStepper::advance(const Eigen::Vector3d& accel,
                                           const Eigen::VectorXd* extra_normal,
                                           const OuterStepSystem* system) {
   const OuterStepSystem& y = sys(system);
-  const int n = model_->panelCount();
+  const int n = model_->unknownCount();
   const int nz = model_->systemSize();
   const int K = model_->memorySteps();
   b_now_.noalias() = y.modes * accel;
@@ -657,7 +760,7 @@ Eigen::Vector3d OuterFlowStepper::advance(const Eigen::Vector3d& accel,
     }
   }
   if (model_->config_.uniform_tail) {
-    double q = model_->panels_.length_m.dot(b_now_);
+    double q = model_->elements_.flux_weights.dot(b_now_);
     if (nz > n) q -= model_->lid_alpha_ * model_->lid_.length_m.dot(z_now_.tail(nz - n));
     net_flux_.push_back(q);
   }
@@ -690,7 +793,7 @@ Eigen::Vector3d OuterFlowStepper::stageForce(double theta, const Eigen::Vector3d
   // f = −ρ Nᵀ W φ_S,t (pressure −ρ φ_S,t integrated against the generalised normals; the
   // lid unknowns x' carry no pressure).
   return -model_->config_.density_kgpm3 *
-         (y.weighted_modes.transpose() * stage_x_.head(model_->panelCount()));
+         (y.weighted_modes.transpose() * stage_x_.head(model_->unknownCount()));
 }
 
 }  // namespace svs

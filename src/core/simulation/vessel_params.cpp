@@ -299,6 +299,10 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
               {"none", IrregularFrequencyRemoval::kNone}},
              &of.irregular_frequency_removal, errors);
   of.lid_fraction = p.getDouble("outer_flow.lid_fraction", of.lid_fraction);
+  readChoice(p, "outer_flow.hull_elements",
+             {{"constant", HullElements::kConstant},
+              {"quadratic_bspline", HullElements::kQuadraticBspline}},
+             &of.hull_elements, errors);
   readChoice(p, "outer_flow.instantaneous_surface",
              {{"mean", InstantaneousSurface::kMean},
               {"body_exact", InstantaneousSurface::kBodyExact}},

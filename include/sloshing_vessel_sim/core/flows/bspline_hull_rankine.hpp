@@ -1,8 +1,8 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
 /// Higher-order (quadratic B-spline) representation of φ on the hull for the Rankine
-/// (instantaneous, φ = 0 on z = 0) problem of the outer flow: the building block of B-spline
-/// hull panels (docs/outer_flow.md §10). Not used by the time stepper yet.
+/// (instantaneous, φ = 0 on z = 0) problem of the outer flow, used by OuterFlowModel with
+/// OuterFlowConfig::hull_elements = kQuadraticBspline (docs/outer_flow.md §9b).
 ///
 /// The wetted contour of an OuterPanels set (its straight panels are the knot spans) is split
 /// into smooth segments at the corners (turning > 20°) and at the waterline ends. On each
@@ -12,11 +12,12 @@
 /// (a corner or the waterline, where the boundary equation's coefficient is not π and F has no
 /// limit on z = 0), which move a quarter span inwards. The panel integrals of G0 B_m and
 /// ∂G0/∂n B_m are exact: on a straight span B_m is a quadratic in the arclength, and the moments
-/// ∫ x^k ln r dx, ∫ x^k ∂(ln r)/∂n dx, k ≤ 2, have closed forms (docs/outer_flow.md §10).
+/// ∫ x^k ln r dx, ∫ x^k ∂(ln r)/∂n dx, k ≤ 2, have closed forms (docs/outer_flow.md §9b).
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
+#include <vector>
 
 #include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
 
@@ -42,12 +43,25 @@ struct BsplineHullBasis {
   Eigen::MatrixX3d weighted_modes;  ///< ∫ B_m n_k dS, unknowns × 3
   Eigen::MatrixXd lhs;            ///< π B − D0, D0_im = ∫ ∂G0/∂n_Q B_m dS
   Eigen::MatrixXd source;         ///< S0_im = ∫ G0 B_m dS
+  /// Per panel: its first non-zero basis function (the panel carries that one and the next
+  /// two), its segment and its span index in the segment; the clamped knots per segment.
+  std::vector<int> panel_first_basis, panel_segment, panel_span;
+  std::vector<std::vector<double>> segment_knots;
+  /// The three non-zero basis functions on panel j at the fraction u ∈ [0, 1] along it.
+  std::array<double, 3> basisOnPanel(const OuterPanels& panels, int j, double u) const;
 };
 
 /// @param origin_E the body origin the modes are taken about (as for OuterPanels::modes)
 /// @throws std::invalid_argument for fewer than 1 panel.
 BsplineHullBasis bsplineHullBasis(const OuterPanels& panels,
                                   const Eigen::Vector2d& origin_E = Eigen::Vector2d::Zero());
+
+/// Rows of the Rankine integrals for arbitrary field points (2 × P, not on z = 0):
+/// source(i, m) = ∫ G0(P_i, Q) B_m dS_Q, dipole(i, m) = ∫ ∂G0/∂n_Q B_m dS_Q (principal value
+/// for a point on a panel), G0 = ln r − ln r₁.
+void bsplineRankineRows(const OuterPanels& panels, const BsplineHullBasis& basis,
+                        const Eigen::Matrix2Xd& field, Eigen::MatrixXd* source,
+                        Eigen::MatrixXd* dipole);
 
 /// Infinite-frequency added mass A∞ = −ρ Mᵀ (πB − D0)⁻¹ S0 B⁻¹ N of the quadratic B-spline
 /// discretisation (compare rankineAddedMass() of the constant panels on the same panel set).

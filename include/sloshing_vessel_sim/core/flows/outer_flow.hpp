@@ -53,6 +53,12 @@ enum class IrregularFrequencyRemoval {
 /// Floating-point storage of the memory sum (OuterFlowConfig::memory_precision).
 enum class MemoryPrecision { kDouble, kSingle };
 
+/// Representation of φ on the hull (OuterFlowConfig::hull_elements).
+enum class HullElements {
+  kConstant,          ///< `constant`: one value per panel, collocation at the midpoints
+  kQuadraticBspline,  ///< `quadratic_bspline`: bspline_hull_rankine.hpp, per smooth segment
+};
+
 struct OuterFlowConfig {
   double time_step_s = 0.05;        ///< Δt [s], (0, 10]; the model's kernels are for this Δt
   double memory_length_s = 20.0;    ///< T_mem [s], [Δt, 1e5]: lags k Δt ≤ T_mem kept exactly
@@ -96,6 +102,11 @@ struct OuterFlowConfig {
   /// traffic; each term rounded to ~6e-8 relative, the sum accumulated in single precision).
   /// The lag-0 step matrices, the factorisation and the uniform tail stay double.
   MemoryPrecision memory_precision = MemoryPrecision::kDouble;
+  /// kQuadraticBspline: φ_S,t as quadratic B-splines on the panels (n spans → n + 2 unknowns per
+  /// segment between corners), collocation at Greville points, exact span integrals of the
+  /// Rankine part, the memory kernels weighted by the basis at the Gauss points (docs §9b).
+  /// Converges at ≈ h^2.6 with panel_clustering 1 (≈ h^1.5 at 0.5, the corner singularity).
+  HullElements hull_elements = HullElements::kConstant;
   double density_kgpm3 = 1025.0;                                   ///< ρ [kg/m³], [1, 20000]
   double gravity_mps2 = TransientGreenFunction::kStandardGravity;  ///< g [m/s²], [0.1, 100]
 
@@ -168,6 +179,20 @@ RankinePanelIntegrals integrateRankinePanel(const Eigen::Vector2d& p, const Eige
                                             const Eigen::Vector2d& b, const Eigen::Vector2d& n,
                                             bool p_on_panel);
 
+/// The unknowns of the hull problem (one per constant panel, or the B-spline functions): where
+/// the boundary equation and the body condition are collocated, and how the unknowns give the
+/// force and the net flux.
+struct OuterHullElements {
+  Eigen::Matrix2Xd point_E;   ///< collocation points [m]
+  Eigen::Matrix2Xd normal_E;  ///< unit normals there (out of the fluid)
+  Eigen::MatrixX3d modes;     ///< n_k at the collocation points: b = modes · a
+  /// ∫ (unknown's shape) n_k dS: f = −ρ weighted_modesᵀ x (constant: L_j n_k)
+  Eigen::MatrixX3d weighted_modes;
+  /// ∫ b dS = flux_weightsᵀ b for b at the collocation points (constant: L_j)
+  Eigen::VectorXd flux_weights;
+  int size() const { return static_cast<int>(flux_weights.size()); }
+};
+
 /// The implicit (lag-0) step of the φ_S,t problem on one instantaneous surface: the mean
 /// surface S_0 (OuterFlowModel::meanStepSystem()) or the body-exact surface at a pose
 /// (OuterFlowModel::posedStepSystem()), with the lag-0 memory weights of S_0.
@@ -189,13 +214,19 @@ class OuterFlowModel {
   OuterFlowModel(const OuterFlowConfig& config, const std::vector<Eigen::Vector2d>& contour_E);
 
   const OuterFlowConfig& config() const { return config_; }
+  /// The geometric panels of S_0 (the knot spans with B-splines).
   const OuterPanels& panels() const { return panels_; }
   int panelCount() const { return panels_.size(); }
+  /// The unknowns on the hull (= the panels with constant elements). Body data (modes ·
+  /// a, diffraction data) are given at elements().point_E with elements().normal_E.
+  const OuterHullElements& elements() const { return elements_; }
+  int unknownCount() const { return elements_.size(); }
   /// Number K of lags kept exactly (K Δt ≤ T_mem).
   int memorySteps() const { return memory_steps_; }
 
   /// Rankine (impulsive) matrices: lhs = πI − D0, source = S0 with D0_ij = ∫_j ∂G0/∂n_Q,
-  /// S0_ij = ∫_j G0, G0 = ln r − ln r₁ (the φ = 0 on z = 0 problem).
+  /// S0_ij = ∫_j G0, G0 = ln r − ln r₁ (the φ = 0 on z = 0 problem). B-spline elements: lhs =
+  /// πB − D0 on the coefficients, source = S0 B⁻¹ on b's values at the collocation points.
   const Eigen::MatrixXd& rankineLhs() const { return rankine_lhs_; }
   const Eigen::MatrixXd& rankineSource() const { return rankine_source_; }
   /// Infinite-frequency added mass from the Rankine-only problem, A∞ = −ρ Nᵀ W (πI−D0)⁻¹ S0 N
@@ -231,14 +262,15 @@ class OuterFlowModel {
   /// collocation points [m], 2 × M (both empty with kNone).
   const OuterPanels& lidPanels() const { return lid_; }
   const Eigen::Matrix2Xd& interiorPoints() const { return interior_points_; }
-  /// Size of the step system: N + M (N with kNone).
-  int systemSize() const { return panels_.size() + lid_.size(); }
+  /// Size of the step system: N + M (N with kNone; N the unknownCount()).
+  int systemSize() const { return elements_.size() + lid_.size(); }
 
   /// Wall-clock seconds spent building the kernels (information).
   double setupSeconds() const { return setup_seconds_; }
 
  private:
   friend class OuterFlowStepper;
+  void buildElements();
   void assembleRankine();
   void assembleKernels();
   void placeLid(const std::vector<Eigen::Vector2d>& contour_E);
@@ -250,6 +282,11 @@ class OuterFlowModel {
 
   OuterFlowConfig config_;
   OuterPanels panels_;
+  OuterHullElements elements_;
+  /// kQuadraticBspline: B_m(P_i) at the collocation points (b values → coefficients by its
+  /// inverse) and the map from (panel, local function r) columns to basis columns.
+  Eigen::MatrixXd bspline_values_;
+  std::vector<int> bspline_first_;  ///< per panel: its first basis function
   TransientGreenFunction green_;
   int memory_steps_ = 0;
   Eigen::MatrixXd rankine_lhs_, rankine_source_;
@@ -264,7 +301,8 @@ class OuterFlowModel {
   /// The step system for Rankine matrices r_lhs ((N+M)²) and r_src ((N+M) × N) of a surface
   /// with generalised normals `modes` and panel lengths `lengths`.
   OuterStepSystem stepSystem(const Eigen::MatrixXd& r_lhs, const Eigen::MatrixXd& r_src,
-                             const Eigen::MatrixX3d& modes, const Eigen::VectorXd& lengths) const;
+                             const Eigen::MatrixX3d& modes,
+                             const Eigen::MatrixX3d& weighted_modes) const;
   OuterPanels lid_;                    ///< kExtendedLid only
   double lid_alpha_ = 0.0;  ///< α [1/m] of the lid kernel (∂/∂η + β∂/∂t + α) G
   double lid_beta_ = 0.0;   ///< β [s/m]
@@ -322,7 +360,8 @@ class OuterFlowStepper {
   OuterForceSplit stageSplit(double theta, const Eigen::VectorXd* extra_normal = nullptr,
                              const OuterStepSystem* system = nullptr) const;
 
-  /// φ_S,t and ∂φ_S,t/∂n on the panels at time() [m²/s², m/s²].
+  /// φ_S,t and ∂φ_S,t/∂n at time() [m²/s², m/s²]: the panel values (constant elements) or
+  /// the B-spline coefficients and the values at the collocation points (kQuadraticBspline).
   const Eigen::VectorXd& phiT() const { return x_now_; }
   const Eigen::VectorXd& normalPhiT() const { return b_now_; }
   /// kExtendedLid: the lid dipole strengths x' at time() (0 for the exact solution; their size
