@@ -204,7 +204,7 @@ void BM_PosedStepSystem(benchmark::State& state) {
   const svs::OuterFlowModel model(c, box());
   const svs::OuterPanels posed = swayedPanels(model.panels(), 0.01);
   for (auto _ : state) {
-    const svs::OuterStepSystem s = model.posedStepSystem(posed, 0.01);
+    const svs::OuterStepSystem s = model.posedStepSystem(posed, Eigen::Vector2d(0.01, 0.0));
     benchmark::DoNotOptimize(s.added_mass.data());
   }
   state.counters["panels"] = model.panelCount();

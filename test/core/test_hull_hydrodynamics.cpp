@@ -700,14 +700,15 @@ TEST(HullHydrodynamics, BodyExactInstantaneousPartFollowsThePose) {
   const HullHydrodynamics hydro(boxHydro(), nullptr);
   const OuterFlowModel& model = hydro.outerModel();
   const OuterStepSystem rest =
-      model.posedStepSystem(panelsAtPose(hydro.hull(), model.panels(), Eigen::Vector3d::Zero()), 0);
+      model.posedStepSystem(panelsAtPose(hydro.hull(), model.panels(), Eigen::Vector3d::Zero()),
+                            Eigen::Vector2d::Zero());
   const OuterStepSystem& mean = model.meanStepSystem();
   EXPECT_LT((rest.added_mass - mean.added_mass).norm(), 1e-10 * mean.added_mass.norm());
   EXPECT_LT((rest.pressure_to_force - mean.pressure_to_force).norm(),
             1e-10 * mean.pressure_to_force.norm());
   const Eigen::Vector3d down(0.0, -0.1, 0.0);
   const OuterStepSystem deep =
-      model.posedStepSystem(panelsAtPose(hydro.hull(), model.panels(), down), 0.0);
+      model.posedStepSystem(panelsAtPose(hydro.hull(), model.panels(), down), down.head<2>());
   HullHydrodynamicsConfig at11 = boxHydro();
   at11.hull.draught_m = 1.1;
   const HullHydrodynamics deeper(at11, nullptr);
@@ -798,10 +799,46 @@ TEST(HullHydrodynamics, BsplineHullElementsInACoupledHeaveDecay) {
               100 * (c20.log_decrement / ref.log_decrement - 1));
   EXPECT_NEAR(b20.period_s / ref.period_s, 1.0, 2e-3);
   EXPECT_NEAR(b20.log_decrement / ref.log_decrement, 1.0, 1e-2);
-  // Not with the posed or exact paths (constant panels only there).
-  HullHydrodynamicsConfig bad = boxHydro();
-  bad.outer.hull_elements = HullElements::kQuadraticBspline;
-  bad.instantaneous_surface = InstantaneousSurface::kBodyExact;
+  // With the body-exact instantaneous part: the posed B-spline system at rest is the mean
+  // one, and at 0.1 T deeper its A_step is that of a B-spline model built at T = 1.1 m.
+  HullHydrodynamicsConfig bs = boxHydro();
+  bs.outer.hull_elements = HullElements::kQuadraticBspline;
+  bs.outer.max_panel_length_m = 0.2;
+  bs.outer.panel_clustering = 1.0;
+  const HullHydrodynamics hb(bs, nullptr);
+  const OuterFlowModel& mb = hb.outerModel();
+  const OuterStepSystem rest = mb.posedStepSystem(
+      panelsAtPose(hb.hull(), mb.panels(), Eigen::Vector3d::Zero()), Eigen::Vector2d::Zero());
+  EXPECT_LT((rest.added_mass - mb.stepAddedMass()).norm(), 1e-10 * mb.stepAddedMass().norm());
+  const Eigen::Vector3d down(0.0, -0.1, 0.0);
+  const OuterStepSystem deep =
+      mb.posedStepSystem(panelsAtPose(hb.hull(), mb.panels(), down), down.head<2>());
+  HullHydrodynamicsConfig bs11 = bs;
+  bs11.hull.draught_m = 1.1;
+  const Eigen::Matrix3d& a11 = HullHydrodynamics(bs11, nullptr).outerModel().stepAddedMass();
+  std::printf("[ MEASURED ] B-spline body-exact A_step at heave -0.1 m vs the T = 1.1 m model: "
+              "A33 %+.2e, A22 %+.2e\n",
+              deep.added_mass(1, 1) / a11(1, 1) - 1, deep.added_mass(0, 0) / a11(0, 0) - 1);
+  EXPECT_NEAR(deep.added_mass(1, 1) / a11(1, 1), 1.0, 5e-3);
+  EXPECT_NEAR(deep.added_mass(0, 0) / a11(0, 0), 1.0, 5e-3);
+  // And in a coupled decay: body-exact with B-splines = mean-surface B-splines at small motion.
+  HullHydrodynamicsConfig bse = bs;
+  bse.instantaneous_surface = InstantaneousSurface::kBodyExact;
+  long fallbacks = -1;
+  const DecayMeasurement dm =
+      heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr, nullptr, bs);
+  const DecayMeasurement de = heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr,
+                                         nullptr, bse, 0.01, &fallbacks);
+  std::printf("[ MEASURED ] B-spline heave decay from 0.01 m, body-exact vs mean surface: period "
+              "%+.3f%%, log decrement %+.3f%%\n",
+              100 * (de.period_s / dm.period_s - 1), 100 * (de.log_decrement / dm.log_decrement - 1));
+  EXPECT_EQ(fallbacks, 0);
+  EXPECT_NEAR(de.period_s / dm.period_s, 1.0, 2e-3);
+  EXPECT_NEAR(de.log_decrement / dm.log_decrement, 1.0, 1e-2);
+  // Not with the exact memory (constant panels only there).
+  HullHydrodynamicsConfig bad = bs;
+  bad.memory_mode = OuterMemoryMode::kExact;
+  bad.outer.irregular_frequency_removal = IrregularFrequencyRemoval::kNone;
   EXPECT_THROW(HullHydrodynamics(bad, nullptr), ConfigError);
 }
 

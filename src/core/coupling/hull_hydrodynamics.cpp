@@ -175,9 +175,6 @@ void HullHydrodynamicsConfig::validate(const std::string& p, ConfigErrors& e) co
   hull.validate("body.hull", e);
   outer.validate(p, e);
   if (outer.hull_elements != HullElements::kConstant) {
-    if (instantaneous_surface != InstantaneousSurface::kMean)
-      e.add(p + ".hull_elements", "quadratic_bspline needs instantaneous_surface: mean in this "
-                                  "version (the posed B-spline system is not built)");
     if (memory_mode != OuterMemoryMode::kMeanPosition)
       e.add(p + ".hull_elements", "quadratic_bspline needs memory: mean_position in this version "
                                   "(the exact mode uses constant panels)");
@@ -276,9 +273,9 @@ const OuterStepSystem* HullHydrodynamics::systemAt(const Eigen::Vector3d& q) {
     cached_pose_d_t_ = -1e300;
     try {
       posed_ = panelsAtPose(hull_, model_->panels(), q);
-      posed_system_ = model_->posedStepSystem(posed_, q[0]);
-      posed_y_ = posed_.centre_E.row(0).transpose();
-      posed_z_ = posed_.centre_E.row(1).transpose().cwiseMin(0.0);
+      posed_system_ = model_->posedStepSystem(posed_, q.head<2>());
+      posed_y_ = posed_system_.points_E.row(0).transpose();
+      posed_z_ = posed_system_.points_E.row(1).transpose().cwiseMin(0.0);
       cached_pose_ok_ = true;
     } catch (const std::invalid_argument&) {
       cached_pose_ok_ = false;  // topology change: the mean surface for this pose
@@ -293,8 +290,9 @@ const Eigen::VectorXd* HullHydrodynamics::normalData(double t, const OuterStepSy
   if (system == nullptr) return &diffractionData(t);
   if (t != cached_pose_d_t_) {
     waves_->kinematics(posed_y_, posed_z_, t, &kin_);
-    posed_d_ = -(posed_.normal_E.row(0).transpose().cwiseProduct(kin_.phi_yt) +
-                 posed_.normal_E.row(1).transpose().cwiseProduct(kin_.phi_zt));
+    const Eigen::Matrix2Xd& nrm = posed_system_.normals_E;
+    posed_d_ = -(nrm.row(0).transpose().cwiseProduct(kin_.phi_yt) +
+                 nrm.row(1).transpose().cwiseProduct(kin_.phi_zt));
     cached_pose_d_t_ = t;
   }
   return &posed_d_;

@@ -374,15 +374,11 @@ void OuterFlowModel::buildElements() {
 }
 
 void OuterFlowModel::assembleRankine() {
-  if (config_.hull_elements == HullElements::kConstant) {
-    rankineMatrices(panels_, &rankine_lhs_, &rankine_source_);
-    added_mass_inf_ = addedMassOf(panels_, rankine_lhs_, rankine_source_, config_.density_kgpm3);
-    return;
-  }
-  // B-splines: lhs = πB − D0 on the coefficients, source S0 B⁻¹ on the values of b.
-  const BsplineHullBasis b = bsplineHullBasis(panels_);
-  rankine_lhs_ = b.lhs;
-  rankine_source_ = bspline_values_.transpose().partialPivLu().solve(b.source.transpose()).transpose();
+  // The hull block (constant: πI − D0, S0; B-splines: πB − D0, S0 B⁻¹) and A∞ from it.
+  Eigen::MatrixXd ih_lhs, ih_src;
+  OuterHullElements e;
+  hullRankine(panels_, Eigen::Vector2d::Zero(), Eigen::Matrix2Xd(2, 0), &rankine_lhs_,
+              &rankine_source_, &ih_lhs, &ih_src, &e);
   const Eigen::MatrixXd response =
       rankine_lhs_.partialPivLu().solve(rankine_source_ * elements_.modes);
   added_mass_inf_ = -config_.density_kgpm3 * elements_.weighted_modes.transpose() * response;
@@ -442,20 +438,52 @@ void extendedRankine(const Eigen::MatrixXd& hh_lhs, const Eigen::MatrixXd& hh_sr
 
 OuterStepSystem OuterFlowModel::stepSystem(const Eigen::MatrixXd& r_lhs,
                                            const Eigen::MatrixXd& r_src,
-                                           const Eigen::MatrixX3d& modes,
-                                           const Eigen::MatrixX3d& weighted_modes) const {
+                                           const OuterHullElements& elements) const {
   // Implicit step matrices with the lag-0 weights folded in (docs §4, (O.8); §5.4 with the lid).
   const int n = unknownCount(), nz = systemSize();
   OuterStepSystem s;
+  s.points_E = elements.point_E;
+  s.normals_E = elements.normal_E;
   s.lu.compute(r_lhs - dipole_kernels_.leftCols(nz));
   s.source = r_src + source_kernels_.leftCols(n);
-  s.modes = modes;
-  s.weighted_modes = weighted_modes;
+  s.modes = elements.modes;
+  s.weighted_modes = elements.weighted_modes;
   Eigen::MatrixXd wm = Eigen::MatrixXd::Zero(nz, 3);
   wm.topRows(n) = s.weighted_modes;
   s.pressure_to_force = config_.density_kgpm3 * wm.transpose() * s.lu.inverse();
-  s.added_mass = -s.pressure_to_force * s.source * modes;
+  s.added_mass = -s.pressure_to_force * s.source * s.modes;
   return s;
+}
+
+void OuterFlowModel::hullRankine(const OuterPanels& hull, const Eigen::Vector2d& origin,
+                                 const Eigen::Matrix2Xd& interior, Eigen::MatrixXd* hh_lhs,
+                                 Eigen::MatrixXd* hh_src, Eigen::MatrixXd* ih_lhs,
+                                 Eigen::MatrixXd* ih_src, OuterHullElements* e) const {
+  if (config_.hull_elements == HullElements::kConstant) {
+    rankineMatrices(hull, hh_lhs, hh_src);
+    constantRows(hull, interior, ih_lhs, ih_src);
+    e->point_E = hull.centre_E;
+    e->normal_E = hull.normal_E;
+    e->modes = hull.modes;
+    e->weighted_modes = hull.length_m.asDiagonal() * hull.modes;
+    e->flux_weights = hull.length_m;
+    return;
+  }
+  // B-splines: lhs = πB − D0 on the coefficients, sources on b's values (× B⁻¹).
+  const BsplineHullBasis b = bsplineHullBasis(hull, origin);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> bt(Eigen::MatrixXd(b.values.transpose()));
+  *hh_lhs = b.lhs;
+  *hh_src = bt.solve(Eigen::MatrixXd(b.source.transpose())).transpose();
+  Eigen::MatrixXd dip, src;
+  bsplineRankineRows(hull, b, interior, &src, &dip);
+  *ih_lhs = -dip;
+  *ih_src = interior.cols() > 0 ? Eigen::MatrixXd(bt.solve(Eigen::MatrixXd(src.transpose())).transpose())
+                                : Eigen::MatrixXd(0, b.unknowns);
+  e->point_E = b.collocation;
+  e->normal_E = b.normal;
+  e->modes = b.modes;
+  e->weighted_modes = b.weighted_modes;
+  e->flux_weights = elements_.flux_weights;  // the memory's (mean) net flux
 }
 
 void OuterFlowModel::assembleKernels() {
@@ -463,26 +491,21 @@ void OuterFlowModel::assembleKernels() {
   Eigen::Matrix2Xd field(2, systemSize());
   field << elements_.point_E, interior_points_;
   memoryKernels(field, &dipole_kernels_, &source_kernels_);
-  Eigen::MatrixXd ih_lhs, ih_src;
-  if (config_.hull_elements == HullElements::kConstant) {
-    constantRows(panels_, interior_points_, &ih_lhs, &ih_src);
-  } else {
-    // B-splines: the source kernels (all lags) and the interior rows act on b's values.
+  if (config_.hull_elements != HullElements::kConstant) {
+    // B-splines: the source kernels of every lag act on b's values.
     const Eigen::PartialPivLU<Eigen::MatrixXd> bt(Eigen::MatrixXd(bspline_values_.transpose()));
     for (int k = 0; k <= memory_steps_; ++k) {
       auto block = source_kernels_.middleCols(static_cast<Eigen::Index>(k) * n, n);
       block = bt.solve(Eigen::MatrixXd(block.transpose())).transpose();
     }
-    const BsplineHullBasis b = bsplineHullBasis(panels_);
-    Eigen::MatrixXd dip, src;
-    bsplineRankineRows(panels_, b, interior_points_, &src, &dip);
-    ih_lhs = -dip;
-    ih_src = bt.solve(Eigen::MatrixXd(src.transpose())).transpose();
   }
-  Eigen::MatrixXd r_lhs, r_src;
+  Eigen::MatrixXd hh_lhs, hh_src, ih_lhs, ih_src, r_lhs, r_src;
+  OuterHullElements e;
+  hullRankine(panels_, Eigen::Vector2d::Zero(), interior_points_, &hh_lhs, &hh_src, &ih_lhs,
+              &ih_src, &e);
   extendedRankine(rankine_lhs_, rankine_source_, elements_.point_E, ih_lhs, ih_src, lid_,
                   interior_points_, &r_lhs, &r_src);
-  mean_system_ = stepSystem(r_lhs, r_src, elements_.modes, elements_.weighted_modes);
+  mean_system_ = stepSystem(r_lhs, r_src, elements_);
   if (extended()) {
     // A∞ from the Rankine part of the extended system (the Δt → 0 limit of A_step).
     const Eigen::MatrixXd response = r_lhs.partialPivLu().solve(r_src * elements_.modes);
@@ -492,25 +515,27 @@ void OuterFlowModel::assembleKernels() {
 }
 
 OuterStepSystem OuterFlowModel::posedStepSystem(const OuterPanels& posed,
-                                                double lid_shift_m) const {
+                                                const Eigen::Vector2d& origin) const {
   if (posed.size() != panels_.size())
     throw std::invalid_argument("posedStepSystem: " + std::to_string(posed.size()) +
                                 " panels for a model of " + std::to_string(panels_.size()));
-  if (config_.hull_elements != HullElements::kConstant)
-    throw std::invalid_argument("posedStepSystem: constant hull elements only");
   OuterPanels lid = lid_;
   Eigen::Matrix2Xd interior = interior_points_;
   if (lid.size() > 0) {
-    lid.start_E.row(0).array() += lid_shift_m;
-    lid.end_E.row(0).array() += lid_shift_m;
-    lid.centre_E.row(0).array() += lid_shift_m;
-    interior.row(0).array() += lid_shift_m;
+    lid.start_E.row(0).array() += origin.x();
+    lid.end_E.row(0).array() += origin.x();
+    lid.centre_E.row(0).array() += origin.x();
+    interior.row(0).array() += origin.x();
   }
   Eigen::MatrixXd hh_lhs, hh_src, ih_lhs, ih_src, r_lhs, r_src;
-  rankineMatrices(posed, &hh_lhs, &hh_src);
-  constantRows(posed, interior, &ih_lhs, &ih_src);
-  extendedRankine(hh_lhs, hh_src, posed.centre_E, ih_lhs, ih_src, lid, interior, &r_lhs, &r_src);
-  return stepSystem(r_lhs, r_src, posed.modes, posed.length_m.asDiagonal() * posed.modes);
+  OuterHullElements e;
+  hullRankine(posed, origin, interior, &hh_lhs, &hh_src, &ih_lhs, &ih_src, &e);
+  if (e.size() != unknownCount())
+    throw std::invalid_argument("posedStepSystem: the posed panels give " +
+                                std::to_string(e.size()) + " unknowns, the model has " +
+                                std::to_string(unknownCount()) + " (a corner changed)");
+  extendedRankine(hh_lhs, hh_src, e.point_E, ih_lhs, ih_src, lid, interior, &r_lhs, &r_src);
+  return stepSystem(r_lhs, r_src, e);
 }
 
 void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixXd* dipole,

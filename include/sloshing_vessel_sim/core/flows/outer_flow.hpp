@@ -197,6 +197,8 @@ struct OuterHullElements {
 /// surface S_0 (OuterFlowModel::meanStepSystem()) or the body-exact surface at a pose
 /// (OuterFlowModel::posedStepSystem()), with the lag-0 memory weights of S_0.
 struct OuterStepSystem {
+  Eigen::Matrix2Xd points_E;   ///< collocation points of the surface (body data go there)
+  Eigen::Matrix2Xd normals_E;  ///< unit normals there (out of the fluid)
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;  ///< of πI − D0 − W^D_0 ((N+M)² with the lid)
   Eigen::MatrixXd source;                   ///< S0 + W^S_0, (N+M) × N
   Eigen::MatrixXd pressure_to_force;        ///< 3 × (N+M): ρ [Nᵀ W, 0] (step matrix)⁻¹
@@ -243,11 +245,12 @@ class OuterFlowModel {
   /// The step system on the body-exact wetted surface (the body-exact instantaneous part of
   /// the mean mode, docs/outer_flow.md §9): the Rankine matrices of `posed` (the mean panels
   /// carried to the surface at the pose, same count and order, e.g. panelsAtPose(); modes about
-  /// the body origin at the pose), with the lid panels and interior points translated by
-  /// `lid_shift_m` along y (the sway), and the lag-0 memory weights of S_0. At the rest pose it
+  /// the body origin `origin_E` at the pose), with the lid panels and interior points
+  /// translated by origin_E.x() along y (the sway), and the lag-0 memory weights of S_0 (with
+  /// B-spline elements: the basis on the posed panels, the same segments). At the rest pose it
   /// is meanStepSystem() to rounding. Cost ~(N+M)(N+M) panel integrals and one LU.
   /// @throws std::invalid_argument if `posed` has another panel count.
-  OuterStepSystem posedStepSystem(const OuterPanels& posed, double lid_shift_m) const;
+  OuterStepSystem posedStepSystem(const OuterPanels& posed, const Eigen::Vector2d& origin_E) const;
 
   /// Lag-k weights (k = 0 … K) of the memory terms: W^D_k = ∫ hat_k ∫_j ∂F/∂n_Q,
   /// W^S_k = ∫ hat_k ∫_j F, [N × N] blocks (hull collocation points × hull panels, in both
@@ -301,8 +304,13 @@ class OuterFlowModel {
   /// The step system for Rankine matrices r_lhs ((N+M)²) and r_src ((N+M) × N) of a surface
   /// with generalised normals `modes` and panel lengths `lengths`.
   OuterStepSystem stepSystem(const Eigen::MatrixXd& r_lhs, const Eigen::MatrixXd& r_src,
-                             const Eigen::MatrixX3d& modes,
-                             const Eigen::MatrixX3d& weighted_modes) const;
+                             const OuterHullElements& elements) const;
+  /// The Rankine hull block (lhs, source on b's values) and the interior-point rows of
+  /// `hull` for elements of this model's kind; `elements` filled for `hull` (modes about origin).
+  void hullRankine(const OuterPanels& hull, const Eigen::Vector2d& origin_E,
+                   const Eigen::Matrix2Xd& interior, Eigen::MatrixXd* hh_lhs,
+                   Eigen::MatrixXd* hh_src, Eigen::MatrixXd* ih_lhs, Eigen::MatrixXd* ih_src,
+                   OuterHullElements* elements) const;
   OuterPanels lid_;                    ///< kExtendedLid only
   double lid_alpha_ = 0.0;  ///< α [1/m] of the lid kernel (∂/∂η + β∂/∂t + α) G
   double lid_beta_ = 0.0;   ///< β [s/m]
