@@ -815,7 +815,7 @@ TEST(HullHydrodynamics, BsplineHullElementsInACoupledHeaveDecay) {
       mb.posedStepSystem(panelsAtPose(hb.hull(), mb.panels(), down), down.head<2>());
   HullHydrodynamicsConfig bs11 = bs;
   bs11.hull.draught_m = 1.1;
-  const Eigen::Matrix3d& a11 = HullHydrodynamics(bs11, nullptr).outerModel().stepAddedMass();
+  const Eigen::Matrix3d a11 = HullHydrodynamics(bs11, nullptr).outerModel().stepAddedMass();
   std::printf("[ MEASURED ] B-spline body-exact A_step at heave -0.1 m vs the T = 1.1 m model: "
               "A33 %+.2e, A22 %+.2e\n",
               deep.added_mass(1, 1) / a11(1, 1) - 1, deep.added_mass(0, 0) / a11(0, 0) - 1);
