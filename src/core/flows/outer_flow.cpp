@@ -174,8 +174,7 @@ OuterFlowModel::OuterFlowModel(const OuterFlowConfig& config,
   memory_steps_ = std::max(
       1, static_cast<int>(std::floor(config_.memory_length_s / config_.time_step_s + 1e-9)));
   const auto t0 = std::chrono::steady_clock::now();
-  assembleRankine();
-  assembleKernels();
+  assemble();
   if (config_.memory_precision == MemoryPrecision::kSingle) {
     const Eigen::Index nz = systemSize(), n = unknownCount(), K = memory_steps_;
     dipole_memory_f_ = dipole_kernels_.rightCols(nz * K).cast<float>();
@@ -345,43 +344,47 @@ Eigen::Matrix3d rankineAddedMass(const OuterPanels& panels, double density_kgpm3
   return addedMassOf(panels, lhs, source, density_kgpm3);
 }
 
+namespace {
+
+// The elements of a panel set: the constant panels themselves, or the B-splines of `basis`
+// (flux weights left to the caller for B-splines: they belong to the memory's mean surface).
+OuterHullElements elementsOf(const OuterPanels& panels, const BsplineHullBasis* basis) {
+  OuterHullElements e;
+  if (basis == nullptr) {
+    e.point_E = panels.centre_E;
+    e.normal_E = panels.normal_E;
+    e.modes = panels.modes;
+    e.weighted_modes = panels.length_m.asDiagonal() * panels.modes;
+    e.flux_weights = panels.length_m;
+    return e;
+  }
+  e.point_E = basis->collocation;
+  e.normal_E = basis->normal;
+  e.modes = basis->modes;
+  e.weighted_modes = basis->weighted_modes;
+  return e;
+}
+
+}  // namespace
+
 void OuterFlowModel::buildElements() {
-  OuterHullElements& e = elements_;
   if (config_.hull_elements == HullElements::kConstant) {
-    e.point_E = panels_.centre_E;
-    e.normal_E = panels_.normal_E;
-    e.modes = panels_.modes;
-    e.weighted_modes = panels_.length_m.asDiagonal() * panels_.modes;
-    e.flux_weights = panels_.length_m;
+    elements_ = elementsOf(panels_, nullptr);
     return;
   }
-  const BsplineHullBasis b = bsplineHullBasis(panels_);
-  e.point_E = b.collocation;
-  e.normal_E = b.normal;
-  e.modes = b.modes;
-  e.weighted_modes = b.weighted_modes;
-  bspline_values_ = b.values;
-  bspline_first_ = b.panel_first_basis;
+  bspline_ = std::make_shared<const BsplineHullBasis>(bsplineHullBasis(panels_));
+  const BsplineHullBasis& b = *bspline_;
+  elements_ = elementsOf(panels_, &b);
   // ∫ b dS = Σ_m c_m ∫ B_m with c = B⁻¹ b: weights B⁻ᵀ ∫ B_m (2-point Gauss per panel: exact).
   Eigen::VectorXd integral = Eigen::VectorXd::Zero(b.unknowns);
   for (int j = 0; j < panels_.size(); ++j)
     for (double u : {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)}) {
       const auto v = b.basisOnPanel(panels_, j, u);
-      for (int r = 0; r < 3; ++r) integral(bspline_first_[static_cast<std::size_t>(j)] + r) +=
-          0.5 * panels_.length_m(j) * v[static_cast<std::size_t>(r)];
+      for (int r = 0; r < 3; ++r)
+        integral(b.panel_first_basis[static_cast<std::size_t>(j)] + r) +=
+            0.5 * panels_.length_m(j) * v[static_cast<std::size_t>(r)];
     }
-  e.flux_weights = bspline_values_.transpose().partialPivLu().solve(integral);
-}
-
-void OuterFlowModel::assembleRankine() {
-  // The hull block (constant: πI − D0, S0; B-splines: πB − D0, S0 B⁻¹) and A∞ from it.
-  Eigen::MatrixXd ih_lhs, ih_src;
-  OuterHullElements e;
-  hullRankine(panels_, Eigen::Vector2d::Zero(), Eigen::Matrix2Xd(2, 0), &rankine_lhs_,
-              &rankine_source_, &ih_lhs, &ih_src, &e);
-  const Eigen::MatrixXd response =
-      rankine_lhs_.partialPivLu().solve(rankine_source_ * elements_.modes);
-  added_mass_inf_ = -config_.density_kgpm3 * elements_.weighted_modes.transpose() * response;
+  elements_.flux_weights = b.values.transpose().partialPivLu().solve(integral);
 }
 
 namespace {
@@ -455,22 +458,18 @@ OuterStepSystem OuterFlowModel::stepSystem(const Eigen::MatrixXd& r_lhs,
   return s;
 }
 
-void OuterFlowModel::hullRankine(const OuterPanels& hull, const Eigen::Vector2d& origin,
+void OuterFlowModel::hullRankine(const OuterPanels& hull, const BsplineHullBasis* basis,
                                  const Eigen::Matrix2Xd& interior, Eigen::MatrixXd* hh_lhs,
                                  Eigen::MatrixXd* hh_src, Eigen::MatrixXd* ih_lhs,
                                  Eigen::MatrixXd* ih_src, OuterHullElements* e) const {
-  if (config_.hull_elements == HullElements::kConstant) {
+  *e = elementsOf(hull, basis);
+  if (basis == nullptr) {
     rankineMatrices(hull, hh_lhs, hh_src);
     constantRows(hull, interior, ih_lhs, ih_src);
-    e->point_E = hull.centre_E;
-    e->normal_E = hull.normal_E;
-    e->modes = hull.modes;
-    e->weighted_modes = hull.length_m.asDiagonal() * hull.modes;
-    e->flux_weights = hull.length_m;
     return;
   }
   // B-splines: lhs = πB − D0 on the coefficients, sources on b's values (× B⁻¹).
-  const BsplineHullBasis b = bsplineHullBasis(hull, origin);
+  const BsplineHullBasis& b = *basis;
   const Eigen::PartialPivLU<Eigen::MatrixXd> bt(Eigen::MatrixXd(b.values.transpose()));
   *hh_lhs = b.lhs;
   *hh_src = bt.solve(Eigen::MatrixXd(b.source.transpose())).transpose();
@@ -479,39 +478,36 @@ void OuterFlowModel::hullRankine(const OuterPanels& hull, const Eigen::Vector2d&
   *ih_lhs = -dip;
   *ih_src = interior.cols() > 0 ? Eigen::MatrixXd(bt.solve(Eigen::MatrixXd(src.transpose())).transpose())
                                 : Eigen::MatrixXd(0, b.unknowns);
-  e->point_E = b.collocation;
-  e->normal_E = b.normal;
-  e->modes = b.modes;
-  e->weighted_modes = b.weighted_modes;
   e->flux_weights = elements_.flux_weights;  // the memory's (mean) net flux
 }
 
-void OuterFlowModel::assembleKernels() {
+void OuterFlowModel::assemble() {
   const int n = unknownCount();
+  const BsplineHullBasis* basis = bspline_.get();  // nullptr with constant elements
   Eigen::Matrix2Xd field(2, systemSize());
   field << elements_.point_E, interior_points_;
   memoryKernels(field, &dipole_kernels_, &source_kernels_);
-  if (config_.hull_elements != HullElements::kConstant) {
+  if (basis != nullptr) {
     // B-splines: the source kernels of every lag act on b's values.
-    const Eigen::PartialPivLU<Eigen::MatrixXd> bt(Eigen::MatrixXd(bspline_values_.transpose()));
+    const Eigen::PartialPivLU<Eigen::MatrixXd> bt(Eigen::MatrixXd(basis->values.transpose()));
     for (int k = 0; k <= memory_steps_; ++k) {
       auto block = source_kernels_.middleCols(static_cast<Eigen::Index>(k) * n, n);
       block = bt.solve(Eigen::MatrixXd(block.transpose())).transpose();
     }
   }
-  Eigen::MatrixXd hh_lhs, hh_src, ih_lhs, ih_src, r_lhs, r_src;
+  // The hull block (constant: πI − D0, S0; B-splines: πB − D0, S0 B⁻¹), kept as
+  // rankineLhs()/rankineSource(), and the interior rows of the extended system.
+  Eigen::MatrixXd ih_lhs, ih_src, r_lhs, r_src;
   OuterHullElements e;
-  hullRankine(panels_, Eigen::Vector2d::Zero(), interior_points_, &hh_lhs, &hh_src, &ih_lhs,
+  hullRankine(panels_, basis, interior_points_, &rankine_lhs_, &rankine_source_, &ih_lhs,
               &ih_src, &e);
   extendedRankine(rankine_lhs_, rankine_source_, elements_.point_E, ih_lhs, ih_src, lid_,
                   interior_points_, &r_lhs, &r_src);
   mean_system_ = stepSystem(r_lhs, r_src, elements_);
-  if (extended()) {
-    // A∞ from the Rankine part of the extended system (the Δt → 0 limit of A_step).
-    const Eigen::MatrixXd response = r_lhs.partialPivLu().solve(r_src * elements_.modes);
-    added_mass_inf_ = -config_.density_kgpm3 * mean_system_.weighted_modes.transpose() *
-                      response.topRows(n);
-  }
+  // A∞ from the Rankine part (the Δt → 0 limit of A_step): of the extended system with the lid.
+  const Eigen::MatrixXd response = r_lhs.partialPivLu().solve(r_src * elements_.modes);
+  added_mass_inf_ = -config_.density_kgpm3 * elements_.weighted_modes.transpose() *
+                    response.topRows(n);
 }
 
 OuterStepSystem OuterFlowModel::posedStepSystem(const OuterPanels& posed,
@@ -529,7 +525,12 @@ OuterStepSystem OuterFlowModel::posedStepSystem(const OuterPanels& posed,
   }
   Eigen::MatrixXd hh_lhs, hh_src, ih_lhs, ih_src, r_lhs, r_src;
   OuterHullElements e;
-  hullRankine(posed, origin, interior, &hh_lhs, &hh_src, &ih_lhs, &ih_src, &e);
+  if (config_.hull_elements == HullElements::kConstant) {
+    hullRankine(posed, nullptr, interior, &hh_lhs, &hh_src, &ih_lhs, &ih_src, &e);
+  } else {
+    const BsplineHullBasis basis = bsplineHullBasis(posed, origin);
+    hullRankine(posed, &basis, interior, &hh_lhs, &hh_src, &ih_lhs, &ih_src, &e);
+  }
   if (e.size() != unknownCount())
     throw std::invalid_argument("posedStepSystem: the posed panels give " +
                                 std::to_string(e.size()) + " unknowns, the model has " +
@@ -555,14 +556,13 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
   const int per = bspline ? 3 : 1;
   std::vector<double> bw(static_cast<std::size_t>(ns) * ng * per, 1.0);
   std::vector<int> bcol(static_cast<std::size_t>(ns) * per);
-  const BsplineHullBasis basis = bspline ? bsplineHullBasis(panels_) : BsplineHullBasis{};
   for (int j = 0; j < ns; ++j) {
     for (int r = 0; r < per; ++r)
       bcol[static_cast<std::size_t>(j * per + r)] =
-          bspline ? bspline_first_[static_cast<std::size_t>(j)] + r : j;
+          bspline ? bspline_->panel_first_basis[static_cast<std::size_t>(j)] + r : j;
     if (bspline)
       for (int g = 0; g < ng; ++g) {
-        const auto v = basis.basisOnPanel(panels_, j, 0.5 * (1.0 + gx[g]));
+        const auto v = bspline_->basisOnPanel(panels_, j, 0.5 * (1.0 + gx[g]));
         for (int r = 0; r < 3; ++r)
           bw[static_cast<std::size_t>((j * ng + g) * per + r)] = v[static_cast<std::size_t>(r)];
       }

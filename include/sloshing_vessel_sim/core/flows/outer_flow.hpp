@@ -37,6 +37,8 @@
 
 namespace svs {
 
+struct BsplineHullBasis;  // bspline_hull_rankine.hpp
+
 /// How the irregular frequencies of the Green's-identity equation on S_0 are treated
 /// (docs/outer_flow.md §5.3, §5.4).
 enum class IrregularFrequencyRemoval {
@@ -274,8 +276,8 @@ class OuterFlowModel {
  private:
   friend class OuterFlowStepper;
   void buildElements();
-  void assembleRankine();
-  void assembleKernels();
+  /// Memory kernels, Rankine matrices, the mean step system and A∞.
+  void assemble();
   void placeLid(const std::vector<Eigen::Vector2d>& contour_E);
   /// Memory kernels for field points `p` (2 × P) against the hull panels (dipole and source)
   /// and the lid panels (dipole only), lag blocks of P × (N+M) and P × N.
@@ -286,10 +288,9 @@ class OuterFlowModel {
   OuterFlowConfig config_;
   OuterPanels panels_;
   OuterHullElements elements_;
-  /// kQuadraticBspline: B_m(P_i) at the collocation points (b values → coefficients by its
-  /// inverse) and the map from (panel, local function r) columns to basis columns.
-  Eigen::MatrixXd bspline_values_;
-  std::vector<int> bspline_first_;  ///< per panel: its first basis function
+  /// kQuadraticBspline: the basis on panels_ (B_m at the collocation points, the first basis
+  /// function of each panel); empty with constant elements.
+  std::shared_ptr<const BsplineHullBasis> bspline_;
   TransientGreenFunction green_;
   int memory_steps_ = 0;
   Eigen::MatrixXd rankine_lhs_, rankine_source_;
@@ -306,8 +307,9 @@ class OuterFlowModel {
   OuterStepSystem stepSystem(const Eigen::MatrixXd& r_lhs, const Eigen::MatrixXd& r_src,
                              const OuterHullElements& elements) const;
   /// The Rankine hull block (lhs, source on b's values) and the interior-point rows of
-  /// `hull` for elements of this model's kind; `elements` filled for `hull` (modes about origin).
-  void hullRankine(const OuterPanels& hull, const Eigen::Vector2d& origin_E,
+  /// `hull`: constant panels (basis nullptr) or the B-splines `basis` on it; `elements` filled
+  /// for `hull`.
+  void hullRankine(const OuterPanels& hull, const BsplineHullBasis* basis,
                    const Eigen::Matrix2Xd& interior, Eigen::MatrixXd* hh_lhs,
                    Eigen::MatrixXd* hh_src, Eigen::MatrixXd* ih_lhs, Eigen::MatrixXd* ih_src,
                    OuterHullElements* elements) const;
