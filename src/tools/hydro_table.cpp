@@ -49,7 +49,7 @@ int runHydroTable(const HydroTableRequest& r, std::ostream& out, std::ostream& s
       periods.push_back(p);
   }
   if (r.periods.empty()) errors.push_back("period: no periods given (--values or --range)");
-  const bool exact = scenario.vessel.outer_flow_memory == "exact";
+  const bool exact = scenario.vessel.sea.memory_mode == OuterMemoryMode::kExact;
   Eigen::Vector3d amplitudes = Eigen::Vector3d::Zero();
   if (exact && r.amplitudes.empty())
     errors.push_back("--amplitudes: outer_flow.memory: exact needs the forced amplitudes Y,Z,R "

@@ -174,12 +174,19 @@ OuterPanels panelsAtPose(const HullSection& hull, const OuterPanels& mean,
 void HullHydrodynamicsConfig::validate(const std::string& p, ConfigErrors& e) const {
   hull.validate("body.hull", e);
   outer.validate(p, e);
-  if (outer.hull_elements != HullElements::kConstant) {
-    if (memory_mode != OuterMemoryMode::kMeanPosition)
-      e.add(p + ".hull_elements", "quadratic_bspline needs memory: mean_position in this version "
-                                  "(the exact mode uses constant panels)");
-  }
+  validateModes(p, e);
   e.requireIntInRange(p + ".froude_krylov_gauss_points", froude_krylov_gauss_points, 1, 16);
+}
+
+void HullHydrodynamicsConfig::validateModes(const std::string& p, ConfigErrors& e) const {
+  if (memory_mode != OuterMemoryMode::kExact) return;
+  if (outer.irregular_frequency_removal != IrregularFrequencyRemoval::kNone)
+    e.add(p + ".irregular_frequency_removal",
+          "outer_flow.memory: exact supports 'none' only in this version (the lid at the "
+          "instantaneous pose is not built, docs/outer_flow.md §10)");
+  if (outer.hull_elements != HullElements::kConstant)
+    e.add(p + ".hull_elements", "quadratic_bspline needs memory: mean_position in this version "
+                                "(the exact mode uses constant panels)");
 }
 
 HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,

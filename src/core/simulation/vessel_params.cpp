@@ -282,12 +282,10 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
   s.coupling.validate("coupling", errors);
 
   s.outer_flow_enabled = p.getBool("outer_flow.enabled", false);
-  s.outer_flow_memory = p.getString("outer_flow.memory", s.outer_flow_memory);
-  if (s.outer_flow_memory != "mean_position" && s.outer_flow_memory != "exact")
-    errors.add("outer_flow.memory",
-               "value '" + s.outer_flow_memory + "' is not one of mean_position | exact");
-  s.sea.memory_mode =
-      s.outer_flow_memory == "exact" ? OuterMemoryMode::kExact : OuterMemoryMode::kMeanPosition;
+  readChoice(p, "outer_flow.memory",
+             {{"mean_position", OuterMemoryMode::kMeanPosition},
+              {"exact", OuterMemoryMode::kExact}},
+             &s.sea.memory_mode, errors);
   OuterFlowConfig& of = s.sea.outer;
   of.memory_length_s = p.getDouble("outer_flow.memory_length", of.memory_length_s);
   of.max_panel_length_m = p.getDouble("outer_flow.max_panel_length", of.max_panel_length_m);
@@ -316,11 +314,7 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
   if (has_hull) s.sea.hull = loadHull(p, errors);
   if (s.outer_flow_enabled) {
     if (!has_hull) errors.add("body.hull", "is required when outer_flow.enabled is true");
-    if (s.sea.memory_mode == OuterMemoryMode::kExact &&
-        of.irregular_frequency_removal != IrregularFrequencyRemoval::kNone)
-      errors.add("outer_flow.irregular_frequency_removal",
-                 "outer_flow.memory: exact supports 'none' only in this version (the lid at the "
-                 "instantaneous pose is not built, docs/outer_flow.md §10)");
+    s.sea.validateModes("outer_flow", errors);
     if (b.motion == BodyMotionMode::kPrescribed)
       errors.add("outer_flow.enabled",
                  "true needs body.motion: free (prescribed-motion runs are tank-only in this "

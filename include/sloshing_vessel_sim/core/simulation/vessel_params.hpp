@@ -79,9 +79,9 @@ struct VesselScenario {
   MooringConfig mooring;
   Eigen::Vector3d constant_wrench = Eigen::Vector3d::Zero();  ///< `control.constant_wrench`
   CouplingConfig coupling;
-  bool outer_flow_enabled = false;                  ///< `outer_flow.enabled`
-  std::string outer_flow_memory = "mean_position";  ///< `outer_flow.memory`
-  /// `body.hull` and `outer_flow.*` numerics (time step and gravity from the scenario).
+  bool outer_flow_enabled = false;  ///< `outer_flow.enabled`
+  /// `body.hull` and `outer_flow.*` (`outer_flow.memory` is sea.memory_mode; time step and
+  /// gravity from the scenario).
   HullHydrodynamicsConfig sea;
   std::vector<TankConfig> tanks;           ///< `tanks[]`
   std::vector<BallastPump> ballast;        ///< `control.ballast[]`
