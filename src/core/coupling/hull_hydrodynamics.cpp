@@ -12,6 +12,12 @@
 namespace svs {
 namespace {
 
+// n·(g_y, g_z) per point for unit normals (2 × N) and a vector field's components.
+Eigen::VectorXd normalComponent(const Eigen::Matrix2Xd& normals, const Eigen::VectorXd& gy,
+                                const Eigen::VectorXd& gz) {
+  return normals.row(0).transpose().cwiseProduct(gy) + normals.row(1).transpose().cwiseProduct(gz);
+}
+
 const HullHydrodynamicsConfig& validated(const HullHydrodynamicsConfig& c) {
   ConfigErrors e;
   c.validate("outer_flow", e);
@@ -243,8 +249,7 @@ const Eigen::VectorXd& HullHydrodynamics::diffractionData(double t) {
     // ∂φ_S,t/∂n = a·n_k − ∂φ_I,t/∂n on S_0, n out of the fluid.
     waves_->kinematics(centre_y_, centre_z_, t, &kin_);
     const OuterHullElements& p = model_->elements();
-    d_ = -(p.normal_E.row(0).transpose().cwiseProduct(kin_.phi_yt) +
-           p.normal_E.row(1).transpose().cwiseProduct(kin_.phi_zt));
+    d_ = -normalComponent(p.normal_E, kin_.phi_yt, kin_.phi_zt);
     cached_d_t_ = t;
   }
   return d_;
@@ -297,9 +302,7 @@ const Eigen::VectorXd* HullHydrodynamics::normalData(double t, const OuterStepSy
   if (system == nullptr) return &diffractionData(t);
   if (t != cached_pose_d_t_) {
     waves_->kinematics(posed_y_, posed_z_, t, &kin_);
-    const Eigen::Matrix2Xd& nrm = posed_system_.normals_E;
-    posed_d_ = -(nrm.row(0).transpose().cwiseProduct(kin_.phi_yt) +
-                 nrm.row(1).transpose().cwiseProduct(kin_.phi_zt));
+    posed_d_ = -normalComponent(posed_system_.normals_E, kin_.phi_yt, kin_.phi_zt);
     cached_pose_d_t_ = t;
   }
   return &posed_d_;
@@ -342,11 +345,9 @@ void HullHydrodynamics::endStep(double t1, const PlanarMotion& m) {
       const Eigen::VectorXd y = posed.centre_E.row(0).transpose();
       const Eigen::VectorXd z = posed.centre_E.row(1).transpose().cwiseMin(0.0);
       waves_->kinematics(y, z, t1, &kin_);
-      b -= posed.normal_E.row(0).transpose().cwiseProduct(kin_.phi_y) +
-           posed.normal_E.row(1).transpose().cwiseProduct(kin_.phi_z);
+      b -= normalComponent(posed.normal_E, kin_.phi_y, kin_.phi_z);
       waves_->kinematics(centre_y_, centre_z_, t1, &kin_);
-      b0 = -(mean.normal_E.row(0).transpose().cwiseProduct(kin_.phi_y) +
-             mean.normal_E.row(1).transpose().cwiseProduct(kin_.phi_z));
+      b0 = -normalComponent(mean.normal_E, kin_.phi_y, kin_.phi_z);
     }
     const Eigen::Vector3d f_exact = exact_->advance(posed, b).total;
     shadow_->advance(m.v, &b0);  // fed with velocities: φ_S on S_0
