@@ -23,6 +23,8 @@
 //                           K warm-up steps: Rankine assembly + LU on S(t), the lag-0 kernels,
 //                           and the memory over the K stored surfaces by direct kernel
 //                           evaluation (counter kernel_evals per step).
+//   BM_ExactStepBspline/N/K the same with outer_flow.hull_elements quadratic_bspline (the basis
+//                           rebuilt on S(t) every step; N + 6 unknowns on the box).
 //
 // Counters: panels, memory_steps (K), kernel_MB (W^D and W^S streamed per step: 2 N² K values),
 // RTF (real-time factor Δt / step time), tail_terms (mean number of uniform-tail terms per
@@ -212,17 +214,19 @@ void BM_PosedStepSystem(benchmark::State& state) {
 }
 BENCHMARK(BM_PosedStepSystem)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMicrosecond);
 
-void BM_ExactStep(benchmark::State& state) {
+void exactStep(benchmark::State& state, svs::HullElements elements) {
   const int panels = static_cast<int>(state.range(0)), K = static_cast<int>(state.range(1));
-  const svs::OuterFlowConfig c = benchConfig(panels, K, false);
+  svs::OuterFlowConfig c = benchConfig(panels, K, false);
+  c.hull_elements = elements;
   const svs::OuterPanels mean = svs::makeOuterPanels(box(), c);
-  svs::ExactOuterFlow flow(c, mean.size());
+  svs::ExactOuterFlow flow(c, mean);
   const double w = 2 * kPi / kPeriod;
   auto step = [&]() {
     const double t = flow.time() + kDt;
-    const svs::OuterPanels p = swayedPanels(mean, 0.05 * std::sin(w * t));
+    const double y = 0.05 * std::sin(w * t);
+    const svs::ExactSurface s = flow.surfaceAt(swayedPanels(mean, y), Eigen::Vector2d(y, 0.0));
     const Eigen::Vector3d v(0.05 * w * std::cos(w * t), 0.0, 0.0);
-    return flow.advance(p, p.modes * v).total;
+    return flow.advance(s, s.elements.modes * v).total;
   };
   while (flow.steps() < K) step();
   for (auto _ : state) {
@@ -231,8 +235,10 @@ void BM_ExactStep(benchmark::State& state) {
   }
   std::size_t evals = 0;  // kernel evaluations of one step: lag 0 and lags 1 … K
   for (int k = 0; k <= K; ++k) evals += svs::lagSamples(c, k).size();
-  evals *= static_cast<std::size_t>(mean.size()) * (mean.size() * c.space_gauss_points + 2);
+  evals *= static_cast<std::size_t>(flow.unknownCount()) *
+           (mean.size() * c.space_gauss_points + 2);
   state.counters["panels"] = mean.size();
+  state.counters["unknowns"] = flow.unknownCount();
   state.counters["memory_steps"] = K;
   state.counters["kernel_evals"] = static_cast<double>(evals);
   state.counters["ns_per_eval"] = benchmark::Counter(
@@ -241,9 +247,17 @@ void BM_ExactStep(benchmark::State& state) {
   state.counters["RTF"] = benchmark::Counter(kDt * static_cast<double>(state.iterations()),
                                              benchmark::Counter::kIsRate);
 }
+void BM_ExactStep(benchmark::State& state) { exactStep(state, svs::HullElements::kConstant); }
+void BM_ExactStepBspline(benchmark::State& state) {
+  exactStep(state, svs::HullElements::kQuadraticBspline);
+}
 BENCHMARK(BM_ExactStep)
     ->ArgsProduct({{10, 20, 40}, {25, 50, 100}})
     ->Args({40, 200})
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", minimum);
+BENCHMARK(BM_ExactStepBspline)
+    ->ArgsProduct({{10, 20}, {25, 100}})
     ->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", minimum);
 

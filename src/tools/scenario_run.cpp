@@ -389,7 +389,13 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
   }
   if (const HullHydrodynamics* h = vessel.hull()) {
     // Stages whose pose could not carry the wetted surface (body_exact; the calm one was used).
-    json << "  \"outer_flow\": {\"body_exact_fallbacks\": " << h->bodyExactFallbacks() << "},\n";
+    const OuterMemoryStability& st = vessel.outerStability();
+    json << "  \"outer_flow\": {\"body_exact_fallbacks\": " << h->bodyExactFallbacks()
+         << ", \"stability_ratio\": " << st.ratio
+         << ", \"stability_duration\": " << st.duration_s << "},\n";
+    if (st.duration_s > 0)
+      out << "outer flow: free response over " << st.duration_s << " s decays (ratio "
+          << st.ratio << ", stability check)\n";
     if (h->bodyExactFallbacks() > 0)
       out << "outer flow: " << h->bodyExactFallbacks()
           << " stages used the calm wetted surface for the instantaneous part (the pose changed "

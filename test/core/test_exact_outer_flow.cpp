@@ -49,16 +49,17 @@ ForcedRunOptions shortRun() {
   return o;
 }
 
-TEST(ExactOuterFlow, FixedSurfaceIsTheMeanModeFedWithVelocities) {
-  // A surface that does not move: (O.12) is the mean mode's φ equation, the lag weights the
-  // same rule. Fed the same normal velocities, the two give the same φ to rounding.
+// Max |φ_exact − φ_mean| over 80 steps of a surface that does not move, relative to max |φ|.
+double fixedSurfaceDifference(HullElements elements) {
   OuterFlowConfig c = coarseConfig();
   c.memory_length_s = 2.0;  // 20 lags, and 80 steps, so the uniform tail is used
+  c.hull_elements = elements;
   const HullSection hull(box(2.0, 1.0));
   const auto model = std::make_shared<const OuterFlowModel>(c, meanContour(hull, c));
   OuterFlowStepper mean(model);
-  ExactOuterFlow exact(c, model->panelCount());
-  const OuterPanels& p = model->panels();
+  ExactOuterFlow exact(c, model->panels());
+  const ExactSurface surface = exact.surfaceAt(model->panels());
+  EXPECT_EQ(exact.unknownCount(), model->unknownCount());
   double worst = 0.0, peak = 0.0;
   const double w = 2.5;
   for (int n = 1; n <= 80; ++n) {
@@ -67,14 +68,24 @@ TEST(ExactOuterFlow, FixedSurfaceIsTheMeanModeFedWithVelocities) {
     const Eigen::Vector3d v(0.3 * r * std::cos(w * t), 0.2 * r * std::sin(1.3 * w * t),
                             0.1 * r * std::cos(0.7 * w * t));
     mean.advance(v);
-    const Eigen::VectorXd& phi_mean = mean.phiT();  // fed with velocities: φ
-    exact.advance(p, p.modes * v);
+    const Eigen::VectorXd& phi_mean = mean.phiT();  // fed with velocities: φ (its unknowns)
+    exact.advance(surface, surface.elements.modes * v);
     worst = std::max(worst, (exact.phi() - phi_mean).cwiseAbs().maxCoeff());
     peak = std::max(peak, phi_mean.cwiseAbs().maxCoeff());
   }
-  std::printf("[ MEASURED ] fixed surface: max |φ_exact − φ_mean| = %.3e of max |φ| = %.3e\n",
-              worst, peak);
-  EXPECT_LT(worst, 1e-11 * peak);
+  std::printf("[ MEASURED ] fixed surface, %s elements (%d unknowns): max |φ_exact − φ_mean| = "
+              "%.3e of max |φ| = %.3e\n",
+              elements == HullElements::kConstant ? "constant" : "B-spline",
+              exact.unknownCount(), worst, peak);
+  return worst / peak;
+}
+
+TEST(ExactOuterFlow, FixedSurfaceIsTheMeanModeFedWithVelocities) {
+  // A surface that does not move: (O.12) is the mean mode's φ equation, the lag weights the
+  // same rule. Fed the same normal velocities, the two give the same φ to rounding, with either
+  // element type (B-splines: the same basis, collocation points and b's interpolant).
+  EXPECT_LT(fixedSurfaceDifference(HullElements::kConstant), 1e-11);
+  EXPECT_LT(fixedSurfaceDifference(HullElements::kQuadraticBspline), 1e-11);
 }
 
 // Relative differences of a and b (the diagonal term of `mode`) of an exact run from the mean
@@ -101,6 +112,32 @@ class ExactOuterFlowBox : public ::testing::Test {
     o.waterline_term = waterline_term;
     return exactRadiationImpedance(hull_, config_, mode, kOmega, amplitude, shortRun(), o);
   }
+  /// The same box with quadratic B-spline elements (cosine clustering, where they converge at
+  /// ≈ h^2.6, docs/outer_flow.md §9b), and its mean-mode model.
+  static OuterFlowConfig bsplineConfig() {
+    OuterFlowConfig c = coarseConfig();
+    c.hull_elements = HullElements::kQuadraticBspline;
+    c.panel_clustering = 1.0;
+    return c;
+  }
+  /// Forced sway, heave and roll at 0.01 m / 0.01 rad in the exact mode with `model`'s config
+  /// against `model`'s mean mode: a and b within 1 %.
+  void expectSmallMotionAgreement(const std::shared_ptr<const OuterFlowModel>& model,
+                                  const char* elements) const {
+    const char* names[3] = {"sway", "heave", "roll"};
+    for (int mode = 0; mode < 3; ++mode) {
+      const ExactForcedRun run =
+          exactRadiationImpedance(hull_, model->config(), mode, kOmega, 0.01, shortRun(), {});
+      const Difference d =
+          relative(radiationImpedance(model, mode, kOmega, shortRun()), run, mode);
+      std::printf("[ MEASURED ] %s elements, %s amplitude 0.01: exact vs mean a %+.3f %%, "
+                  "b %+.3f %%; %.1f ms per step (%d panels, %d unknowns, %d lags)\n",
+                  elements, names[mode], 100 * d.a, 100 * d.b, 1e3 * run.seconds_per_step,
+                  model->panelCount(), model->unknownCount(), model->memorySteps());
+      EXPECT_LT(std::abs(d.a), 0.01) << elements << " " << names[mode];
+      EXPECT_LT(std::abs(d.b), 0.01) << elements << " " << names[mode];
+    }
+  }
   const OuterFlowConfig config_ = coarseConfig();
   const HullSection hull_{box(2.0, 1.0)};
   std::shared_ptr<const OuterFlowModel> model_;
@@ -109,17 +146,7 @@ class ExactOuterFlowBox : public ::testing::Test {
 TEST_F(ExactOuterFlowBox, SmallMotionAgreesWithTheMeanMode) {
   // The requirement: within 1 % at small motion (1 % of the draught, 0.01 rad). What
   // remains at amplitude → 0 is φ_t by fourth-order backward differences, (ωΔt)⁴/5 ≈ 8e-4.
-  const char* names[3] = {"sway", "heave", "roll"};
-  for (int mode = 0; mode < 3; ++mode) {
-    const ExactForcedRun run = exactRun(mode, 0.01);
-    const Difference d = relative(meanImpedance(mode), run, mode);
-    std::printf("[ MEASURED ] %s amplitude 0.01: exact vs mean a %+.3f %%, b %+.3f %%; "
-                "%.1f ms per step (%d panels, %d lags)\n",
-                names[mode], 100 * d.a, 100 * d.b, 1e3 * run.seconds_per_step,
-                model_->panelCount(), model_->memorySteps());
-    EXPECT_LT(std::abs(d.a), 0.01) << names[mode];
-    EXPECT_LT(std::abs(d.b), 0.01) << names[mode];
-  }
+  expectSmallMotionAgreement(model_, "constant");
 }
 
 TEST_F(ExactOuterFlowBox, WaterlineTermIsSecondOrderAndCarriesLargeSway) {
@@ -142,6 +169,14 @@ TEST_F(ExactOuterFlowBox, WaterlineTermIsSecondOrderAndCarriesLargeSway) {
   EXPECT_GT(std::abs(large_off.a - large_on.a), 0.05);
   EXPECT_LT(std::abs(large_on.a), std::abs(large_off.a));
   EXPECT_LT(std::abs(large_on.b), std::abs(large_off.b));
+}
+
+TEST_F(ExactOuterFlowBox, BsplineElementsAtSmallMotionAgreeWithTheMeanMode) {
+  // B-spline elements on the instantaneous surface (the basis rebuilt on S(t) every step)
+  // against the mean mode with the same B-splines on S_0: the 1 % at small motion.
+  const OuterFlowConfig c = bsplineConfig();
+  expectSmallMotionAgreement(std::make_shared<const OuterFlowModel>(c, meanContour(hull_, c)),
+                             "B-spline");
 }
 
 TEST_F(ExactOuterFlowBox, LargeHeaveAndRollAreReported) {

@@ -772,6 +772,21 @@ TEST(HullHydrodynamics, ExactMemoryModeInAFreeHeaveDecay) {
       EXPECT_NEAR(e.log_decrement / m.log_decrement, 1.0, 0.01);
     }
   }
+  // B-spline elements in both modes, from 0.01 m: the same agreement.
+  mean.outer.hull_elements = HullElements::kQuadraticBspline;
+  mean.outer.panel_clustering = 1.0;
+  exact.outer.hull_elements = mean.outer.hull_elements;
+  exact.outer.panel_clustering = mean.outer.panel_clustering;
+  const DecayMeasurement mb =
+      heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr, nullptr, mean, 0.01);
+  const DecayMeasurement eb =
+      heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr, nullptr, exact, 0.01);
+  std::printf("[ MEASURED ] free heave decay from 0.01 m, exact memory mode, B-spline elements: "
+              "period %.4f s vs mean %.4f s (%+.3f%%), log decrement %.4f vs %.4f (%+.3f%%)\n",
+              eb.period_s, mb.period_s, 100 * (eb.period_s / mb.period_s - 1), eb.log_decrement,
+              mb.log_decrement, 100 * (eb.log_decrement / mb.log_decrement - 1));
+  EXPECT_NEAR(eb.period_s / mb.period_s, 1.0, 0.01);
+  EXPECT_NEAR(eb.log_decrement / mb.log_decrement, 1.0, 0.01);
   // The lid is refused for the exact mode (not built at the instantaneous pose).
   exact.outer.irregular_frequency_removal = IrregularFrequencyRemoval::kExtendedLid;
   EXPECT_THROW(HullHydrodynamics(exact, nullptr), ConfigError);
@@ -835,11 +850,7 @@ TEST(HullHydrodynamics, BsplineHullElementsInACoupledHeaveDecay) {
   EXPECT_EQ(fallbacks, 0);
   EXPECT_NEAR(de.period_s / dm.period_s, 1.0, 2e-3);
   EXPECT_NEAR(de.log_decrement / dm.log_decrement, 1.0, 1e-2);
-  // Not with the exact memory (constant panels only there).
-  HullHydrodynamicsConfig bad = bs;
-  bad.memory_mode = OuterMemoryMode::kExact;
-  bad.outer.irregular_frequency_removal = IrregularFrequencyRemoval::kNone;
-  EXPECT_THROW(HullHydrodynamics(bad, nullptr), ConfigError);
+  // (With the exact memory: ExactMemoryModeInAFreeHeaveDecay.)
 }
 
 TEST(HullHydrodynamics, StepMustMatchTheOuterFlowTimeStep) {

@@ -957,6 +957,58 @@ double harmonicAmplitude(const std::vector<double>& t, const std::vector<double>
   return std::abs(a);
 }
 
+// Spectral radius of the free recurrence z_{n+1} = A0⁻¹ Σ_{k=1}^{K} W^D_k z_{n+1−k} (b = 0, no
+// uniform tail): the eigenvalues of its companion matrix.
+double recurrenceSpectralRadius(const OuterFlowModel& m) {
+  const int nz = m.systemSize(), K = m.memorySteps();
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(nz * K, nz * K);
+  for (int k = 1; k <= K; ++k)
+    c.block(0, (k - 1) * nz, nz, nz) =
+        m.meanStepSystem().lu.solve(Eigen::MatrixXd(m.systemDipoleKernel(k)));
+  if (K > 1) c.bottomLeftCorner(nz * (K - 1), nz * (K - 1)).setIdentity();
+  return Eigen::EigenSolver<Eigen::MatrixXd>(c, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+TEST(OuterFlowIrregularRemoval, MemoryStabilityTestMatchesTheRecurrenceSpectrum) {
+  // outerMemoryStability() (the guard VesselSimulation runs on outer_flow.memory_length) against
+  // a second method: the spectral radius ρ of the free recurrence's companion matrix. Box
+  // B/T = 2, Δt = 0.1 s, coarse panels, no uniform tail (so that the recurrence has finite
+  // order); short memories, with and without the lid, straddle ρ = 1 (measured: the lid at
+  // 1–3 s and the plain system at 3 s grow). The guard's verdict must be ρ > 1 in every case,
+  // and where the growth or decay is clear (|predicted log-ratio| > 1.5) its log-ratio must be
+  // within 30 % of 0.6 n ln ρ (the two windows are 0.6 of the record's n steps apart; the
+  // other modes and the window maxima make up the rest).
+  struct Case {
+    bool lid;
+    double memory_s;
+  };
+  int growing = 0, decaying = 0;
+  for (const Case k : {Case{false, 2.0}, Case{false, 3.0}, Case{false, 4.0}, Case{true, 1.0},
+                       Case{true, 2.0}, Case{true, 3.0}, Case{true, 4.0}, Case{true, 5.0}}) {
+    OuterFlowConfig c = k.lid ? lidConfig() : baseConfig();
+    c.time_step_s = 0.1;
+    c.max_panel_length_m = k.lid ? 0.3 : 0.4;
+    c.uniform_tail = false;
+    c.memory_length_s = k.memory_s;
+    const auto model = std::make_shared<const OuterFlowModel>(c, boxContour(2.0, 1.0));
+    const double rho = recurrenceSpectralRadius(*model);
+    const double duration = 20 * k.memory_s;
+    const OuterMemoryStability s = outerMemoryStability(model, duration);
+    const double predicted = 0.6 * std::log(rho) * duration / c.time_step_s;
+    std::printf("[ MEASURED ] %s, T_mem %.1f s (K %d): spectral radius %.6f, predicted ratio %.3e; "
+                "guard ratio %.3e over %.0f s (%.2f s)\n",
+                k.lid ? "lid" : "no lid", k.memory_s, model->memorySteps(), rho,
+                std::exp(predicted), s.ratio, s.duration_s, s.seconds);
+    EXPECT_EQ(s.grows(), rho > 1.0) << k.memory_s << (k.lid ? " s, lid" : " s");
+    if (std::abs(predicted) > 1.5) {
+      EXPECT_NEAR(std::log(s.ratio), predicted, 0.3 * std::abs(predicted)) << k.memory_s;
+    }
+    (rho > 1.0 ? growing : decaying) += 1;
+  }
+  EXPECT_GE(growing, 3);  // the set really straddles ρ = 1
+  EXPECT_GE(decaying, 3);
+}
+
 TEST(OuterFlowIrregularRemoval, ConfigValidationAndLidGeometry) {
   EXPECT_EQ(OuterFlowConfig().irregular_frequency_removal, IrregularFrequencyRemoval::kNone);
   OuterFlowConfig c = lidConfig();

@@ -57,6 +57,39 @@ TEST(VesselSimulation, CheckpointRestoreAndResetReproduceTheRunExactly) {
   }
 }
 
+ScenarioConfig shippedWith(const std::string& name, const std::vector<std::string>& sets) {
+  auto p = YamlParamSource::fromFile(std::string(SVS_SOURCE_DIR "/config/") + name + ".yaml");
+  for (const std::string& s : sets) p.applyOverride(s);
+  return loadScenarioConfig(p);
+}
+
+TEST(VesselSimulation, AnUnstableOuterFlowMemoryIsRefusedAtConstruction) {
+  // The default barge: 10 s of memory is stable, 5 s grows on its own (docs/outer_flow.md §10;
+  // the guard's growth test is checked against the recurrence's spectrum in test_outer_flow).
+  const VesselSimulation ok(shipped("default"));
+  std::printf("[ MEASURED ] default scenario: outer-flow free response ratio %.3f over %.0f s "
+              "(%.2f s at set-up)\n",
+              ok.outerStability().ratio, ok.outerStability().duration_s,
+              ok.outerStability().seconds);
+  EXPECT_LT(ok.outerStability().ratio, 1.0);
+  EXPECT_DOUBLE_EQ(ok.outerStability().duration_s, 200.0);
+  try {
+    VesselSimulation bad(shippedWith("default", {"outer_flow.memory_length=5"}));
+    ADD_FAILURE() << "a 5 s memory was accepted";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    std::printf("[ MEASURED ] memory_length 5: %s\n", what.c_str());
+    EXPECT_NE(what.find("outer_flow.memory_length: value 5 s makes the outer flow unstable"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("outer_flow.stability_check: false"), std::string::npos) << what;
+  }
+  // Switched off, the same scenario is built (and its memory is then the user's choice).
+  const VesselSimulation unchecked(
+      shippedWith("default", {"outer_flow.memory_length=5", "outer_flow.stability_check=false"}));
+  EXPECT_DOUBLE_EQ(unchecked.outerStability().duration_s, 0.0);
+}
+
 TEST(VesselSimulation, BadInputIsRefusedAndChangesNothing) {
   VesselSimulation sim(shipped("default"));
   for (int i = 0; i < 5; ++i) sim.step();

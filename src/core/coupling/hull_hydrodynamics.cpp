@@ -190,9 +190,6 @@ void HullHydrodynamicsConfig::validateModes(const std::string& p, ConfigErrors& 
     e.add(p + ".irregular_frequency_removal",
           "outer_flow.memory: exact supports 'none' only in this version (the lid at the "
           "instantaneous pose is not built, docs/outer_flow.md §10)");
-  if (outer.hull_elements != HullElements::kConstant)
-    e.add(p + ".hull_elements", "quadratic_bspline needs memory: mean_position in this version "
-                                "(the exact mode uses constant panels)");
 }
 
 HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
@@ -226,7 +223,7 @@ HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
   centre_z_ = p.point_E.row(1).transpose();
   d_.setZero(p.size());
   if (config_.memory_mode == OuterMemoryMode::kExact) {
-    exact_.emplace(mc, model_->panelCount());
+    exact_.emplace(mc, model_->panels());
     shadow_.emplace(model_);
   }
 }
@@ -338,18 +335,20 @@ void HullHydrodynamics::endStep(double t1, const PlanarMotion& m) {
                                " s the wetted surface cannot follow the body (" + e.what() +
                                "); the exact memory needs one wetted piece with fixed corners");
     }
-    const OuterPanels& mean = model_->panels();
-    Eigen::VectorXd b = posed.modes * m.v;
+    const ExactSurface surface = exact_->surfaceAt(posed, m.q.head<2>());
+    const OuterHullElements& at = surface.elements;
+    const OuterHullElements& mean = model_->elements();
+    Eigen::VectorXd b = at.modes * m.v;
     Eigen::VectorXd b0 = Eigen::VectorXd::Zero(mean.size());
     if (waves_ != nullptr) {
-      const Eigen::VectorXd y = posed.centre_E.row(0).transpose();
-      const Eigen::VectorXd z = posed.centre_E.row(1).transpose().cwiseMin(0.0);
+      const Eigen::VectorXd y = at.point_E.row(0).transpose();
+      const Eigen::VectorXd z = at.point_E.row(1).transpose().cwiseMin(0.0);
       waves_->kinematics(y, z, t1, &kin_);
-      b -= normalComponent(posed.normal_E, kin_.phi_y, kin_.phi_z);
+      b -= normalComponent(at.normal_E, kin_.phi_y, kin_.phi_z);
       waves_->kinematics(centre_y_, centre_z_, t1, &kin_);
       b0 = -normalComponent(mean.normal_E, kin_.phi_y, kin_.phi_z);
     }
-    const Eigen::Vector3d f_exact = exact_->advance(posed, b).total;
+    const Eigen::Vector3d f_exact = exact_->advance(surface, b).total;
     shadow_->advance(m.v, &b0);  // fed with velocities: φ_S on S_0
     shadow_phi_.insert(shadow_phi_.begin(), shadow_->phiT());
     if (shadow_phi_.size() > 5) shadow_phi_.pop_back();
@@ -360,8 +359,8 @@ void HullHydrodynamics::endStep(double t1, const PlanarMotion& m) {
     for (std::size_t k = 0; k < c.size() && k < shadow_phi_.size(); ++k)
       phi_t += c[k] * shadow_phi_[k];
     phi_t /= model_->config().time_step_s;
-    const Eigen::Vector3d f_shadow = -config_.outer.density_kgpm3 *
-                                     (mean.modes.transpose() * mean.length_m.cwiseProduct(phi_t));
+    const Eigen::Vector3d f_shadow =
+        -config_.outer.density_kgpm3 * (mean.weighted_modes.transpose() * phi_t);
     exact_correction_ = f_exact - f_shadow;
   }
   t_start_ = t1;

@@ -99,7 +99,7 @@ ExactForcedRun exactRadiationImpedance(const HullSection& hull, const OuterFlowC
                                 " must be positive");
   checkRun(omega, options);
   const OuterPanels mean = makeOuterPanels(meanContour(hull, outer), outer);
-  ExactOuterFlow flow(outer, mean.size(), exact);
+  ExactOuterFlow flow(outer, mean, exact);
   const double dt = outer.time_step_s;
   const double period = 2 * kPi / omega;
   const ForcedMotion motion{omega, options.ramp_periods * period};
@@ -116,10 +116,9 @@ ExactForcedRun exactRadiationImpedance(const HullSection& hull, const OuterFlowC
     Eigen::Vector3d q = Eigen::Vector3d::Zero(), qd = Eigen::Vector3d::Zero();
     q[mode] = amplitude * x;
     qd[mode] = amplitude * v;
-    const OuterPanels panels = panelsAtPose(hull, mean, q);
-    const Eigen::VectorXd b = panels.modes * qd;
     const auto t0 = std::chrono::steady_clock::now();
-    const Eigen::Vector3d f = flow.advance(panels, b).total;
+    const ExactSurface surface = flow.surfaceAt(panelsAtPose(hull, mean, q), q.head<2>());
+    const Eigen::Vector3d f = flow.advance(surface, surface.elements.modes * qd).total;
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (t >= fit_from) {
       ts.push_back(t);

@@ -103,6 +103,8 @@ BsplineHullBasis bsplineHullBasis(const OuterPanels& p, const Eigen::Vector2d& o
     b.segment_knots.push_back(sg.knots);
   }
   b.collocation.resize(2, nb);
+  b.collocation_panel.reserve(static_cast<std::size_t>(nb));
+  b.collocation_u.reserve(static_cast<std::size_t>(nb));
   b.normal.resize(2, nb);
   b.modes.resize(nb, 3);
   b.values.setZero(nb, nb);
@@ -127,6 +129,8 @@ BsplineHullBasis bsplineHullBasis(const OuterPanels& p, const Eigen::Vector2d& o
           p.start_E.col(j) + local / p.length_m(j) * (p.end_E.col(j) - p.start_E.col(j));
       const int i = s.first_basis + m;
       b.collocation.col(i) = x;
+      b.collocation_panel.push_back(j);
+      b.collocation_u.push_back(local / p.length_m(j));
       b.normal.col(i) = p.normal_E.col(j);
       b.modes.row(i) = modesAt(x, p.normal_E.col(j));
       const auto v = basisOnSpan(s.knots, k, xi);
@@ -160,6 +164,18 @@ std::array<double, 3> BsplineHullBasis::basisOnPanel(const OuterPanels& p, int j
       segment_knots[static_cast<std::size_t>(panel_segment[static_cast<std::size_t>(j)])];
   const int k = panel_span[static_cast<std::size_t>(j)];
   return basisOnSpan(t, k, t[static_cast<std::size_t>(k + 2)] + u * p.length_m(j));
+}
+
+std::array<double, 3> BsplineHullBasis::slopeOnPanel(const OuterPanels& p, int j,
+                                                     double u) const {
+  // Each B is a quadratic in u on the span: its derivative from the values at u = 0, ½, 1 is
+  // exact, B'(u) = B0 (4u − 3) + B½ (4 − 8u) + B1 (4u − 1).
+  const auto b0 = basisOnPanel(p, j, 0.0), bh = basisOnPanel(p, j, 0.5),
+             b1 = basisOnPanel(p, j, 1.0);
+  std::array<double, 3> d{};
+  for (std::size_t r = 0; r < 3; ++r)
+    d[r] = (b0[r] * (4 * u - 3) + bh[r] * (4 - 8 * u) + b1[r] * (4 * u - 1)) / p.length_m(j);
+  return d;
 }
 
 void bsplineRankineRows(const OuterPanels& p, const BsplineHullBasis& b,

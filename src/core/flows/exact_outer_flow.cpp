@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
 
@@ -22,23 +23,24 @@ std::vector<double> backwardDifference(int order) {
   }
 }
 
-ExactOuterFlow::ExactOuterFlow(const OuterFlowConfig& config, int panel_count,
+ExactOuterFlow::ExactOuterFlow(const OuterFlowConfig& config, const OuterPanels& mean_panels,
                                const ExactOuterFlowOptions& options)
     : config_(config),
       options_(options),
       green_(std::isfinite(config.gravity_mps2) && config.gravity_mps2 > 0
                  ? config.gravity_mps2
                  : TransientGreenFunction::kStandardGravity),
-      n_(panel_count) {
+      n_(mean_panels.size()) {
   ConfigErrors e;
   config_.validate("outer_flow", e);
   if (config_.irregular_frequency_removal != IrregularFrequencyRemoval::kNone)
     e.add("outer_flow.irregular_frequency_removal",
           "memory_mode exact supports 'none' only (the lid at the instantaneous pose is not "
           "built, docs/outer_flow.md §10)");
-  if (panel_count < 2) e.add("outer_flow", "exact mode needs at least 2 hull panels, got " +
-                                               std::to_string(panel_count));
+  if (n_ < 2) e.add("outer_flow", "exact mode needs at least 2 hull panels, got " +
+                                      std::to_string(n_));
   e.throwIfAny();
+  u_ = surfaceAt(mean_panels).elements.size();
   memory_steps_ = std::max(
       1, static_cast<int>(std::floor(config_.memory_length_s / config_.time_step_s + 1e-9)));
   gaussLegendreSymmetric(config_.space_gauss_points, &gx_, &gw_);
@@ -46,14 +48,23 @@ ExactOuterFlow::ExactOuterFlow(const OuterFlowConfig& config, int panel_count,
   reset();
 }
 
+ExactSurface ExactOuterFlow::surfaceAt(const OuterPanels& panels,
+                                       const Eigen::Vector2d& origin_E) const {
+  ExactSurface s;
+  s.panels = panels;
+  if (config_.hull_elements == HullElements::kQuadraticBspline)
+    s.basis = std::make_shared<const BsplineHullBasis>(bsplineHullBasis(panels, origin_E));
+  s.elements = hullElements(panels, s.basis.get());
+  return s;
+}
+
 void ExactOuterFlow::reset() {
   steps_ = 0;
   head_ = 0;
   ring_.assign(static_cast<std::size_t>(std::max(memory_steps_, 4)), Record{});
   net_flux_.clear();
-  phi_.setZero(n_);
-  phi_t_.setZero(n_);
-  wl_phit_last_[0] = wl_phit_last_[1] = 0.0;
+  phi_.setZero(u_);
+  phi_t_.setZero(u_);
 }
 
 const ExactOuterFlow::Record& ExactOuterFlow::record(int lag) const {
@@ -61,13 +72,18 @@ const ExactOuterFlow::Record& ExactOuterFlow::record(int lag) const {
   return ring_[static_cast<std::size_t>((head_ + lag - 1) % r)];
 }
 
-ExactOuterForce ExactOuterFlow::advance(const OuterPanels& panels,
+ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
                                         const Eigen::VectorXd& b) {
-  if (panels.size() != n_ || b.size() != n_)
+  const OuterPanels& panels = surface.panels;
+  const OuterHullElements& el = surface.elements;
+  const BsplineHullBasis* basis = surface.basis.get();
+  if (panels.size() != n_ || el.size() != u_ || b.size() != u_ ||
+      (basis != nullptr) != (config_.hull_elements == HullElements::kQuadraticBspline))
     throw std::invalid_argument("ExactOuterFlow::advance: " + std::to_string(panels.size()) +
-                                " panels and " + std::to_string(b.size()) +
-                                " normal values for a flow of " + std::to_string(n_) +
-                                " panels");
+                                " panels, " + std::to_string(el.size()) + " unknowns and " +
+                                std::to_string(b.size()) + " normal values for a flow of " +
+                                std::to_string(n_) + " panels and " + std::to_string(u_) +
+                                " unknowns (a surface from surfaceAt() is needed)");
   const int ng = config_.space_gauss_points;
   const int nq = n_ * ng;
   const double g = green_.gravity(), dt = config_.time_step_s;
@@ -82,53 +98,126 @@ ExactOuterForce ExactOuterFlow::advance(const OuterPanels& panels,
     return T(d / dt);
   };
 
-  // The new record's geometry: Gauss points of every panel, then Q+ and Q−.
+  // The new record's geometry: Gauss points of every panel, then Q+ and Q−; the unknowns
+  // each Gauss point carries (its panel, or the three B-splines on it) and their weights.
+  const int per = basis != nullptr ? 3 : 1;
   Record rec;
   rec.qy.resize(nq + 2);
   rec.qz.resize(nq + 2);
-  std::vector<double> qw(nq), qny(nq), qnz(nq);
+  std::vector<double> qw(nq), qny(nq), qnz(nq), wt(static_cast<std::size_t>(nq) * per, 1.0);
+  std::vector<int> col(static_cast<std::size_t>(nq) * per);
   for (int j = 0; j < n_; ++j) {
     const Eigen::Vector2d a = panels.start_E.col(j), d = panels.end_E.col(j) - a;
     for (int m = 0; m < ng; ++m) {
       const int q = j * ng + m;
-      const Eigen::Vector2d x = a + 0.5 * (1.0 + gx_[m]) * d;
+      const double u = 0.5 * (1.0 + gx_[m]);
+      const Eigen::Vector2d x = a + u * d;
       rec.qy[q] = x.x();
       rec.qz[q] = std::min(0.0, x.y());
       qw[q] = 0.5 * panels.length_m(j) * gw_[m];
       qny[q] = panels.normal_E(0, j);
       qnz[q] = panels.normal_E(1, j);
+      const std::size_t o = static_cast<std::size_t>(q) * per;
+      if (basis == nullptr) {
+        col[o] = j;
+        continue;
+      }
+      const auto v = basis->basisOnPanel(panels, j, u);
+      for (int r = 0; r < 3; ++r) {
+        col[o + r] = basis->panel_first_basis[static_cast<std::size_t>(j)] + r;
+        wt[o + r] = v[static_cast<std::size_t>(r)];
+      }
     }
   }
+  auto atGauss = [&](const Eigen::VectorXd& x, int q) {
+    double v = 0.0;
+    for (int r = 0; r < per; ++r) {
+      const std::size_t o = static_cast<std::size_t>(q) * per + r;
+      v += wt[o] * x(col[o]);
+    }
+    return v;
+  };
   rec.waterline[0] = panels.start_E.col(0);
   rec.waterline[1] = panels.end_E.col(n_ - 1);
   for (int s = 0; s < 2; ++s) {
     rec.qy[nq + s] = rec.waterline[s].x();
     rec.qz[nq + s] = 0.0;
   }
-  rec.centre = panels.centre_E;
+  rec.points = el.point_E;
 
-  // Waterline velocities V± and the extrapolation φ(Q±) = (1 + a) φ_e − a φ_e' from the two
-  // end panels (e = 0, 1 at Q+; N−1, N−2 at Q−).
-  const int end_panel[2] = {0, n_ - 1}, next_panel[2] = {1, n_ - 2};
+  // Waterline velocities V± and φ(Q±) = Σ wl_w x(wl_idx) from the unknowns: the spline's end
+  // coefficient, or (1 + a) φ_e − a φ_e' from the two end panels (e = 0, 1 at Q+; N−1, N−2 at
+  // Q−).
   const double sigma[2] = {1.0, -1.0};
-  double v_wl[2], extrap[2], spacing[2];
+  const int end_panel[2] = {0, n_ - 1};
+  double v_wl[2], spacing[2] = {1.0, 1.0};
+  int wl_idx[2][2];
+  double wl_w[2][2];
   for (int s = 0; s < 2; ++s) {
     v_wl[s] = ddt(rec.waterline[s].x(), [&](int lag) { return record(lag).waterline[s].x(); });
-    const Eigen::Vector2d ce = panels.centre_E.col(end_panel[s]);
-    spacing[s] = (panels.centre_E.col(next_panel[s]) - ce).norm();
-    extrap[s] = (rec.waterline[s] - ce).norm() / spacing[s];
     if (!options_.waterline_term) v_wl[s] = 0.0;
+    if (basis != nullptr) {
+      wl_idx[s][0] = wl_idx[s][1] = s == 0 ? 0 : u_ - 1;
+      wl_w[s][0] = 1.0;
+      wl_w[s][1] = 0.0;
+      continue;
+    }
+    const int e = end_panel[s], f = s == 0 ? 1 : n_ - 2;
+    const Eigen::Vector2d ce = panels.centre_E.col(e);
+    spacing[s] = (panels.centre_E.col(f) - ce).norm();
+    const double a = (rec.waterline[s] - ce).norm() / spacing[s];
+    wl_idx[s][0] = e;
+    wl_idx[s][1] = f;
+    wl_w[s][0] = 1.0 + a;
+    wl_w[s][1] = -a;
   }
 
-  // Instantaneous part on S(t+Δt): πI − D0 − W^D_0 and S0 + W^S_0, the lag-0 waterline term
-  // (implicit in φ(Q±)) and the explicit φ_τ part of it.
+  // Instantaneous part on S(t+Δt): πI − D0 − W^D_0 and S0 + W^S_0 (B-splines: πB − D0 on the
+  // coefficients, the sources on b's coefficients β = B⁻¹ b), the lag-0 waterline term
+  // (implicit in φ(Q±) and φ_τ(Q±)).
   Eigen::MatrixXd lhs, src;
-  rankineMatrices(panels, &lhs, &src);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n_);
+  Eigen::VectorXd beta = b;
+  Eigen::PartialPivLU<Eigen::MatrixXd> values_lu;
+  if (basis == nullptr) {
+    rankineMatrices(panels, &lhs, &src);
+  } else {
+    lhs = basis->lhs;
+    src = basis->source;
+    values_lu.compute(basis->values);
+    beta = values_lu.solve(b);
+  }
+  // φ_τ(Q±) at t+Δt, linear in the unknowns: Σ rate_terms x + rate_const, from the backward
+  // difference of φ(Q±) minus V± ∂φ/∂y there, ∇φ = (∂φ/∂s) t + b n on the end panel.
+  std::vector<std::pair<int, double>> rate_terms[2];
+  double rate_const[2];
+  for (int s = 0; s < 2; ++s) {
+    const int e = end_panel[s];
+    const double tx = -panels.normal_E(1, e), nx = panels.normal_E(0, e);
+    for (int m = 0; m < 2; ++m) rate_terms[s].emplace_back(wl_idx[s][m], c[0] / dt * wl_w[s][m]);
+    double old = 0.0;
+    for (std::size_t m = 1; m < c.size(); ++m)
+      old += c[m] * record(static_cast<int>(m)).wl_value[s];
+    double b_wl;
+    if (basis != nullptr) {
+      const auto d = basis->slopeOnPanel(panels, e, s == 0 ? 0.0 : 1.0);
+      for (int r = 0; r < 3; ++r)
+        rate_terms[s].emplace_back(basis->panel_first_basis[static_cast<std::size_t>(e)] + r,
+                                   -v_wl[s] * tx * d[static_cast<std::size_t>(r)]);
+      b_wl = beta(wl_idx[s][0]);
+    } else {
+      const int f = wl_idx[s][1];
+      const double sg = (s == 0 ? 1.0 : -1.0) / spacing[s];  // ∂φ/∂s = sg (φ_f − φ_e)
+      rate_terms[s].emplace_back(f, -v_wl[s] * tx * sg);
+      rate_terms[s].emplace_back(e, v_wl[s] * tx * sg);
+      b_wl = b(e);
+    }
+    rate_const[s] = old / dt - v_wl[s] * b_wl * nx;
+  }
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(u_);
   std::vector<double> dy(nq + 2), ds(nq + 2);
   std::vector<TransientGreenValue> out(nq + 2);
-  for (int i = 0; i < n_; ++i) {
-    const double py = panels.centre_E(0, i), pz = panels.centre_E(1, i);
+  for (int i = 0; i < u_; ++i) {
+    const double py = el.point_E(0, i), pz = el.point_E(1, i);
     for (int q = 0; q < nq + 2; ++q) {
       dy[q] = py - rec.qy[q];
       ds[q] = pz + rec.qz[q];
@@ -136,15 +225,14 @@ ExactOuterForce ExactOuterFlow::advance(const OuterPanels& panels,
     double wl_f[2] = {0.0, 0.0}, wl_ft[2] = {0.0, 0.0};
     for (const LagSample& ls : lag_rules_[0]) {
       green_.evaluateBatch(dy.data(), ds.data(), ls.s, nq + 2, out.data());
-      for (int j = 0; j < n_; ++j) {
-        double sd = 0.0, ss = 0.0;
-        for (int m = 0; m < ng; ++m) {
-          const int q = j * ng + m;
-          sd += qw[q] * (qny[q] * out[q].dF_dxi() + qnz[q] * out[q].dF_deta());
-          ss += qw[q] * out[q].F;
+      for (int q = 0; q < nq; ++q) {
+        const double sd = ls.w * qw[q] * (qny[q] * out[q].dF_dxi() + qnz[q] * out[q].dF_deta());
+        const double ss = ls.w * qw[q] * out[q].F;
+        for (int r = 0; r < per; ++r) {
+          const std::size_t o = static_cast<std::size_t>(q) * per + r;
+          lhs(i, col[o]) -= wt[o] * sd;
+          src(i, col[o]) += wt[o] * ss;
         }
-        lhs(i, j) -= ls.w * sd;
-        src(i, j) += ls.w * ss;
       }
       for (int s = 0; s < 2; ++s) {
         wl_f[s] += ls.w * out[nq + s].F;
@@ -153,9 +241,9 @@ ExactOuterForce ExactOuterFlow::advance(const OuterPanels& panels,
     }
     for (int s = 0; s < 2; ++s) {
       const double k = sigma[s] * v_wl[s] / g;
-      lhs(i, end_panel[s]) -= k * wl_ft[s] * (1.0 + extrap[s]);
-      lhs(i, next_panel[s]) += k * wl_ft[s] * extrap[s];
-      rhs(i) += k * wl_f[s] * wl_phit_last_[s];
+      for (int m = 0; m < 2; ++m) lhs(i, wl_idx[s][m]) -= k * wl_ft[s] * wl_w[s][m];
+      for (const auto& [j, w] : rate_terms[s]) lhs(i, j) -= k * wl_f[s] * w;
+      rhs(i) += k * wl_f[s] * rate_const[s];
     }
   }
 
@@ -163,8 +251,8 @@ ExactOuterForce ExactOuterFlow::advance(const OuterPanels& panels,
   const int lags = std::min(K, steps_);
   for (int k = 1; k <= lags; ++k) {
     const Record& r = record(k);
-    for (int i = 0; i < n_; ++i) {
-      const double py = panels.centre_E(0, i), pz = panels.centre_E(1, i);
+    for (int i = 0; i < u_; ++i) {
+      const double py = el.point_E(0, i), pz = el.point_E(1, i);
       for (int q = 0; q < nq + 2; ++q) {
         dy[q] = py - r.qy[q];
         ds[q] = pz + r.qz[q];
@@ -190,58 +278,89 @@ ExactOuterForce ExactOuterFlow::advance(const OuterPanels& panels,
     for (int m = 1; m <= last; ++m) tail += uniformTailWeight(steps_ + 1 - m) * net_flux_[m - 1];
     rhs.array() += 4.0 * tail;
   }
-  rhs.noalias() -= src * b;
+  rhs.noalias() -= src * beta;
   phi_ = lhs.partialPivLu().solve(rhs);
+  rec.phi = basis != nullptr ? Eigen::VectorXd(basis->values * phi_) : phi_;
+
+  // ∂φ/∂s along the travel direction at fraction u of panel j: the spline's slope.
+  auto splineSlope = [&](int j, double u) {
+    const auto d = basis->slopeOnPanel(panels, j, u);
+    double v = 0.0;
+    for (int r = 0; r < 3; ++r)
+      v += d[static_cast<std::size_t>(r)] * phi_(basis->panel_first_basis[static_cast<std::size_t>(j)] + r);
+    return v;
+  };
 
   // φ, φ_τ at the waterline points for the history.
-  rec.phi = phi_;
   for (int s = 0; s < 2; ++s) {
-    const int e = end_panel[s], f = next_panel[s];
-    rec.wl_value[s] = (1.0 + extrap[s]) * phi_(e) - extrap[s] * phi_(f);
+    rec.wl_value[s] = wl_w[s][0] * phi_(wl_idx[s][0]) + wl_w[s][1] * phi_(wl_idx[s][1]);
     const double dphi = ddt(rec.wl_value[s], [&](int lag) { return record(lag).wl_value[s]; });
-    // ∇φ at Q± from the end panel: (∂φ/∂s) t + b n, s along the contour's travel direction.
+    // ∇φ at Q± on the end panel: (∂φ/∂s) t + b n, s along the contour's travel direction.
+    const int e = end_panel[s];
     const Eigen::Vector2d t(-panels.normal_E(1, e), panels.normal_E(0, e));
-    const double phi_s = (s == 0 ? phi_(f) - phi_(e) : phi_(e) - phi_(f)) / spacing[s];
-    const Eigen::Vector2d grad = phi_s * t + b(e) * panels.normal_E.col(e);
+    double phi_s, b_wl;
+    if (basis != nullptr) {
+      phi_s = splineSlope(e, s == 0 ? 0.0 : 1.0);
+      b_wl = beta(wl_idx[s][0]);  // the end coefficient is the end value
+    } else {
+      const int f = wl_idx[s][1];
+      phi_s = (s == 0 ? phi_(f) - phi_(e) : phi_(e) - phi_(f)) / spacing[s];
+      b_wl = b(e);
+    }
+    const Eigen::Vector2d grad = phi_s * t + b_wl * panels.normal_E.col(e);
     const double phit = dphi - v_wl[s] * grad.x();
-    wl_phit_last_[s] = phit;
     rec.wl_phi[s] = sigma[s] * v_wl[s] * rec.wl_value[s] / g;
     rec.wl_phit[s] = sigma[s] * v_wl[s] * phit / g;
   }
 
-  // Pressure and loads on S(t+Δt).
-  ExactOuterForce force;
+  // Pressure at the collocation points of S(t+Δt) and the loads.
   const double rho = config_.density_kgpm3;
-  for (int j = 0; j < n_; ++j) {
-    const Eigen::Vector2d cj = panels.centre_E.col(j);
-    const int jm = std::max(0, j - 1), jp = std::min(n_ - 1, j + 1);
-    const double span =
-        (panels.centre_E.col(jp) - cj).norm() + (cj - panels.centre_E.col(jm)).norm();
-    const double phi_s = (phi_(jp) - phi_(jm)) / span;
-    const Eigen::Vector2d t(-panels.normal_E(1, j), panels.normal_E(0, j));
-    const Eigen::Vector2d grad = phi_s * t + b(j) * panels.normal_E.col(j);
-    const Eigen::Vector2d vc = ddt(Eigen::Vector2d(cj), [&](int lag) -> Eigen::Vector2d {
-      return record(lag).centre.col(j);
+  Eigen::VectorXd p(u_), pq(u_);
+  for (int i = 0; i < u_; ++i) {
+    const Eigen::Vector2d ci = el.point_E.col(i);
+    double phi_s;
+    int panel = i;
+    if (basis != nullptr) {
+      panel = basis->collocation_panel[static_cast<std::size_t>(i)];
+      phi_s = splineSlope(panel, basis->collocation_u[static_cast<std::size_t>(i)]);
+    } else {
+      const int im = std::max(0, i - 1), ip = std::min(n_ - 1, i + 1);
+      const double span =
+          (panels.centre_E.col(ip) - ci).norm() + (ci - panels.centre_E.col(im)).norm();
+      phi_s = (phi_(ip) - phi_(im)) / span;
+    }
+    const Eigen::Vector2d t(-panels.normal_E(1, panel), panels.normal_E(0, panel));
+    const Eigen::Vector2d grad = phi_s * t + b(i) * el.normal_E.col(i);
+    const Eigen::Vector2d vc = ddt(Eigen::Vector2d(ci), [&](int lag) -> Eigen::Vector2d {
+      return record(lag).points.col(i);
     });
-    const double dphi = ddt(phi_(j), [&](int lag) { return record(lag).phi(j); });
-    phi_t_(j) = dphi - vc.dot(grad);
-    const double pq = -0.5 * rho * grad.squaredNorm();
-    const double p = -rho * phi_t_(j) + pq;
-    force.total += p * panels.length_m(j) * panels.modes.row(j).transpose();
-    force.quadratic += pq * panels.length_m(j) * panels.modes.row(j).transpose();
+    const double dphi = ddt(rec.phi(i), [&](int lag) { return record(lag).phi(i); });
+    phi_t_(i) = dphi - vc.dot(grad);
+    pq(i) = -0.5 * rho * grad.squaredNorm();
+    p(i) = -rho * phi_t_(i) + pq(i);
   }
+  // ∫ p n_k dS = weighted_modesᵀ (p per panel, or p's B-spline coefficients B⁻¹ p).
+  if (basis != nullptr) {
+    p = values_lu.solve(p);
+    pq = values_lu.solve(pq);
+  }
+  ExactOuterForce force;
+  force.total = el.weighted_modes.transpose() * p;
+  force.quadratic = el.weighted_modes.transpose() * pq;
 
   // Kernel data of the new step.
   rec.cx.resize(nq);
   rec.cy.resize(nq);
   rec.cz.resize(nq);
+  double flux = 0.0;
   for (int q = 0; q < nq; ++q) {
-    const int j = q / ng;
-    rec.cx[q] = qw[q] * qny[q] * phi_(j);
-    rec.cy[q] = qw[q] * qnz[q] * phi_(j);
-    rec.cz[q] = qw[q] * b(j);
+    const double phi_q = atGauss(phi_, q), b_q = atGauss(beta, q);
+    rec.cx[q] = qw[q] * qny[q] * phi_q;
+    rec.cy[q] = qw[q] * qnz[q] * phi_q;
+    rec.cz[q] = qw[q] * b_q;
+    flux += qw[q] * b_q;
   }
-  if (config_.uniform_tail) net_flux_.push_back(panels.length_m.dot(b));
+  if (config_.uniform_tail) net_flux_.push_back(flux);
   const int r = static_cast<int>(ring_.size());
   head_ = (head_ + r - 1) % r;
   ring_[static_cast<std::size_t>(head_)] = std::move(rec);

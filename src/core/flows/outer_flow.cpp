@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace svs {
@@ -344,11 +345,7 @@ Eigen::Matrix3d rankineAddedMass(const OuterPanels& panels, double density_kgpm3
   return addedMassOf(panels, lhs, source, density_kgpm3);
 }
 
-namespace {
-
-// The elements of a panel set: the constant panels themselves, or the B-splines of `basis`
-// (flux weights left to the caller for B-splines: they belong to the memory's mean surface).
-OuterHullElements elementsOf(const OuterPanels& panels, const BsplineHullBasis* basis) {
+OuterHullElements hullElements(const OuterPanels& panels, const BsplineHullBasis* basis) {
   OuterHullElements e;
   if (basis == nullptr) {
     e.point_E = panels.centre_E;
@@ -358,33 +355,31 @@ OuterHullElements elementsOf(const OuterPanels& panels, const BsplineHullBasis* 
     e.flux_weights = panels.length_m;
     return e;
   }
-  e.point_E = basis->collocation;
-  e.normal_E = basis->normal;
-  e.modes = basis->modes;
-  e.weighted_modes = basis->weighted_modes;
+  const BsplineHullBasis& b = *basis;
+  e.point_E = b.collocation;
+  e.normal_E = b.normal;
+  e.modes = b.modes;
+  e.weighted_modes = b.weighted_modes;
+  // ∫ b dS = Σ_m c_m ∫ B_m with c = B⁻¹ b: weights B⁻ᵀ ∫ B_m (2-point Gauss per panel: exact).
+  Eigen::VectorXd integral = Eigen::VectorXd::Zero(b.unknowns);
+  for (int j = 0; j < panels.size(); ++j)
+    for (double u : {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)}) {
+      const auto v = b.basisOnPanel(panels, j, u);
+      for (int r = 0; r < 3; ++r)
+        integral(b.panel_first_basis[static_cast<std::size_t>(j)] + r) +=
+            0.5 * panels.length_m(j) * v[static_cast<std::size_t>(r)];
+    }
+  e.flux_weights = b.values.transpose().partialPivLu().solve(integral);
   return e;
 }
 
-}  // namespace
-
 void OuterFlowModel::buildElements() {
   if (config_.hull_elements == HullElements::kConstant) {
-    elements_ = elementsOf(panels_, nullptr);
+    elements_ = hullElements(panels_, nullptr);
     return;
   }
   bspline_ = std::make_shared<const BsplineHullBasis>(bsplineHullBasis(panels_));
-  const BsplineHullBasis& b = *bspline_;
-  elements_ = elementsOf(panels_, &b);
-  // ∫ b dS = Σ_m c_m ∫ B_m with c = B⁻¹ b: weights B⁻ᵀ ∫ B_m (2-point Gauss per panel: exact).
-  Eigen::VectorXd integral = Eigen::VectorXd::Zero(b.unknowns);
-  for (int j = 0; j < panels_.size(); ++j)
-    for (double u : {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)}) {
-      const auto v = b.basisOnPanel(panels_, j, u);
-      for (int r = 0; r < 3; ++r)
-        integral(b.panel_first_basis[static_cast<std::size_t>(j)] + r) +=
-            0.5 * panels_.length_m(j) * v[static_cast<std::size_t>(r)];
-    }
-  elements_.flux_weights = b.values.transpose().partialPivLu().solve(integral);
+  elements_ = hullElements(panels_, bspline_.get());
 }
 
 namespace {
@@ -462,7 +457,7 @@ void OuterFlowModel::hullRankine(const OuterPanels& hull, const BsplineHullBasis
                                  const Eigen::Matrix2Xd& interior, Eigen::MatrixXd* hh_lhs,
                                  Eigen::MatrixXd* hh_src, Eigen::MatrixXd* ih_lhs,
                                  Eigen::MatrixXd* ih_src, OuterHullElements* e) const {
-  *e = elementsOf(hull, basis);
+  *e = hullElements(hull, basis);
   if (basis == nullptr) {
     rankineMatrices(hull, hh_lhs, hh_src);
     constantRows(hull, interior, ih_lhs, ih_src);
@@ -478,7 +473,7 @@ void OuterFlowModel::hullRankine(const OuterPanels& hull, const BsplineHullBasis
   *ih_lhs = -dip;
   *ih_src = interior.cols() > 0 ? Eigen::MatrixXd(bt.solve(Eigen::MatrixXd(src.transpose())).transpose())
                                 : Eigen::MatrixXd(0, b.unknowns);
-  e->flux_weights = elements_.flux_weights;  // the memory's (mean) net flux
+  e->flux_weights = elements_.flux_weights;  // the memory's (mean) net flux, not the posed one
 }
 
 void OuterFlowModel::assemble() {
@@ -684,6 +679,11 @@ Eigen::Ref<const Eigen::MatrixXd> OuterFlowModel::dipoleKernel(int k) const {
   return dipole_kernels_.block(0, static_cast<Eigen::Index>(k) * systemSize(), n, n);
 }
 
+Eigen::Ref<const Eigen::MatrixXd> OuterFlowModel::systemDipoleKernel(int k) const {
+  const int nz = systemSize();
+  return dipole_kernels_.block(0, static_cast<Eigen::Index>(k) * nz, nz, nz);
+}
+
 Eigen::Ref<const Eigen::MatrixXd> OuterFlowModel::sourceKernel(int k) const {
   const int n = unknownCount();
   return source_kernels_.block(0, static_cast<Eigen::Index>(k) * n, n, n);
@@ -819,6 +819,43 @@ Eigen::Vector3d OuterFlowStepper::stageForce(double theta, const Eigen::Vector3d
   // lid unknowns x' carry no pressure).
   return -model_->config_.density_kgpm3 *
          (y.weighted_modes.transpose() * stage_x_.head(model_->unknownCount()));
+}
+
+OuterMemoryStability outerMemoryStability(std::shared_ptr<const OuterFlowModel> model,
+                                          double duration_s) {
+  const double dt = model->config().time_step_s;
+  const int steps = static_cast<int>(std::floor(duration_s / dt + 1e-9));
+  if (!(steps >= 10))
+    throw std::invalid_argument("outerMemoryStability: duration " + formatValue(duration_s) +
+                                " s is shorter than 10 time steps of " + formatValue(dt) + " s");
+  const auto t0 = std::chrono::steady_clock::now();
+  OuterFlowStepper stepper(std::move(model));
+  const int early_from = steps / 5, early_to = 2 * steps / 5, late_from = 4 * steps / 5;
+  Eigen::Array3d early = Eigen::Array3d::Zero(), late = Eigen::Array3d::Zero();
+  for (int n = 1; n <= steps; ++n) {
+    const Eigen::Vector3d a = n == 1 ? Eigen::Vector3d::Ones() : Eigen::Vector3d::Zero();
+    const Eigen::Array3d f = stepper.advance(a).array().abs();
+    if (!f.allFinite()) {  // grown past double range
+      late.setConstant(std::numeric_limits<double>::infinity());
+      break;
+    }
+    if (n > early_from && n <= early_to) early = early.max(f);
+    if (n > late_from) late = late.max(f);
+  }
+  OuterMemoryStability r;
+  r.duration_s = steps * dt;
+  for (int k = 0; k < 3; ++k) {
+    // A mode the section does not feel (|f| ≡ 0, e.g. a symmetric section's cross terms) has
+    // no ratio.
+    if (!(early[k] > 0.0) && !(late[k] > 0.0)) continue;
+    const double q = early[k] > 0.0 ? late[k] / early[k] : std::numeric_limits<double>::infinity();
+    if (!(q <= r.ratio)) {
+      r.ratio = q;
+      r.mode = k;
+    }
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
 }
 
 }  // namespace svs

@@ -286,6 +286,7 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
              {{"mean_position", OuterMemoryMode::kMeanPosition},
               {"exact", OuterMemoryMode::kExact}},
              &s.sea.memory_mode, errors);
+  s.outer_stability_check = p.getBool("outer_flow.stability_check", s.outer_stability_check);
   OuterFlowConfig& of = s.sea.outer;
   of.memory_length_s = p.getDouble("outer_flow.memory_length", of.memory_length_s);
   of.max_panel_length_m = p.getDouble("outer_flow.max_panel_length", of.max_panel_length_m);

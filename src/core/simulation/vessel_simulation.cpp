@@ -1,6 +1,7 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 #include "sloshing_vessel_sim/core/simulation/vessel_simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -49,6 +50,7 @@ void VesselSimulation::build() {
     // The sea: hydrostatics and Froude–Krylov on the body-exact wetted surface, the scattered
     // + radiated part from the outer flow (docs/coupled_vessel.md).
     sea_ = std::make_unique<HullHydrodynamics>(v.sea, &waves_);
+    if (v.outer_stability_check) checkOuterStability();
     HullHydrodynamics* sea = sea_.get();
     coupled_->addLoad("hydrostatic", [sea](double t, const PlanarMotion& m) {
       return sea->pressureLoads(t, m.q).hydrostatic;
@@ -60,6 +62,26 @@ void VesselSimulation::build() {
     coupled_->addAcceleratedLoad("radiation_diffraction", sea);
   }
   coupled_->setState(v.body.initial, Eigen::Vector3d::Zero(), 0.0);
+}
+
+void VesselSimulation::checkOuterStability() {
+  const OuterFlowConfig& c = sea_->outerModel().config();
+  // 20 memory lengths, 200 … 10000 steps: the growth seen on the default barge (e-folding ≈ 30 s
+  // at T_mem = 7.5 s) and the LNG section (T_mem = 75 s) shows within that (docs §10).
+  const double duration =
+      std::clamp(20.0 * c.memory_length_s, 200 * c.time_step_s, 10000 * c.time_step_s);
+  stability_ = outerMemoryStability(sea_->sharedOuterModel(), duration);
+  if (!stability_.grows()) return;
+  const char* modes[3] = {"sway", "heave", "roll"};
+  ConfigErrors e;
+  e.add("outer_flow.memory_length",
+        "value " + formatValue(c.memory_length_s) + " s makes the outer flow unstable on its own: "
+        "its free response to an impulse grows by a factor " + formatValue(stability_.ratio) +
+        " in " + modes[stability_.mode] + " over " + formatValue(stability_.duration_s) +
+        " s (a truncated memory is not passive, docs/outer_flow.md §10). Choose another "
+        "memory_length (10 s on the default barge, 50 s on the LNG section are stable), or "
+        "irregular_frequency_removal: none; outer_flow.stability_check: false skips this test");
+  e.throwIfAny();
 }
 
 void VesselSimulation::step() {

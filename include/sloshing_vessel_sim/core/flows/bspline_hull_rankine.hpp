@@ -39,6 +39,9 @@ struct BsplineHullBasis {
   Eigen::Matrix2Xd collocation;   ///< collocation points [m]
   Eigen::Matrix2Xd normal;        ///< unit normals there (out of the fluid)
   Eigen::MatrixX3d modes;         ///< generalised normals n_k at the collocation points
+  /// The panel each collocation point lies on and its fraction u ∈ [0, 1] along it.
+  std::vector<int> collocation_panel;
+  std::vector<double> collocation_u;
   Eigen::MatrixXd values;         ///< B_m(P_i), unknowns²
   Eigen::MatrixX3d weighted_modes;  ///< ∫ B_m n_k dS, unknowns × 3
   Eigen::MatrixXd lhs;            ///< π B − D0, D0_im = ∫ ∂G0/∂n_Q B_m dS
@@ -49,6 +52,8 @@ struct BsplineHullBasis {
   std::vector<std::vector<double>> segment_knots;
   /// The three non-zero basis functions on panel j at the fraction u ∈ [0, 1] along it.
   std::array<double, 3> basisOnPanel(const OuterPanels& panels, int j, double u) const;
+  /// Their derivatives dB/ds along the panel's travel direction (start → end) [1/m].
+  std::array<double, 3> slopeOnPanel(const OuterPanels& panels, int j, double u) const;
 };
 
 /// @param origin_E the body origin the modes are taken about (as for OuterPanels::modes)

@@ -19,12 +19,17 @@
 /// the `mean_position` equation for φ_S (outer_flow.hpp), with the same lag weights: the
 /// stepper below then reproduces OuterFlowStepper fed with velocities to rounding.
 ///
-/// Discretisation: constant panels (the caller's OuterPanels at each step, same count and
-/// order, e.g. panelsAtPose()), the lag rule of lagSamples() with the geometry of each past
-/// step held over its hat, φ and V± at the waterline extrapolated / differenced from the
-/// panel values. Pressure p = −ρ(φ_t + ½|∇φ|²) at the panel midpoints, φ_t at the fixed earth
-/// point from φ along the panel index by backward differences (order ≤ 4) minus V_c·∇φ (V_c
-/// the velocity of the midpoint), ∇φ = (∂φ/∂s) t + b n.
+/// Discretisation: the caller's OuterPanels at each step (same count and order, e.g.
+/// panelsAtPose()) with the elements of OuterFlowConfig::hull_elements: constant panels, or the
+/// quadratic B-splines of bspline_hull_rankine.hpp rebuilt on each step's panels (the unknowns
+/// are their coefficients, the body data are given at their collocation points). The lag rule
+/// of lagSamples() with the geometry of each past step held over its hat; φ and V± at the
+/// waterline: the end coefficient of the spline, or extrapolated from the two end panels, and
+/// differenced in time. Pressure p = −ρ(φ_t + ½|∇φ|²) at the collocation points, φ_t at the
+/// fixed earth point from φ at the (moving) collocation point by backward differences
+/// (order ≤ 4) minus V_c·∇φ (V_c the point's velocity), ∇φ = (∂φ/∂s) t + b n with ∂φ/∂s the
+/// spline's slope or the panel values' central difference; the loads ∫ p n_k dS from p at the
+/// collocation points (B-splines: p's interpolant, as the mean mode's φ_t).
 ///
 /// Use: forced-motion runs (exactRadiationImpedance(), `vessel_sim hydro --amplitudes`) and the
 /// coupled stepping through HullHydrodynamics (`outer_flow.memory: exact`, a lagged correction
@@ -35,9 +40,11 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <memory>
 #include <vector>
 
 #include "sloshing_vessel_sim/core/bem/transient_green_function.hpp"
+#include "sloshing_vessel_sim/core/flows/bspline_hull_rankine.hpp"
 #include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
 
 namespace svs {
@@ -59,11 +66,20 @@ struct ExactOuterForce {
   Eigen::Vector3d quadratic = Eigen::Vector3d::Zero();  ///< its −ρ ∫ ½|∇φ|² n_k dS part
 };
 
+/// One step's wetted surface: its panels, the elements on them (where the body data go) and,
+/// with B-spline elements, their basis.
+struct ExactSurface {
+  OuterPanels panels;
+  OuterHullElements elements;
+  std::shared_ptr<const BsplineHullBasis> basis;  ///< nullptr with constant elements
+};
+
 class ExactOuterFlow {
  public:
-  /// @param panel_count N, the number of panels passed to every advance() (>= 2)
-  /// @throws ConfigError for an invalid config, kExtendedLid, or N < 2.
-  ExactOuterFlow(const OuterFlowConfig& config, int panel_count,
+  /// @param mean_panels the wetted surface at rest (>= 2 panels): every step's surface has its
+  ///        panel count and, with B-splines, its number of unknowns
+  /// @throws ConfigError for an invalid config, kExtendedLid, or fewer than 2 panels.
+  ExactOuterFlow(const OuterFlowConfig& config, const OuterPanels& mean_panels,
                  const ExactOuterFlowOptions& options = {});
 
   const OuterFlowConfig& config() const { return config_; }
@@ -71,14 +87,25 @@ class ExactOuterFlow {
   int steps() const { return steps_; }
   double time() const { return steps_ * config_.time_step_s; }
 
-  /// Advances to t + Δt on `panels` (the wetted surface at t + Δt: N panels in the order of
-  /// the previous steps, from the +y waterline point round to the −y one) with the normal data
-  /// b = ∂φ_S/∂n per panel at t + Δt (V_B·n for radiation). Returns the loads at t + Δt.
-  /// @throws std::invalid_argument for a panel count or b size other than N.
-  ExactOuterForce advance(const OuterPanels& panels, const Eigen::VectorXd& normal_data);
+  int panelCount() const { return n_; }
+  int unknownCount() const { return u_; }
 
-  /// φ_S and φ_t on the newest panels.
+  /// The surface on `panels` (N panels in the order of the mean ones, from the +y waterline
+  /// point round to the −y one), modes about the body origin `origin_E` at the pose.
+  ExactSurface surfaceAt(const OuterPanels& panels,
+                         const Eigen::Vector2d& origin_E = Eigen::Vector2d::Zero()) const;
+
+  /// Advances to t + Δt on `surface` (the wetted surface at t + Δt, from surfaceAt()) with the
+  /// normal data b = ∂φ_S/∂n at its elements' points at t + Δt (elements.modes · V for
+  /// radiation). Returns the loads at t + Δt.
+  /// @throws std::invalid_argument for a panel count, unknown count or b size other than the
+  ///         mean surface's.
+  ExactOuterForce advance(const ExactSurface& surface, const Eigen::VectorXd& normal_data);
+
+  /// The unknowns of the newest step, as OuterFlowStepper::phiT() of a stepper fed with
+  /// velocities: φ_S per panel, or the B-spline coefficients.
   const Eigen::VectorXd& phi() const { return phi_; }
+  /// φ_S,t at the newest collocation points.
   const Eigen::VectorXd& phiT() const { return phi_t_; }
 
   /// Back to rest at t = 0.
@@ -92,9 +119,9 @@ class ExactOuterFlow {
     std::vector<double> cx, cy, cz;  ///< w n_y φ, w n_z φ (dipole), w b (source), per point
     double wl_phi[2] = {0.0, 0.0};   ///< σ V φ / g at the waterline points
     double wl_phit[2] = {0.0, 0.0};  ///< σ V φ_τ / g
-    Eigen::Matrix2Xd centre;         ///< panel midpoints [m]
+    Eigen::Matrix2Xd points;         ///< collocation points [m]
     Eigen::Vector2d waterline[2];    ///< Q+, Q−
-    Eigen::VectorXd phi;             ///< φ per panel
+    Eigen::VectorXd phi;             ///< φ at the collocation points
     double wl_value[2] = {0.0, 0.0};  ///< φ extrapolated to Q±
   };
   const Record& record(int lag) const;  ///< lag ≥ 1: the step n + 1 − lag (needs lag ≤ steps_)
@@ -102,7 +129,8 @@ class ExactOuterFlow {
   OuterFlowConfig config_;
   ExactOuterFlowOptions options_;
   TransientGreenFunction green_;
-  int n_ = 0;
+  int n_ = 0;  ///< panels
+  int u_ = 0;  ///< unknowns
   int memory_steps_ = 0;
   int steps_ = 0;
   int head_ = 0;  ///< ring slot of the newest step
@@ -111,7 +139,6 @@ class ExactOuterFlow {
   std::vector<Record> ring_;                        ///< K + 1 slots (enough for BDF4)
   std::vector<double> net_flux_;                    ///< Σ L b per step (uniform tail)
   Eigen::VectorXd phi_, phi_t_;
-  double wl_phit_last_[2] = {0.0, 0.0};
 };
 
 }  // namespace svs

@@ -195,6 +195,10 @@ struct OuterHullElements {
   int size() const { return static_cast<int>(flux_weights.size()); }
 };
 
+/// The elements of a panel set: its constant panels (basis nullptr) or the B-splines of
+/// `basis` (built on `panels`), with the panels' own flux weights.
+OuterHullElements hullElements(const OuterPanels& panels, const BsplineHullBasis* basis);
+
 /// The implicit (lag-0) step of the φ_S,t problem on one instantaneous surface: the mean
 /// surface S_0 (OuterFlowModel::meanStepSystem()) or the body-exact surface at a pose
 /// (OuterFlowModel::posedStepSystem()), with the lag-0 memory weights of S_0.
@@ -258,6 +262,9 @@ class OuterFlowModel {
   /// W^S_k = ∫ hat_k ∫_j F, [N × N] blocks (hull collocation points × hull panels, in both
   /// modes).
   Eigen::Ref<const Eigen::MatrixXd> dipoleKernel(int k) const;
+  /// The whole lag-k dipole block of the step system, (N+M) × (N+M) (rows: collocation and
+  /// interior points; columns: hull unknowns and lid panels); dipoleKernel(k) with kNone.
+  Eigen::Ref<const Eigen::MatrixXd> systemDipoleKernel(int k) const;
   Eigen::Ref<const Eigen::MatrixXd> sourceKernel(int k) const;
 
   IrregularFrequencyRemoval irregularFrequencyRemoval() const {
@@ -404,5 +411,24 @@ class OuterFlowStepper {
   Eigen::VectorXd x_now_, b_now_, rhs_;
   Eigen::VectorXd z_now_;  ///< (x, x') at time(), N + M
 };
+
+/// Growth test of the discrete outer flow on its own (docs/outer_flow.md §10): the free
+/// response to a unit acceleration in sway, heave and roll in the first step (zero after) over
+/// `duration_s`. A truncated memory can make the recurrence unstable (measured on the default
+/// barge with the lid: T_mem = 3, 5, 7.5 s grow, 10–20 s decay), and that instability is the
+/// model's, before any coupling. ratio = max over the modes of (largest |f_k| in the last fifth
+/// of the record) / (largest |f_k| between 20 % and 40 % of it): a stable model decays (ratio
+/// < 1, the slowest interior mode has a ~40 s time constant); a ratio > 1 means the response
+/// grows.
+struct OuterMemoryStability {
+  double ratio = 0.0;
+  int mode = 0;  ///< the mode with the largest ratio (0 sway, 1 heave, 2 roll)
+  double duration_s = 0.0;
+  double seconds = 0.0;  ///< wall-clock cost of the test
+  bool grows() const { return !(ratio <= 1.0); }
+};
+/// @throws std::invalid_argument for a duration shorter than 10 time steps.
+OuterMemoryStability outerMemoryStability(std::shared_ptr<const OuterFlowModel> model,
+                                          double duration_s);
 
 }  // namespace svs

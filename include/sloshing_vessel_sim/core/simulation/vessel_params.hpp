@@ -83,6 +83,9 @@ struct VesselScenario {
   /// `body.hull` and `outer_flow.*` (`outer_flow.memory` is sea.memory_mode; time step and
   /// gravity from the scenario).
   HullHydrodynamicsConfig sea;
+  /// `outer_flow.stability_check`: VesselSimulation refuses an outer flow whose own free
+  /// response grows (outerMemoryStability(), docs/outer_flow.md §10).
+  bool outer_stability_check = true;
   std::vector<TankConfig> tanks;           ///< `tanks[]`
   std::vector<BallastPump> ballast;        ///< `control.ballast[]`
   std::vector<BallastTransfer> transfers;  ///< `control.transfer[]`

@@ -28,6 +28,8 @@ class VesselSimulation {
  public:
   /// @throws ConfigError if the scenario cannot be built (it is expected to be validated by
   ///         loadScenarioConfig already).
+  /// @throws ConfigError naming outer_flow.memory_length if the outer flow's own free response
+  ///         grows (outer_flow.stability_check, on by default).
   explicit VesselSimulation(const ScenarioConfig& scenario);
   ~VesselSimulation();
   VesselSimulation(const VesselSimulation&) = delete;
@@ -72,6 +74,9 @@ class VesselSimulation {
 
   const CoupledSimulation* coupled() const { return coupled_.get(); }
   const HullHydrodynamics* hull() const { return sea_.get(); }
+  /// The growth test of the outer flow run at construction (outer_flow.stability_check; its
+  /// ratio is 0 and duration 0 when it was not run).
+  const OuterMemoryStability& outerStability() const { return stability_; }
 
   /// A complete in-memory state: restoring it and stepping again gives the same results.
   struct Checkpoint;
@@ -84,6 +89,7 @@ class VesselSimulation {
 
  private:
   void build();  // constructor body: sea, body, tanks, outer flow and their loads
+  void checkOuterStability();
 
   ScenarioConfig scenario_;
   IncidentWaveField waves_;
@@ -93,6 +99,7 @@ class VesselSimulation {
   std::unique_ptr<HullHydrodynamics> sea_;  // before coupled_: outlives it
   std::unique_ptr<CoupledSimulation> coupled_;
   long steps_ = 0;
+  OuterMemoryStability stability_;
   std::shared_ptr<const Checkpoint> initial_;
 };
 
