@@ -218,13 +218,14 @@ void exactStep(benchmark::State& state, svs::HullElements elements) {
   const int panels = static_cast<int>(state.range(0)), K = static_cast<int>(state.range(1));
   svs::OuterFlowConfig c = benchConfig(panels, K, false);
   c.hull_elements = elements;
-  const svs::OuterPanels mean = svs::makeOuterPanels(box(), c);
-  svs::ExactOuterFlow flow(c, mean);
+  const svs::OuterFlowModel model(c, box());
+  const svs::OuterPanels& mean = model.panels();
+  svs::ExactOuterFlow flow(model);
   const double w = 2 * kPi / kPeriod;
   auto step = [&]() {
     const double t = flow.time() + kDt;
     const double y = 0.05 * std::sin(w * t);
-    const svs::ExactSurface s = flow.surfaceAt(swayedPanels(mean, y), Eigen::Vector2d(y, 0.0));
+    const svs::ExactSurface s = flow.surfaceAt(swayedPanels(mean, y), Eigen::Vector3d(y, 0, 0));
     const Eigen::Vector3d v(0.05 * w * std::cos(w * t), 0.0, 0.0);
     return flow.advance(s, s.elements.modes * v).total;
   };

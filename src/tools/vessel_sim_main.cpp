@@ -19,6 +19,7 @@
 
 #include "sloshing_vessel_sim/core/common/config_error.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
+#include "sloshing_vessel_sim/core/simulation/vessel_simulation.hpp"
 #include "sloshing_vessel_sim/tools/hydro_table.hpp"
 #include "sloshing_vessel_sim/tools/scenario_run.hpp"
 #include "sloshing_vessel_sim/tools/sweep.hpp"
@@ -161,11 +162,29 @@ int main(int argc, char** argv) {
   }
   for (const auto& w : scenario.waves.warnings("waves")) std::cerr << "warning: " << w << "\n";
   if (args.command == "check") {
-    std::cout << args.scenario << ": OK\n";
-    return 0;
+    // Also what only the built simulation can tell: the outer flow's growth test
+    // (outer_flow.stability_check), the wetted surface and the tank meshes.
+    try {
+      const svs::VesselSimulation sim(scenario);
+      std::cout << args.scenario << ": OK";
+      if (sim.outerStability().duration_s > 0)
+        std::cout << " (outer flow: free response decays, ratio " << sim.outerStability().ratio
+                  << " over " << sim.outerStability().duration_s << " s)";
+      std::cout << "\n";
+      return 0;
+    } catch (const svs::ConfigError& e) {
+      std::cerr << args.scenario << ": " << e.what() << "\n";
+      return 2;
+    } catch (const std::exception& e) {
+      std::cerr << "vessel_sim: " << args.scenario << " cannot be built: " << e.what() << "\n";
+      return 2;
+    }
   }
   try {
     return svs::runScenario(scenario, args.out_dir, std::cout, std::cerr, isatty(2) != 0);
+  } catch (const svs::ConfigError& e) {
+    std::cerr << args.scenario << ": " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "vessel_sim: run failed: " << e.what() << "\n";
     return 1;

@@ -49,17 +49,20 @@ ForcedRunOptions shortRun() {
   return o;
 }
 
-// Max |φ_exact − φ_mean| over 80 steps of a surface that does not move, relative to max |φ|.
-double fixedSurfaceDifference(HullElements elements) {
+// Max |φ_exact − φ_mean| (and, with the lid, of the lid strengths) over 80 steps of a surface
+// that does not move, relative to max |φ|.
+double fixedSurfaceDifference(HullElements elements, bool lid) {
   OuterFlowConfig c = coarseConfig();
   c.memory_length_s = 2.0;  // 20 lags, and 80 steps, so the uniform tail is used
   c.hull_elements = elements;
+  if (lid) c.irregular_frequency_removal = IrregularFrequencyRemoval::kExtendedLid;
   const HullSection hull(box(2.0, 1.0));
   const auto model = std::make_shared<const OuterFlowModel>(c, meanContour(hull, c));
   OuterFlowStepper mean(model);
-  ExactOuterFlow exact(c, model->panels());
+  ExactOuterFlow exact(*model);
   const ExactSurface surface = exact.surfaceAt(model->panels());
   EXPECT_EQ(exact.unknownCount(), model->unknownCount());
+  EXPECT_EQ(surface.lid.size(), model->lidPanels().size());
   double worst = 0.0, peak = 0.0;
   const double w = 2.5;
   for (int n = 1; n <= 80; ++n) {
@@ -71,21 +74,26 @@ double fixedSurfaceDifference(HullElements elements) {
     const Eigen::VectorXd& phi_mean = mean.phiT();  // fed with velocities: φ (its unknowns)
     exact.advance(surface, surface.elements.modes * v);
     worst = std::max(worst, (exact.phi() - phi_mean).cwiseAbs().maxCoeff());
+    if (lid)
+      worst = std::max(worst, (exact.lidStrengths() - mean.lidDipoleT()).cwiseAbs().maxCoeff());
     peak = std::max(peak, phi_mean.cwiseAbs().maxCoeff());
   }
-  std::printf("[ MEASURED ] fixed surface, %s elements (%d unknowns): max |φ_exact − φ_mean| = "
-              "%.3e of max |φ| = %.3e\n",
+  std::printf("[ MEASURED ] fixed surface, %s elements%s (%d unknowns, %d lid panels): max "
+              "|φ_exact − φ_mean| = %.3e of max |φ| = %.3e\n",
               elements == HullElements::kConstant ? "constant" : "B-spline",
-              exact.unknownCount(), worst, peak);
+              lid ? ", extended lid" : "", exact.unknownCount(), surface.lid.size(), worst, peak);
   return worst / peak;
 }
 
 TEST(ExactOuterFlow, FixedSurfaceIsTheMeanModeFedWithVelocities) {
   // A surface that does not move: (O.12) is the mean mode's φ equation, the lag weights the
   // same rule. Fed the same normal velocities, the two give the same φ to rounding, with either
-  // element type (B-splines: the same basis, collocation points and b's interpolant).
-  EXPECT_LT(fixedSurfaceDifference(HullElements::kConstant), 1e-11);
-  EXPECT_LT(fixedSurfaceDifference(HullElements::kQuadraticBspline), 1e-11);
+  // element type (B-splines: the same basis, collocation points and b's interpolant) and with
+  // the extended lid (the same lid layer, interior points and lid strengths).
+  for (bool lid : {false, true}) {
+    EXPECT_LT(fixedSurfaceDifference(HullElements::kConstant, lid), 1e-11) << lid;
+    EXPECT_LT(fixedSurfaceDifference(HullElements::kQuadraticBspline, lid), 1e-11) << lid;
+  }
 }
 
 // Relative differences of a and b (the diagonal term of `mode`) of an exact run from the mean
@@ -130,7 +138,7 @@ class ExactOuterFlowBox : public ::testing::Test {
           exactRadiationImpedance(hull_, model->config(), mode, kOmega, 0.01, shortRun(), {});
       const Difference d =
           relative(radiationImpedance(model, mode, kOmega, shortRun()), run, mode);
-      std::printf("[ MEASURED ] %s elements, %s amplitude 0.01: exact vs mean a %+.3f %%, "
+      std::printf("[ MEASURED ] %s, %s amplitude 0.01: exact vs mean a %+.3f %%, "
                   "b %+.3f %%; %.1f ms per step (%d panels, %d unknowns, %d lags)\n",
                   elements, names[mode], 100 * d.a, 100 * d.b, 1e3 * run.seconds_per_step,
                   model->panelCount(), model->unknownCount(), model->memorySteps());
@@ -146,7 +154,7 @@ class ExactOuterFlowBox : public ::testing::Test {
 TEST_F(ExactOuterFlowBox, SmallMotionAgreesWithTheMeanMode) {
   // The requirement: within 1 % at small motion (1 % of the draught, 0.01 rad). What
   // remains at amplitude → 0 is φ_t by fourth-order backward differences, (ωΔt)⁴/5 ≈ 8e-4.
-  expectSmallMotionAgreement(model_, "constant");
+  expectSmallMotionAgreement(model_, "constant elements");
 }
 
 TEST_F(ExactOuterFlowBox, WaterlineTermIsSecondOrderAndCarriesLargeSway) {
@@ -176,7 +184,16 @@ TEST_F(ExactOuterFlowBox, BsplineElementsAtSmallMotionAgreeWithTheMeanMode) {
   // against the mean mode with the same B-splines on S_0: the 1 % at small motion.
   const OuterFlowConfig c = bsplineConfig();
   expectSmallMotionAgreement(std::make_shared<const OuterFlowModel>(c, meanContour(hull_, c)),
-                             "B-spline");
+                             "B-spline elements");
+}
+
+TEST_F(ExactOuterFlowBox, ExtendedLidAtSmallMotionAgreesWithTheMeanMode) {
+  // The extended lid carried with the body (its strengths x' are extra unknowns at every
+  // step, interior points inside the moving body) against the mean mode with the same lid.
+  OuterFlowConfig c = config_;
+  c.irregular_frequency_removal = IrregularFrequencyRemoval::kExtendedLid;
+  expectSmallMotionAgreement(std::make_shared<const OuterFlowModel>(c, meanContour(hull_, c)),
+                             "constant elements, extended lid");
 }
 
 TEST_F(ExactOuterFlowBox, LargeHeaveAndRollAreReported) {

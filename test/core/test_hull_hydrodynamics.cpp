@@ -748,48 +748,45 @@ TEST(HullHydrodynamics, BodyExactInstantaneousPartFollowsThePose) {
 
 TEST(HullHydrodynamics, ExactMemoryModeInAFreeHeaveDecay) {
   // outer_flow.memory: exact in the coupled stepping: the mean-mode load plus the lagged
-  // body-exact correction f_exact − f_mean. Coarse (16 panels, 6 s of memory, no lid) so that
-  // the exact flow costs ~50 ms per step; the mean mode on the same numerics is the reference
-  // at small motion, the large-motion difference is reported.
-  HullHydrodynamicsConfig mean = boxHydro();
-  mean.outer.max_panel_length_m = 0.25;
-  mean.outer.memory_length_s = 6.0;
-  mean.outer.space_gauss_points = 3;
-  mean.outer.irregular_frequency_removal = IrregularFrequencyRemoval::kNone;
-  HullHydrodynamicsConfig exact = mean;
-  exact.memory_mode = OuterMemoryMode::kExact;
-  for (double z0 : {0.01, 0.2}) {
+  // body-exact correction f_exact − f_mean. Coarse (16 panels, 6 s of memory) so that the exact
+  // flow costs ~50 ms per step; the mean mode on the same numerics is the reference at small
+  // motion (constant panels without the lid, B-spline elements, the extended lid), the
+  // large-motion difference is reported.
+  struct Variant {
+    const char* name;
+    HullElements elements;
+    IrregularFrequencyRemoval lid;
+    double z0;
+  };
+  for (const Variant& v :
+       {Variant{"", HullElements::kConstant, IrregularFrequencyRemoval::kNone, 0.01},
+        Variant{"", HullElements::kConstant, IrregularFrequencyRemoval::kNone, 0.2},
+        Variant{", B-spline elements", HullElements::kQuadraticBspline,
+                IrregularFrequencyRemoval::kNone, 0.01},
+        Variant{", extended lid", HullElements::kConstant, IrregularFrequencyRemoval::kExtendedLid,
+                0.01}}) {
+    HullHydrodynamicsConfig mean = boxHydro();
+    mean.outer.max_panel_length_m = 0.25;
+    mean.outer.memory_length_s = 6.0;
+    mean.outer.space_gauss_points = 3;
+    mean.outer.irregular_frequency_removal = v.lid;
+    mean.outer.hull_elements = v.elements;
+    if (v.elements == HullElements::kQuadraticBspline) mean.outer.panel_clustering = 1.0;
+    HullHydrodynamicsConfig exact = mean;
+    exact.memory_mode = OuterMemoryMode::kExact;
     const DecayMeasurement m =
-        heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr, nullptr, mean, z0);
+        heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr, nullptr, mean, v.z0);
     const DecayMeasurement e =
-        heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr, nullptr, exact, z0);
-    std::printf("[ MEASURED ] free heave decay from %.2f m, exact memory mode: period %.4f s vs "
+        heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr, nullptr, exact, v.z0);
+    std::printf("[ MEASURED ] free heave decay from %.2f m, exact memory mode%s: period %.4f s vs "
                 "mean %.4f s (%+.3f%%), log decrement %.4f vs %.4f (%+.3f%%)\n",
-                z0, e.period_s, m.period_s, 100 * (e.period_s / m.period_s - 1), e.log_decrement,
-                m.log_decrement, 100 * (e.log_decrement / m.log_decrement - 1));
-    if (z0 < 0.05) {
-      EXPECT_NEAR(e.period_s / m.period_s, 1.0, 0.01);
-      EXPECT_NEAR(e.log_decrement / m.log_decrement, 1.0, 0.01);
+                v.z0, v.name, e.period_s, m.period_s, 100 * (e.period_s / m.period_s - 1),
+                e.log_decrement, m.log_decrement, 100 * (e.log_decrement / m.log_decrement - 1));
+    if (v.z0 < 0.05) {
+      EXPECT_NEAR(e.period_s / m.period_s, 1.0, 0.01) << v.name;
+      EXPECT_NEAR(e.log_decrement / m.log_decrement, 1.0, 0.01) << v.name;
     }
   }
-  // B-spline elements in both modes, from 0.01 m: the same agreement.
-  mean.outer.hull_elements = HullElements::kQuadraticBspline;
-  mean.outer.panel_clustering = 1.0;
-  exact.outer.hull_elements = mean.outer.hull_elements;
-  exact.outer.panel_clustering = mean.outer.panel_clustering;
-  const DecayMeasurement mb =
-      heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr, nullptr, mean, 0.01);
-  const DecayMeasurement eb =
-      heaveDecay(CouplingMethod::kModeDecomposition, nullptr, nullptr, nullptr, exact, 0.01);
-  std::printf("[ MEASURED ] free heave decay from 0.01 m, exact memory mode, B-spline elements: "
-              "period %.4f s vs mean %.4f s (%+.3f%%), log decrement %.4f vs %.4f (%+.3f%%)\n",
-              eb.period_s, mb.period_s, 100 * (eb.period_s / mb.period_s - 1), eb.log_decrement,
-              mb.log_decrement, 100 * (eb.log_decrement / mb.log_decrement - 1));
-  EXPECT_NEAR(eb.period_s / mb.period_s, 1.0, 0.01);
-  EXPECT_NEAR(eb.log_decrement / mb.log_decrement, 1.0, 0.01);
-  // The lid is refused for the exact mode (not built at the instantaneous pose).
-  exact.outer.irregular_frequency_removal = IrregularFrequencyRemoval::kExtendedLid;
-  EXPECT_THROW(HullHydrodynamics(exact, nullptr), ConfigError);
 }
 
 TEST(HullHydrodynamics, BsplineHullElementsInACoupledHeaveDecay) {

@@ -76,8 +76,7 @@ outer_flow: {enabled: true, memory: exact, memory_length: 0.01, density: 0, max_
   } catch (const ConfigError& e) {
     const std::string all = e.what();
     for (const char* msg :
-         {"outer_flow.irregular_frequency_removal: outer_flow.memory: exact supports 'none' only",
-          "outer_flow.memory_length: value 0.01 is outside the allowed range [0.05, 100000]",
+         {"outer_flow.memory_length: value 0.01 is outside the allowed range [0.05, 100000]",
           "outer_flow.density: value 0 is outside the allowed range [1, 20000] kg/m^3",
           "outer_flow.max_panel_length: value -1 is outside the allowed range (0, 1000] m",
           "outer_flow.irregular_frequency_removal: value 'chief' is not one of extended_lid | none",
@@ -249,20 +248,14 @@ TEST(RunnerCli, HydroTableInTheExactMemoryMode) {
   const std::string dir = tempDir("hydro_exact");
   const std::string base = std::string(SVS_VESSEL_SIM) + " hydro " SVS_SOURCE_DIR
                            "/config/validation_box.yaml --values 2.5 --jobs 1 "
-                           "--set outer_flow.memory_length=4 --set outer_flow.max_panel_length=0.4 "
+                           "--set outer_flow.memory_length=4 --set outer_flow.max_panel_length=0.3 "
                            "--set simulation.time_step=0.1 --set output.interval=0.1 ";
   auto run = [&](const std::string& args, const std::string& out) {
     const int rc = std::system((base + args + " --out " + dir + "/" + out + " >/dev/null 2>" +
                                 dir + "/" + out + ".err").c_str());
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
   };
-  // Refusals: exact with the lid or without amplitudes, amplitudes for the linear mode, bad
-  // amplitudes; and exact with the lid in a time-domain check.
-  EXPECT_EQ(run("--set outer_flow.memory=exact --amplitudes 0.01,0.01,0.01", "lid"), 2);
-  EXPECT_NE(readFile(dir + "/lid.err")
-                .find("outer_flow.irregular_frequency_removal: outer_flow.memory: exact supports "
-                      "'none' only"),
-            std::string::npos);
+  // Refusals: exact without amplitudes, amplitudes for the linear mode, bad amplitudes.
   EXPECT_EQ(run("--set outer_flow.memory=exact --set outer_flow.irregular_frequency_removal=none",
                 "no_amp"),
             2);
@@ -281,30 +274,18 @@ TEST(RunnerCli, HydroTableInTheExactMemoryMode) {
   EXPECT_NE(bad.find("--amplitudes: roll value '2' is outside the allowed range (0, 1] rad"),
             std::string::npos) << bad;
   EXPECT_FALSE(exists(dir + "/bad_amp"));
-  const int rc = std::system((std::string(SVS_VESSEL_SIM) + " check " SVS_SOURCE_DIR
-                              "/config/validation_box.yaml --set outer_flow.memory=exact 2>" +
-                              dir + "/check.err").c_str());
-  ASSERT_TRUE(WIFEXITED(rc));
-  EXPECT_EQ(WEXITSTATUS(rc), 2);
-  EXPECT_NE(readFile(dir + "/check.err")
-                .find("outer_flow.irregular_frequency_removal: outer_flow.memory: exact supports "
-                      "'none' only"),
-            std::string::npos);
-  // A coupled run in the exact mode goes through the same keys (docs/outer_flow.md §8.5).
+  // A coupled run in the exact mode (with the scenario's extended lid) goes through the same
+  // keys (docs/outer_flow.md §8.5).
   const int run_rc = std::system((std::string(SVS_VESSEL_SIM) + " run " SVS_SOURCE_DIR
                                   "/config/validation_box.yaml --duration 0.3 --set "
-                                  "outer_flow.memory=exact --set "
-                                  "outer_flow.irregular_frequency_removal=none --out " +
+                                  "outer_flow.memory=exact --out " +
                                   dir + "/coupled >/dev/null 2>&1").c_str());
   EXPECT_EQ(run_rc, 0);
   EXPECT_TRUE(exists(dir + "/coupled/summary.json"));
   // Small amplitudes: the exact table is the mean one within 1 % (a_jj, b_jj), and the
-  // excitation (fixed body) is the same.
-  ASSERT_EQ(run("--set outer_flow.irregular_frequency_removal=none", "mean"), 0);
-  ASSERT_EQ(run("--set outer_flow.irregular_frequency_removal=none --set outer_flow.memory=exact "
-                "--amplitudes 0.01,0.01,0.01",
-                "exact"),
-            0);
+  // excitation (fixed body) is the same; with the scenario's lid.
+  ASSERT_EQ(run("", "mean"), 0);
+  ASSERT_EQ(run("--set outer_flow.memory=exact --amplitudes 0.01,0.01,0.01", "exact"), 0);
   const std::vector<double> m = hydroRow(dir + "/mean"), e = hydroRow(dir + "/exact");
   ASSERT_EQ(m.size(), 26u);
   ASSERT_EQ(e.size(), 26u);
@@ -405,10 +386,30 @@ TEST(RunnerCli, SweepFitsTheSteadyHarmonicOfEveryColumn) {
   EXPECT_FALSE(exists(dir + "/bad"));
 }
 
-TEST(RunnerCli, CheckValidatesOnly) {
-  const std::string cmd =
-      std::string(SVS_VESSEL_SIM) + " check " SVS_SOURCE_DIR "/config/default.yaml >/dev/null 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0);
+TEST(RunnerCli, CheckValidatesAndRefusesAnUnstableMemory) {
+  // `check` builds the simulation (no step), so it also runs the outer flow's growth test; an
+  // unstable memory length is a configuration error (exit 2) for `check` and `run` alike.
+  const std::string dir = tempDir("check");
+  const std::string base = std::string(SVS_VESSEL_SIM) + " check " SVS_SOURCE_DIR
+                           "/config/default.yaml";
+  EXPECT_EQ(std::system((base + " >" + dir + "/ok.txt 2>&1").c_str()), 0);
+  EXPECT_NE(readFile(dir + "/ok.txt").find(": OK (outer flow: free response decays, ratio 0.2"),
+            std::string::npos)
+      << readFile(dir + "/ok.txt");
+  for (const std::string& command : {std::string("check"), std::string("run")}) {
+    const int bad = std::system((std::string(SVS_VESSEL_SIM) + " " + command +
+                                 " " SVS_SOURCE_DIR "/config/default.yaml "
+                                 "--set outer_flow.memory_length=5" +
+                                 (command == "run" ? " --out " + dir + "/run" : "") +
+                                 " >/dev/null 2>" + dir + "/bad.txt")
+                                    .c_str());
+    ASSERT_TRUE(WIFEXITED(bad));
+    EXPECT_EQ(WEXITSTATUS(bad), 2) << command;
+    EXPECT_NE(readFile(dir + "/bad.txt")
+                  .find("outer_flow.memory_length: value 5 s makes the outer flow unstable"),
+              std::string::npos)
+        << command << readFile(dir + "/bad.txt");
+  }
   const int rc =
       std::system((std::string(SVS_VESSEL_SIM) + " frobnicate x.yaml 2>/dev/null").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);

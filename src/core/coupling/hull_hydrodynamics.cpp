@@ -180,16 +180,7 @@ OuterPanels panelsAtPose(const HullSection& hull, const OuterPanels& mean,
 void HullHydrodynamicsConfig::validate(const std::string& p, ConfigErrors& e) const {
   hull.validate("body.hull", e);
   outer.validate(p, e);
-  validateModes(p, e);
   e.requireIntInRange(p + ".froude_krylov_gauss_points", froude_krylov_gauss_points, 1, 16);
-}
-
-void HullHydrodynamicsConfig::validateModes(const std::string& p, ConfigErrors& e) const {
-  if (memory_mode != OuterMemoryMode::kExact) return;
-  if (outer.irregular_frequency_removal != IrregularFrequencyRemoval::kNone)
-    e.add(p + ".irregular_frequency_removal",
-          "outer_flow.memory: exact supports 'none' only in this version (the lid at the "
-          "instantaneous pose is not built, docs/outer_flow.md §10)");
 }
 
 HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
@@ -223,7 +214,7 @@ HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
   centre_z_ = p.point_E.row(1).transpose();
   d_.setZero(p.size());
   if (config_.memory_mode == OuterMemoryMode::kExact) {
-    exact_.emplace(mc, model_->panels());
+    exact_.emplace(*model_);
     shadow_.emplace(model_);
   }
 }
@@ -335,7 +326,7 @@ void HullHydrodynamics::endStep(double t1, const PlanarMotion& m) {
                                " s the wetted surface cannot follow the body (" + e.what() +
                                "); the exact memory needs one wetted piece with fixed corners");
     }
-    const ExactSurface surface = exact_->surfaceAt(posed, m.q.head<2>());
+    const ExactSurface surface = exact_->surfaceAt(posed, m.q);
     const OuterHullElements& at = surface.elements;
     const OuterHullElements& mean = model_->elements();
     Eigen::VectorXd b = at.modes * m.v;

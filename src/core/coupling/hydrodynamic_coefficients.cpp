@@ -98,8 +98,9 @@ ExactForcedRun exactRadiationImpedance(const HullSection& hull, const OuterFlowC
     throw std::invalid_argument("exactRadiationImpedance: amplitude " + formatValue(amplitude) +
                                 " must be positive");
   checkRun(omega, options);
-  const OuterPanels mean = makeOuterPanels(meanContour(hull, outer), outer);
-  ExactOuterFlow flow(outer, mean, exact);
+  const OuterFlowModel model(outer, meanContour(hull, outer));
+  const OuterPanels& mean = model.panels();
+  ExactOuterFlow flow(model, exact);
   const double dt = outer.time_step_s;
   const double period = 2 * kPi / omega;
   const ForcedMotion motion{omega, options.ramp_periods * period};
@@ -117,7 +118,7 @@ ExactForcedRun exactRadiationImpedance(const HullSection& hull, const OuterFlowC
     q[mode] = amplitude * x;
     qd[mode] = amplitude * v;
     const auto t0 = std::chrono::steady_clock::now();
-    const ExactSurface surface = flow.surfaceAt(panelsAtPose(hull, mean, q), q.head<2>());
+    const ExactSurface surface = flow.surfaceAt(panelsAtPose(hull, mean, q), q);
     const Eigen::Vector3d f = flow.advance(surface, surface.elements.modes * qd).total;
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (t >= fit_from) {

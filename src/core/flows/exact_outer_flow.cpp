@@ -23,24 +23,22 @@ std::vector<double> backwardDifference(int order) {
   }
 }
 
-ExactOuterFlow::ExactOuterFlow(const OuterFlowConfig& config, const OuterPanels& mean_panels,
-                               const ExactOuterFlowOptions& options)
-    : config_(config),
+ExactOuterFlow::ExactOuterFlow(const OuterFlowModel& model, const ExactOuterFlowOptions& options)
+    : config_(model.config()),
       options_(options),
-      green_(std::isfinite(config.gravity_mps2) && config.gravity_mps2 > 0
-                 ? config.gravity_mps2
+      green_(std::isfinite(config_.gravity_mps2) && config_.gravity_mps2 > 0
+                 ? config_.gravity_mps2
                  : TransientGreenFunction::kStandardGravity),
-      n_(mean_panels.size()) {
-  ConfigErrors e;
-  config_.validate("outer_flow", e);
-  if (config_.irregular_frequency_removal != IrregularFrequencyRemoval::kNone)
-    e.add("outer_flow.irregular_frequency_removal",
-          "memory_mode exact supports 'none' only (the lid at the instantaneous pose is not "
-          "built, docs/outer_flow.md §10)");
-  if (n_ < 2) e.add("outer_flow", "exact mode needs at least 2 hull panels, got " +
-                                      std::to_string(n_));
-  e.throwIfAny();
-  u_ = surfaceAt(mean_panels).elements.size();
+      mean_lid_(model.lidPanels()),
+      mean_interior_(model.interiorPoints()),
+      lid_alpha_(model.lidAlpha()),
+      lid_beta_(model.lidBeta()),
+      n_(model.panelCount()),
+      u_(model.unknownCount()),
+      m_(model.lidPanels().size()) {
+  if (n_ < 2)
+    throw ConfigError({"outer_flow: exact mode needs at least 2 hull panels, got " +
+                       std::to_string(n_)});
   memory_steps_ = std::max(
       1, static_cast<int>(std::floor(config_.memory_length_s / config_.time_step_s + 1e-9)));
   gaussLegendreSymmetric(config_.space_gauss_points, &gx_, &gw_);
@@ -49,12 +47,25 @@ ExactOuterFlow::ExactOuterFlow(const OuterFlowConfig& config, const OuterPanels&
 }
 
 ExactSurface ExactOuterFlow::surfaceAt(const OuterPanels& panels,
-                                       const Eigen::Vector2d& origin_E) const {
+                                       const Eigen::Vector3d& pose) const {
   ExactSurface s;
   s.panels = panels;
+  const Eigen::Vector2d origin = pose.head<2>();
   if (config_.hull_elements == HullElements::kQuadraticBspline)
-    s.basis = std::make_shared<const BsplineHullBasis>(bsplineHullBasis(panels, origin_E));
+    s.basis = std::make_shared<const BsplineHullBasis>(bsplineHullBasis(panels, origin));
   s.elements = hullElements(panels, s.basis.get());
+  if (m_ > 0) {
+    // The lid and the interior points carried with the body; the lid's nodes back onto z = 0.
+    Eigen::Matrix2d r;
+    r << std::cos(pose[2]), -std::sin(pose[2]), std::sin(pose[2]), std::cos(pose[2]);
+    std::vector<Eigen::Vector2d> nodes;
+    for (int j = 0; j <= m_; ++j) {
+      const Eigen::Vector2d x = j < m_ ? mean_lid_.start_E.col(j) : mean_lid_.end_E.col(m_ - 1);
+      nodes.emplace_back((r * x + origin).x(), 0.0);
+    }
+    s.lid = panelsFromNodes(nodes, origin);
+    s.interior = (r * mean_interior_).colwise() + origin;
+  }
   return s;
 }
 
@@ -65,6 +76,7 @@ void ExactOuterFlow::reset() {
   net_flux_.clear();
   phi_.setZero(u_);
   phi_t_.setZero(u_);
+  lid_.setZero(m_);
 }
 
 const ExactOuterFlow::Record& ExactOuterFlow::record(int lag) const {
@@ -77,7 +89,7 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
   const OuterPanels& panels = surface.panels;
   const OuterHullElements& el = surface.elements;
   const BsplineHullBasis* basis = surface.basis.get();
-  if (panels.size() != n_ || el.size() != u_ || b.size() != u_ ||
+  if (panels.size() != n_ || el.size() != u_ || b.size() != u_ || surface.lid.size() != m_ ||
       (basis != nullptr) != (config_.hull_elements == HullElements::kQuadraticBspline))
     throw std::invalid_argument("ExactOuterFlow::advance: " + std::to_string(panels.size()) +
                                 " panels, " + std::to_string(el.size()) + " unknowns and " +
@@ -85,7 +97,11 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
                                 std::to_string(n_) + " panels and " + std::to_string(u_) +
                                 " unknowns (a surface from surfaceAt() is needed)");
   const int ng = config_.space_gauss_points;
-  const int nq = n_ * ng;
+  const int nq = n_ * ng;          // hull Gauss points
+  const int nl = m_ * ng;          // lid Gauss points (after them)
+  const int nqa = nq + nl;         // then the two waterline points
+  const int nz = u_ + m_;          // unknowns (x, x') and field points (collocation, interior)
+  const OuterPanels& lid = surface.lid;
   const double g = green_.gravity(), dt = config_.time_step_s;
   const int K = memory_steps_;
   const int past = std::min(steps_, static_cast<int>(ring_.size()));
@@ -102,8 +118,8 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
   // each Gauss point carries (its panel, or the three B-splines on it) and their weights.
   const int per = basis != nullptr ? 3 : 1;
   Record rec;
-  rec.qy.resize(nq + 2);
-  rec.qz.resize(nq + 2);
+  rec.qy.resize(nqa + 2);
+  rec.qz.resize(nqa + 2);
   std::vector<double> qw(nq), qny(nq), qnz(nq), wt(static_cast<std::size_t>(nq) * per, 1.0);
   std::vector<int> col(static_cast<std::size_t>(nq) * per);
   for (int j = 0; j < n_; ++j) {
@@ -129,6 +145,19 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
       }
     }
   }
+  std::vector<double> lw(nl);
+  for (int j = 0; j < m_; ++j)
+    for (int m = 0; m < ng; ++m) {
+      const int q = j * ng + m;
+      const Eigen::Vector2d x = lid.start_E.col(j) + 0.5 * (1.0 + gx_[m]) *
+                                                         (lid.end_E.col(j) - lid.start_E.col(j));
+      rec.qy[nq + q] = x.x();
+      rec.qz[nq + q] = 0.0;
+      lw[q] = 0.5 * lid.length_m(j) * gw_[m];
+    }
+  // Field points: the collocation points, then the interior points.
+  Eigen::Matrix2Xd field(2, nz);
+  field << el.point_E, surface.interior;
   auto atGauss = [&](const Eigen::VectorXd& x, int q) {
     double v = 0.0;
     for (int r = 0; r < per; ++r) {
@@ -140,8 +169,8 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
   rec.waterline[0] = panels.start_E.col(0);
   rec.waterline[1] = panels.end_E.col(n_ - 1);
   for (int s = 0; s < 2; ++s) {
-    rec.qy[nq + s] = rec.waterline[s].x();
-    rec.qz[nq + s] = 0.0;
+    rec.qy[nqa + s] = rec.waterline[s].x();
+    rec.qz[nqa + s] = 0.0;
   }
   rec.points = el.point_E;
 
@@ -175,16 +204,35 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
   // Instantaneous part on S(t+Δt): πI − D0 − W^D_0 and S0 + W^S_0 (B-splines: πB − D0 on the
   // coefficients, the sources on b's coefficients β = B⁻¹ b), the lag-0 waterline term
   // (implicit in φ(Q±) and φ_τ(Q±)).
-  Eigen::MatrixXd lhs, src;
+  // With the lid (docs §5.4): rows of the interior points (c = 0) and columns of the lid
+  // panels (its Rankine part is the dipole's alone, G0 ≡ 0 on z = 0).
+  Eigen::MatrixXd lhs = Eigen::MatrixXd::Zero(nz, nz), src(nz, u_);
   Eigen::VectorXd beta = b;
   Eigen::PartialPivLU<Eigen::MatrixXd> values_lu;
-  if (basis == nullptr) {
-    rankineMatrices(panels, &lhs, &src);
-  } else {
-    lhs = basis->lhs;
-    src = basis->source;
-    values_lu.compute(basis->values);
-    beta = values_lu.solve(b);
+  {
+    Eigen::MatrixXd hh_lhs, hh_src, ih_lhs, ih_src;
+    if (basis == nullptr) {
+      rankineMatrices(panels, &hh_lhs, &hh_src);
+      if (m_ > 0) rankineRows(panels, surface.interior, &ih_lhs, &ih_src);
+    } else {
+      hh_lhs = basis->lhs;
+      hh_src = basis->source;
+      values_lu.compute(basis->values);
+      beta = values_lu.solve(b);
+      if (m_ > 0) {
+        bsplineRankineRows(panels, *basis, surface.interior, &ih_src, &ih_lhs);
+        ih_lhs = -ih_lhs;
+      }
+    }
+    lhs.topLeftCorner(u_, u_) = hh_lhs;
+    src.topRows(u_) = hh_src;
+    if (m_ > 0) {
+      lhs.bottomLeftCorner(m_, u_) = ih_lhs;
+      src.bottomRows(m_) = ih_src;
+      Eigen::MatrixXd lid_lhs, lid_src;
+      rankineRows(lid, field, &lid_lhs, &lid_src);
+      lhs.rightCols(m_) = lid_lhs;
+    }
   }
   // φ_τ(Q±) at t+Δt, linear in the unknowns: Σ rate_terms x + rate_const, from the backward
   // difference of φ(Q±) minus V± ∂φ/∂y there, ∇φ = (∂φ/∂s) t + b n on the end panel.
@@ -213,18 +261,39 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
     }
     rate_const[s] = old / dt - v_wl[s] * b_wl * nx;
   }
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(u_);
-  std::vector<double> dy(nq + 2), ds(nq + 2);
-  std::vector<TransientGreenValue> out(nq + 2);
-  for (int i = 0; i < u_; ++i) {
-    const double py = el.point_E(0, i), pz = el.point_E(1, i);
-    for (int q = 0; q < nq + 2; ++q) {
-      dy[q] = py - rec.qy[q];
-      ds[q] = pz + rec.qz[q];
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nz);
+  std::vector<double> dy(nqa + 2), ds(nqa + 2);
+  std::vector<TransientGreenValue> out(nqa + 2);
+  // Source points of lag k's data at the sample time s: the geometry of step n+1−k, or (with
+  // interpolate_geometry) the surface at τ = t − s, linear between the neighbouring steps.
+  const int stored = std::min(steps_, static_cast<int>(ring_.size()));
+  auto sourcePoints = [&](int k, double s, double py, double pz) {
+    const Record& a = k == 0 ? rec : record(k);
+    const double f = s / dt - k;  // in [−1, 1]
+    const Record* nb = nullptr;
+    if (options_.interpolate_geometry) {
+      if (f < 0.0 && k >= 1) nb = k == 1 ? &rec : &record(k - 1);
+      if (f > 0.0 && k + 1 <= stored) nb = &record(k + 1);
     }
+    if (nb == nullptr) {
+      for (int q = 0; q < nqa + 2; ++q) {
+        dy[q] = py - a.qy[q];
+        ds[q] = pz + a.qz[q];
+      }
+      return;
+    }
+    const double u = std::abs(f);
+    for (int q = 0; q < nqa + 2; ++q) {
+      dy[q] = py - (a.qy[q] + u * (nb->qy[q] - a.qy[q]));
+      ds[q] = pz + (a.qz[q] + u * (nb->qz[q] - a.qz[q]));
+    }
+  };
+  for (int i = 0; i < nz; ++i) {
+    const double py = field(0, i), pz = field(1, i);
     double wl_f[2] = {0.0, 0.0}, wl_ft[2] = {0.0, 0.0};
     for (const LagSample& ls : lag_rules_[0]) {
-      green_.evaluateBatch(dy.data(), ds.data(), ls.s, nq + 2, out.data());
+      sourcePoints(0, ls.s, py, pz);
+      green_.evaluateBatch(dy.data(), ds.data(), ls.s, nqa + 2, out.data());
       for (int q = 0; q < nq; ++q) {
         const double sd = ls.w * qw[q] * (qny[q] * out[q].dF_dxi() + qnz[q] * out[q].dF_deta());
         const double ss = ls.w * qw[q] * out[q].F;
@@ -234,9 +303,15 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
           src(i, col[o]) += wt[o] * ss;
         }
       }
+      // The lid layer: kernel (∂/∂η + β ∂/∂t + α) F.
+      for (int q = 0; q < nl; ++q) {
+        const TransientGreenValue& o = out[nq + q];
+        lhs(i, u_ + q / ng) -=
+            ls.w * lw[q] * (o.dF_deta() + lid_beta_ * o.dF_dt + lid_alpha_ * o.F);
+      }
       for (int s = 0; s < 2; ++s) {
-        wl_f[s] += ls.w * out[nq + s].F;
-        wl_ft[s] += ls.w * out[nq + s].dF_dt;
+        wl_f[s] += ls.w * out[nqa + s].F;
+        wl_ft[s] += ls.w * out[nqa + s].dF_dt;
       }
     }
     for (int s = 0; s < 2; ++s) {
@@ -251,21 +326,22 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
   const int lags = std::min(K, steps_);
   for (int k = 1; k <= lags; ++k) {
     const Record& r = record(k);
-    for (int i = 0; i < u_; ++i) {
-      const double py = el.point_E(0, i), pz = el.point_E(1, i);
-      for (int q = 0; q < nq + 2; ++q) {
-        dy[q] = py - r.qy[q];
-        ds[q] = pz + r.qz[q];
-      }
+    for (int i = 0; i < nz; ++i) {
+      const double py = field(0, i), pz = field(1, i);
       double acc = 0.0;
       for (const LagSample& ls : lag_rules_[static_cast<std::size_t>(k)]) {
-        green_.evaluateBatch(dy.data(), ds.data(), ls.s, nq + 2, out.data());
+        sourcePoints(k, ls.s, py, pz);
+        green_.evaluateBatch(dy.data(), ds.data(), ls.s, nqa + 2, out.data());
         double sum = 0.0;
         // ∂F/∂n_Q = −n_y F_y + n_z F_z (F depends on y − ξ and z + η).
         for (int q = 0; q < nq; ++q)
           sum += -r.cx[q] * out[q].dF_dy + r.cy[q] * out[q].dF_dz - r.cz[q] * out[q].F;
+        for (int q = 0; q < nl; ++q) {
+          const TransientGreenValue& o = out[nq + q];
+          sum += r.cl[q] * (o.dF_deta() + lid_beta_ * o.dF_dt + lid_alpha_ * o.F);
+        }
         for (int s = 0; s < 2; ++s)
-          sum += r.wl_phi[s] * out[nq + s].dF_dt + r.wl_phit[s] * out[nq + s].F;
+          sum += r.wl_phi[s] * out[nqa + s].dF_dt + r.wl_phit[s] * out[nqa + s].F;
         acc += ls.w * sum;
       }
       rhs(i) += acc;
@@ -279,7 +355,9 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
     rhs.array() += 4.0 * tail;
   }
   rhs.noalias() -= src * beta;
-  phi_ = lhs.partialPivLu().solve(rhs);
+  const Eigen::VectorXd z = lhs.partialPivLu().solve(rhs);
+  phi_ = z.head(u_);
+  lid_ = z.tail(m_);
   rec.phi = basis != nullptr ? Eigen::VectorXd(basis->values * phi_) : phi_;
 
   // ∂φ/∂s along the travel direction at fraction u of panel j: the spline's slope.
@@ -359,6 +437,11 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
     rec.cy[q] = qw[q] * qnz[q] * phi_q;
     rec.cz[q] = qw[q] * b_q;
     flux += qw[q] * b_q;
+  }
+  rec.cl.resize(nl);
+  for (int q = 0; q < nl; ++q) {
+    rec.cl[q] = lw[q] * lid_(q / ng);
+    flux -= lid_alpha_ * rec.cl[q];  // the lid layer's α F part (as the mean mode)
   }
   if (config_.uniform_tail) net_flux_.push_back(flux);
   const int r = static_cast<int>(ring_.size());

@@ -382,12 +382,8 @@ void OuterFlowModel::buildElements() {
   elements_ = hullElements(panels_, bspline_.get());
 }
 
-namespace {
-
-// Rankine rows of field points against constant panels: lhs part −(∫∂G0/∂n) and ∫G0 (the
-// field points off the panels).
-void constantRows(const OuterPanels& panels, const Eigen::Matrix2Xd& field, Eigen::MatrixXd* lhs,
-                  Eigen::MatrixXd* src) {
+void rankineRows(const OuterPanels& panels, const Eigen::Matrix2Xd& field, Eigen::MatrixXd* lhs,
+                 Eigen::MatrixXd* src) {
   lhs->resize(field.cols(), panels.size());
   src->resize(field.cols(), panels.size());
   for (Eigen::Index i = 0; i < field.cols(); ++i) {
@@ -402,6 +398,8 @@ void constantRows(const OuterPanels& panels, const Eigen::Matrix2Xd& field, Eige
     }
   }
 }
+
+namespace {
 
 // The Rankine matrices of the extended system (docs §5.4, (O.11)): rows = hull collocation
 // points (c = π, the given hull block hh) and interior points (c = 0, the given interior-hull
@@ -426,9 +424,9 @@ void extendedRankine(const Eigen::MatrixXd& hh_lhs, const Eigen::MatrixXd& hh_sr
   r_lhs->bottomLeftCorner(m, n) = ih_lhs;
   r_src->bottomRows(m) = ih_src;
   Eigen::MatrixXd lid_lhs, lid_src;
-  constantRows(lid, hull_points, &lid_lhs, &lid_src);
+  rankineRows(lid, hull_points, &lid_lhs, &lid_src);
   r_lhs->topRightCorner(n, m) = lid_lhs;
-  constantRows(lid, interior, &lid_lhs, &lid_src);
+  rankineRows(lid, interior, &lid_lhs, &lid_src);
   r_lhs->bottomRightCorner(m, m) = lid_lhs;
 }
 
@@ -460,7 +458,7 @@ void OuterFlowModel::hullRankine(const OuterPanels& hull, const BsplineHullBasis
   *e = hullElements(hull, basis);
   if (basis == nullptr) {
     rankineMatrices(hull, hh_lhs, hh_src);
-    constantRows(hull, interior, ih_lhs, ih_src);
+    rankineRows(hull, interior, ih_lhs, ih_src);
     return;
   }
   // B-splines: lhs = πB − D0 on the coefficients, sources on b's values (× B⁻¹).

@@ -315,7 +315,6 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
   if (has_hull) s.sea.hull = loadHull(p, errors);
   if (s.outer_flow_enabled) {
     if (!has_hull) errors.add("body.hull", "is required when outer_flow.enabled is true");
-    s.sea.validateModes("outer_flow", errors);
     if (b.motion == BodyMotionMode::kPrescribed)
       errors.add("outer_flow.enabled",
                  "true needs body.motion: free (prescribed-motion runs are tank-only in this "

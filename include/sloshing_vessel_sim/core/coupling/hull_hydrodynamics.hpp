@@ -73,7 +73,8 @@ enum class OuterMemoryMode { kMeanPosition, kExact };
 
 struct HullHydrodynamicsConfig {
   HullConfig hull;
-  /// kExact needs outer.irregular_frequency_removal = kNone.
+  /// kExact: ExactOuterFlow as a lagged correction to the mean mode (with either lid setting
+  /// and either hull_elements).
   OuterMemoryMode memory_mode = OuterMemoryMode::kMeanPosition;
   /// `outer_flow.instantaneous_surface`.
   InstantaneousSurface instantaneous_surface = InstantaneousSurface::kMean;
@@ -84,9 +85,6 @@ struct HullHydrodynamicsConfig {
   /// sub-panel of k L <= 0.8 to ~1e-8 (the automatic sub-panel is 1/32 of the contour).
   int froude_krylov_gauss_points = 4;
   void validate(const std::string& prefix, ConfigErrors& errors) const;
-  /// The combinations of memory mode, lid and hull elements this version supports (part of
-  /// validate(); also called alone by the scenario loader, whose keys are `prefix`.field).
-  void validateModes(const std::string& prefix, ConfigErrors& errors) const;
 };
 
 /// The calm upright wetted contour of `hull` resampled for the outer-flow panels (nodes from

@@ -50,7 +50,7 @@ struct ExactForcedRun {
 
 /// Forced harmonic motion of `mode` with amplitude X [m or rad] (the protocol of
 /// radiationImpedance()) in the `exact` memory mode: the wetted surface and its memory follow
-/// the body. `outer` must use IrregularFrequencyRemoval::kNone.
+/// the body (with kExtendedLid, the lid moves with it).
 /// @throws std::invalid_argument for a bad mode, ω, amplitude or options, or a pose whose wetted
 ///         surface changes topology (panelsAtPose()); ConfigError for a bad `outer`.
 ExactForcedRun exactRadiationImpedance(const HullSection& hull, const OuterFlowConfig& outer,

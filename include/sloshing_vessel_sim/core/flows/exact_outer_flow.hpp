@@ -34,7 +34,8 @@
 /// Use: forced-motion runs (exactRadiationImpedance(), `vessel_sim hydro --amplitudes`) and the
 /// coupled stepping through HullHydrodynamics (`outer_flow.memory: exact`, a lagged correction
 /// to the mean mode, docs/outer_flow.md §8.5). The normal data b may include the incident wave
-/// (−∂φ_I/∂n). IrregularFrequencyRemoval::kNone only. Cost per step O(N² n_g × samples of the K
+/// (−∂φ_I/∂n). With IrregularFrequencyRemoval::kExtendedLid the model's lid and interior points
+/// move with the body (docs/outer_flow.md §8.2). Cost per step O(N² n_g × samples of the K
 /// lags) kernel evaluations (no precomputed matrices): an offline mode.
 #pragma once
 
@@ -58,6 +59,9 @@ struct ExactOuterFlowOptions {
   /// The waterline term of (O.12); off only to measure its effect (it is second order in the
   /// motion amplitude).
   bool waterline_term = true;
+  /// The past surface at each time sample of a lag's hat interpolated linearly between the
+  /// neighbouring steps (off: the step's own surface over its whole hat).
+  bool interpolate_geometry = true;
 };
 
 /// Loads at the newest step, about the body origin the panels' modes were built for.
@@ -72,15 +76,19 @@ struct ExactSurface {
   OuterPanels panels;
   OuterHullElements elements;
   std::shared_ptr<const BsplineHullBasis> basis;  ///< nullptr with constant elements
+  /// kExtendedLid: the model's lid and interior points carried with the body (the lid's
+  /// nodes back onto z = 0); empty with kNone.
+  OuterPanels lid;
+  Eigen::Matrix2Xd interior;
 };
 
 class ExactOuterFlow {
  public:
-  /// @param mean_panels the wetted surface at rest (>= 2 panels): every step's surface has its
-  ///        panel count and, with B-splines, its number of unknowns
-  /// @throws ConfigError for an invalid config, kExtendedLid, or fewer than 2 panels.
-  ExactOuterFlow(const OuterFlowConfig& config, const OuterPanels& mean_panels,
-                 const ExactOuterFlowOptions& options = {});
+  /// @param model the mean-position model of the section: its config, its wetted surface at
+  ///        rest (every step's surface has its panel count and unknowns) and its lid (used at
+  ///        each pose with kExtendedLid); its memory kernels are not used
+  /// @throws ConfigError for fewer than 2 panels.
+  explicit ExactOuterFlow(const OuterFlowModel& model, const ExactOuterFlowOptions& options = {});
 
   const OuterFlowConfig& config() const { return config_; }
   int memorySteps() const { return memory_steps_; }
@@ -93,7 +101,7 @@ class ExactOuterFlow {
   /// The surface on `panels` (N panels in the order of the mean ones, from the +y waterline
   /// point round to the −y one), modes about the body origin `origin_E` at the pose.
   ExactSurface surfaceAt(const OuterPanels& panels,
-                         const Eigen::Vector2d& origin_E = Eigen::Vector2d::Zero()) const;
+                         const Eigen::Vector3d& pose = Eigen::Vector3d::Zero()) const;
 
   /// Advances to t + Δt on `surface` (the wetted surface at t + Δt, from surfaceAt()) with the
   /// normal data b = ∂φ_S/∂n at its elements' points at t + Δt (elements.modes · V for
@@ -107,16 +115,20 @@ class ExactOuterFlow {
   const Eigen::VectorXd& phi() const { return phi_; }
   /// φ_S,t at the newest collocation points.
   const Eigen::VectorXd& phiT() const { return phi_t_; }
+  /// kExtendedLid: the lid layer's strengths x' of the newest step (0 for the exact solution,
+  /// as OuterFlowStepper::lidDipoleT()); empty with kNone.
+  const Eigen::VectorXd& lidStrengths() const { return lid_; }
 
   /// Back to rest at t = 0.
   void reset();
 
  private:
-  /// One stored step: source quadrature points (hull Gauss points, then the two waterline
-  /// points), their weights and normals, and the data multiplying the kernels.
+  /// One stored step: source quadrature points (hull Gauss points, lid Gauss points, then the
+  /// two waterline points) and the data multiplying the kernels there.
   struct Record {
-    std::vector<double> qy, qz;   ///< nq + 2 points [m]
+    std::vector<double> qy, qz;   ///< nq + nl + 2 points [m]
     std::vector<double> cx, cy, cz;  ///< w n_y φ, w n_z φ (dipole), w b (source), per point
+    std::vector<double> cl;          ///< w x' per lid Gauss point
     double wl_phi[2] = {0.0, 0.0};   ///< σ V φ / g at the waterline points
     double wl_phit[2] = {0.0, 0.0};  ///< σ V φ_τ / g
     Eigen::Matrix2Xd points;         ///< collocation points [m]
@@ -129,8 +141,12 @@ class ExactOuterFlow {
   OuterFlowConfig config_;
   ExactOuterFlowOptions options_;
   TransientGreenFunction green_;
+  OuterPanels mean_lid_;
+  Eigen::Matrix2Xd mean_interior_;
+  double lid_alpha_ = 0.0, lid_beta_ = 0.0;
   int n_ = 0;  ///< panels
-  int u_ = 0;  ///< unknowns
+  int u_ = 0;  ///< hull unknowns
+  int m_ = 0;  ///< lid panels
   int memory_steps_ = 0;
   int steps_ = 0;
   int head_ = 0;  ///< ring slot of the newest step
@@ -138,7 +154,7 @@ class ExactOuterFlow {
   std::vector<std::vector<LagSample>> lag_rules_;  ///< k = 0 … K
   std::vector<Record> ring_;                        ///< K + 1 slots (enough for BDF4)
   std::vector<double> net_flux_;                    ///< Σ L b per step (uniform tail)
-  Eigen::VectorXd phi_, phi_t_;
+  Eigen::VectorXd phi_, phi_t_, lid_;
 };
 
 }  // namespace svs

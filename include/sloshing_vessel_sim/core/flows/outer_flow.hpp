@@ -150,6 +150,11 @@ OuterPanels panelsFromNodes(const std::vector<Eigen::Vector2d>& nodes_E,
 /// midpoints, exact panel integrals.
 void rankineMatrices(const OuterPanels& panels, Eigen::MatrixXd* lhs, Eigen::MatrixXd* source);
 
+/// Rankine rows of field points (2 × P, off the panels) against constant panels:
+/// lhs(i, j) = −∫_j ∂G0/∂n_Q, src(i, j) = ∫_j G0, G0 = ln r − ln r₁ (P × N each).
+void rankineRows(const OuterPanels& panels, const Eigen::Matrix2Xd& field, Eigen::MatrixXd* lhs,
+                 Eigen::MatrixXd* src);
+
 /// One time sample of the lag-k weight ∫ hat_k(s) K(s) ds ≈ Σ w K(s) of a memory kernel K.
 struct LagSample {
   double s = 0.0;  ///< lag time [s]
@@ -273,6 +278,9 @@ class OuterFlowModel {
   /// kExtendedLid: the lid panels on z = 0 (normals +z; `modes` unused) and the interior
   /// collocation points [m], 2 × M (both empty with kNone).
   const OuterPanels& lidPanels() const { return lid_; }
+  /// kExtendedLid: α [1/m] and β [s/m] of the lid layer's kernel (∂/∂η + β ∂/∂t + α) F.
+  double lidAlpha() const { return lid_alpha_; }
+  double lidBeta() const { return lid_beta_; }
   const Eigen::Matrix2Xd& interiorPoints() const { return interior_points_; }
   /// Size of the step system: N + M (N with kNone; N the unknownCount()).
   int systemSize() const { return elements_.size() + lid_.size(); }
