@@ -55,7 +55,9 @@ ExactSurface ExactOuterFlow::surfaceAt(const OuterPanels& panels,
     s.basis = std::make_shared<const BsplineHullBasis>(bsplineHullBasis(panels, origin));
   s.elements = hullElements(panels, s.basis.get());
   if (m_ > 0) {
-    // The lid and the interior points carried with the body; the lid's nodes back onto z = 0.
+    // The lid's nodes and the interior points carried horizontally with the body; the nodes
+    // stay on z = 0 and the interior points at their depth below it (a rotated point near the
+    // waterline could otherwise rise above the free surface, where F is not defined).
     Eigen::Matrix2d r;
     r << std::cos(pose[2]), -std::sin(pose[2]), std::sin(pose[2]), std::cos(pose[2]);
     std::vector<Eigen::Vector2d> nodes;
@@ -65,6 +67,7 @@ ExactSurface ExactOuterFlow::surfaceAt(const OuterPanels& panels,
     }
     s.lid = panelsFromNodes(nodes, origin);
     s.interior = (r * mean_interior_).colwise() + origin;
+    s.interior.row(1) = mean_interior_.row(1);
   }
   return s;
 }

@@ -76,8 +76,8 @@ struct ExactSurface {
   OuterPanels panels;
   OuterHullElements elements;
   std::shared_ptr<const BsplineHullBasis> basis;  ///< nullptr with constant elements
-  /// kExtendedLid: the model's lid and interior points carried with the body (the lid's
-  /// nodes back onto z = 0); empty with kNone.
+  /// kExtendedLid: the model's lid and interior points carried horizontally with the body
+  /// (the lid on z = 0, the interior points at their depth); empty with kNone.
   OuterPanels lid;
   Eigen::Matrix2Xd interior;
 };
