@@ -219,13 +219,15 @@ class BallastControl {
 int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostream& out,
                 std::ostream& status, bool interactive) {
   using Clock = std::chrono::steady_clock;
+  // Built first: a scenario refused here (e.g. by the outer flow's growth test) leaves no
+  // output behind.
+  VesselSimulation vessel(sc);
   makeDirectory(out_dir);
   const std::string csv_path = out_dir + "/timeseries.csv";
   const std::string json_path = out_dir + "/summary.json";
   std::ofstream csv(csv_path + ".tmp");
   if (!csv) throw std::runtime_error("cannot write '" + csv_path + ".tmp'");
 
-  VesselSimulation vessel(sc);
   const IncidentWaveField& field = vessel.waves();
   BallastControl ballast(sc.vessel);
   const auto& tanks = sc.vessel.tanks;

@@ -410,6 +410,7 @@ TEST(RunnerCli, CheckValidatesAndRefusesAnUnstableMemory) {
               std::string::npos)
         << command << readFile(dir + "/bad.txt");
   }
+  EXPECT_FALSE(exists(dir + "/run"));  // the refused run wrote nothing
   const int rc =
       std::system((std::string(SVS_VESSEL_SIM) + " frobnicate x.yaml 2>/dev/null").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
