@@ -107,7 +107,7 @@ int runHydroTable(const HydroTableRequest& r, std::ostream& out, std::ostream& s
           c.omega_rad_s = w;
           for (int k = 0; k < 3; ++k) {
             const Eigen::Vector3cd z =
-                exactRadiationImpedance(sea.hull(), config.outer, k, w, amplitudes[k]).impedance;
+                exactRadiationImpedance(sea.hull(), *model, k, w, amplitudes[k]).impedance;
             c.added_mass.col(k) = z.real() / (w * w);
             c.damping.col(k) = -z.imag() / w;
           }

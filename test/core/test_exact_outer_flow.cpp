@@ -118,7 +118,7 @@ class ExactOuterFlowBox : public ::testing::Test {
   ExactForcedRun exactRun(int mode, double amplitude, bool waterline_term = true) const {
     ExactOuterFlowOptions o;
     o.waterline_term = waterline_term;
-    return exactRadiationImpedance(hull_, config_, mode, kOmega, amplitude, shortRun(), o);
+    return exactRadiationImpedance(hull_, *model_, mode, kOmega, amplitude, shortRun(), o);
   }
   /// The same box with quadratic B-spline elements (cosine clustering, where they converge at
   /// ≈ h^2.6, docs/outer_flow.md §9b), and its mean-mode model.
@@ -135,7 +135,7 @@ class ExactOuterFlowBox : public ::testing::Test {
     const char* names[3] = {"sway", "heave", "roll"};
     for (int mode = 0; mode < 3; ++mode) {
       const ExactForcedRun run =
-          exactRadiationImpedance(hull_, model->config(), mode, kOmega, 0.01, shortRun(), {});
+          exactRadiationImpedance(hull_, *model, mode, kOmega, 0.01, shortRun(), {});
       const Difference d =
           relative(radiationImpedance(model, mode, kOmega, shortRun()), run, mode);
       std::printf("[ MEASURED ] %s, %s amplitude 0.01: exact vs mean a %+.3f %%, "

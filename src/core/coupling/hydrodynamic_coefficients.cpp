@@ -87,7 +87,7 @@ Eigen::Vector3cd radiationImpedance(const std::shared_ptr<const OuterFlowModel>&
   return fitColumns(ts, fs, omega) / x;
 }
 
-ExactForcedRun exactRadiationImpedance(const HullSection& hull, const OuterFlowConfig& outer,
+ExactForcedRun exactRadiationImpedance(const HullSection& hull, const OuterFlowModel& model,
                                        int mode, double omega, double amplitude,
                                        const ForcedRunOptions& options,
                                        const ExactOuterFlowOptions& exact) {
@@ -98,10 +98,9 @@ ExactForcedRun exactRadiationImpedance(const HullSection& hull, const OuterFlowC
     throw std::invalid_argument("exactRadiationImpedance: amplitude " + formatValue(amplitude) +
                                 " must be positive");
   checkRun(omega, options);
-  const OuterFlowModel model(outer, meanContour(hull, outer));
   const OuterPanels& mean = model.panels();
   ExactOuterFlow flow(model, exact);
-  const double dt = outer.time_step_s;
+  const double dt = model.config().time_step_s;
   const double period = 2 * kPi / omega;
   const ForcedMotion motion{omega, options.ramp_periods * period};
   const int steps = static_cast<int>(std::ceil(options.total_periods * period / dt));

@@ -209,7 +209,7 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
   // (implicit in φ(Q±) and φ_τ(Q±)).
   // With the lid (docs §5.4): rows of the interior points (c = 0) and columns of the lid
   // panels (its Rankine part is the dipole's alone, G0 ≡ 0 on z = 0).
-  Eigen::MatrixXd lhs = Eigen::MatrixXd::Zero(nz, nz), src(nz, u_);
+  Eigen::MatrixXd lhs, src;
   Eigen::VectorXd beta = b;
   Eigen::PartialPivLU<Eigen::MatrixXd> values_lu;
   {
@@ -227,15 +227,8 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
         ih_lhs = -ih_lhs;
       }
     }
-    lhs.topLeftCorner(u_, u_) = hh_lhs;
-    src.topRows(u_) = hh_src;
-    if (m_ > 0) {
-      lhs.bottomLeftCorner(m_, u_) = ih_lhs;
-      src.bottomRows(m_) = ih_src;
-      Eigen::MatrixXd lid_lhs, lid_src;
-      rankineRows(lid, field, &lid_lhs, &lid_src);
-      lhs.rightCols(m_) = lid_lhs;
-    }
+    extendedRankine(hh_lhs, hh_src, el.point_E, ih_lhs, ih_src, lid, surface.interior, &lhs,
+                    &src);
   }
   // φ_τ(Q±) at t+Δt, linear in the unknowns: Σ rate_terms x + rate_const, from the backward
   // difference of φ(Q±) minus V± ∂φ/∂y there, ∇φ = (∂φ/∂s) t + b n on the end panel.
@@ -433,20 +426,18 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
   rec.cx.resize(nq);
   rec.cy.resize(nq);
   rec.cz.resize(nq);
-  double flux = 0.0;
   for (int q = 0; q < nq; ++q) {
     const double phi_q = atGauss(phi_, q), b_q = atGauss(beta, q);
     rec.cx[q] = qw[q] * qny[q] * phi_q;
     rec.cy[q] = qw[q] * qnz[q] * phi_q;
     rec.cz[q] = qw[q] * b_q;
-    flux += qw[q] * b_q;
   }
   rec.cl.resize(nl);
-  for (int q = 0; q < nl; ++q) {
-    rec.cl[q] = lw[q] * lid_(q / ng);
-    flux -= lid_alpha_ * rec.cl[q];  // the lid layer's α F part (as the mean mode)
-  }
-  if (config_.uniform_tail) net_flux_.push_back(flux);
+  for (int q = 0; q < nl; ++q) rec.cl[q] = lw[q] * lid_(q / ng);
+  // Net flux ∫ b dS (the elements' flux weights) and the lid layer's α F part, as the mean
+  // stepper.
+  if (config_.uniform_tail)
+    net_flux_.push_back(el.flux_weights.dot(b) - lid_alpha_ * lid.length_m.dot(lid_));
   const int r = static_cast<int>(ring_.size());
   head_ = (head_ + r - 1) % r;
   ring_[static_cast<std::size_t>(head_)] = std::move(rec);

@@ -399,13 +399,6 @@ void rankineRows(const OuterPanels& panels, const Eigen::Matrix2Xd& field, Eigen
   }
 }
 
-namespace {
-
-// The Rankine matrices of the extended system (docs §5.4, (O.11)): rows = hull collocation
-// points (c = π, the given hull block hh) and interior points (c = 0, the given interior-hull
-// block ih), columns (hull unknowns, lid panels) for r_lhs and hull unknowns for r_src. On the
-// lid (η = 0) G0 = ln r − ln r₁ ≡ 0, so the lid's α G part has no Rankine term. kNone: lid and
-// interior points empty, the plain system.
 void extendedRankine(const Eigen::MatrixXd& hh_lhs, const Eigen::MatrixXd& hh_src,
                      const Eigen::Matrix2Xd& hull_points, const Eigen::MatrixXd& ih_lhs,
                      const Eigen::MatrixXd& ih_src, const OuterPanels& lid,
@@ -429,8 +422,6 @@ void extendedRankine(const Eigen::MatrixXd& hh_lhs, const Eigen::MatrixXd& hh_sr
   rankineRows(lid, interior, &lid_lhs, &lid_src);
   r_lhs->bottomRightCorner(m, m) = lid_lhs;
 }
-
-}  // namespace
 
 OuterStepSystem OuterFlowModel::stepSystem(const Eigen::MatrixXd& r_lhs,
                                            const Eigen::MatrixXd& r_src,

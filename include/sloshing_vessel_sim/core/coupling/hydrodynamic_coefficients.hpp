@@ -50,10 +50,12 @@ struct ExactForcedRun {
 
 /// Forced harmonic motion of `mode` with amplitude X [m or rad] (the protocol of
 /// radiationImpedance()) in the `exact` memory mode: the wetted surface and its memory follow
-/// the body (with kExtendedLid, the lid moves with it).
+/// the body (with kExtendedLid, the lid moves with it). `model` is the section's mean-position
+/// model (of `hull`; its config, mean surface and lid; its memory kernels are not used), so the
+/// callers that compare with radiationImpedance() share it.
 /// @throws std::invalid_argument for a bad mode, ω, amplitude or options, or a pose whose wetted
-///         surface changes topology (panelsAtPose()); ConfigError for a bad `outer`.
-ExactForcedRun exactRadiationImpedance(const HullSection& hull, const OuterFlowConfig& outer,
+///         surface changes topology (panelsAtPose()).
+ExactForcedRun exactRadiationImpedance(const HullSection& hull, const OuterFlowModel& model,
                                        int mode, double omega_rad_s, double amplitude,
                                        const ForcedRunOptions& options = {},
                                        const ExactOuterFlowOptions& exact = {});

@@ -155,6 +155,17 @@ void rankineMatrices(const OuterPanels& panels, Eigen::MatrixXd* lhs, Eigen::Mat
 void rankineRows(const OuterPanels& panels, const Eigen::Matrix2Xd& field, Eigen::MatrixXd* lhs,
                  Eigen::MatrixXd* src);
 
+/// The Rankine matrices of the extended system (docs §5.4, (O.11)): rows = hull collocation
+/// points `hull_points` (c = π, the given hull block hh) and `interior` points (c = 0, the given
+/// interior-hull block ih), columns (hull unknowns, `lid` panels) for r_lhs and hull unknowns
+/// for r_src. On the lid (η = 0) G0 = ln r − ln r₁ ≡ 0, so the lid's α G part has no Rankine
+/// term. kNone (lid and interior points empty): the plain system hh.
+void extendedRankine(const Eigen::MatrixXd& hh_lhs, const Eigen::MatrixXd& hh_src,
+                     const Eigen::Matrix2Xd& hull_points, const Eigen::MatrixXd& ih_lhs,
+                     const Eigen::MatrixXd& ih_src, const OuterPanels& lid,
+                     const Eigen::Matrix2Xd& interior, Eigen::MatrixXd* r_lhs,
+                     Eigen::MatrixXd* r_src);
+
 /// One time sample of the lag-k weight ∫ hat_k(s) K(s) ds ≈ Σ w K(s) of a memory kernel K.
 struct LagSample {
   double s = 0.0;  ///< lag time [s]
