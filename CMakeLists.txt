@@ -65,6 +65,7 @@ add_library(svs_core
   src/core/hull/hull_section.cpp
   src/core/hull/hydrostatics.cpp
   src/core/hull/wetted_surface.cpp
+  src/core/simulation/ballast_control.cpp
   src/core/simulation/scenario_config.cpp
   src/core/simulation/vessel_params.cpp
   src/core/simulation/vessel_simulation.cpp

@@ -51,168 +51,74 @@ std::string describeSeaState(const SeaStateConfig& w) {
   return s.str();
 }
 
-// The pumps of `control.ballast` and `control.transfer`, applied to the tanks before every step
-// through TankFlow::setInflow (the step-mean of each schedule, so the steps' volumes add up to
-// flow·(stop − start) exactly). A tank at its overfill / empty limit refuses its net inflow;
-// the pumps pushing it towards that limit are then stopped for the step (a transfer at both
-// ends, so the same volume always leaves one tank and enters the other), the others run on,
-// and every stop is reported (stderr and summary.json), never silent.
-class BallastControl {
- public:
-  struct LimitEvent {
-    double time_s;
-    int tank;
-    std::string limit;  // "full" | "empty"
-    std::string pump;   // e.g. "control.transfer[0]"
-    bool resumed;       // false: the limit stopped the pump; true: it runs again
-  };
+// The pumps of `control.ballast` and `control.transfer` run inside VesselSimulation::step()
+// (BallastControl): the step-mean of each schedule, so the steps' volumes add up to
+// flow·(stop − start) exactly; a tank at its overfill / empty limit refuses its net inflow and
+// the pumps pushing it there stop for the step (a transfer at both ends), the others run on.
+// Every stop is reported here (stderr as it happens, and summary.json), never silent.
 
-  explicit BallastControl(const VesselScenario& v) {
-    for (std::size_t i = 0; i < v.ballast.size(); ++i) {
-      const BallastPump& b = v.ballast[i];
-      add("control.ballast[" + std::to_string(i) + "] (tank '" + b.tank + "')", -1, b.tank_index,
-          b.schedule);
+/// The stderr line of a stop or a resumption.
+std::string describeBallastEvent(const BallastControl& ballast, const BallastLimitEvent& e,
+                                 const std::vector<TankConfig>& tanks) {
+  const BallastPumpState& p = ballast.pumps()[static_cast<std::size_t>(e.pump_index)];
+  std::ostringstream msg;
+  msg << "ballast: t = " << e.time_s << " s: tank '" << tanks[static_cast<std::size_t>(e.tank)].name
+      << "' ";
+  if (e.resumed) {
+    msg << "is no longer " << e.limit << ": " << e.pump << " runs again";
+    return msg.str();
+  }
+  msg << "is " << e.limit << " (its liquid, at a wall or calm-equivalent, within 2 % of the "
+      << "side-wall " << (e.limit == "full" ? "top" : "bottom") << "): " << e.pump
+      << " stopped after " << e.delivered_m2;
+  if (p.kind != BallastPumpState::Kind::kCommand) msg << " of " << p.schedule.volume();
+  msg << " m^2/m";
+  return msg.str();
+}
+
+/// summary.json: tank k's `ballast_limit_events`.
+std::string tankEventsJson(const BallastControl& ballast, int k) {
+  std::ostringstream j;
+  j << std::setprecision(10) << "[";
+  bool first = true;
+  for (const BallastLimitEvent& e : ballast.events())
+    if (e.tank == k) {
+      j << (first ? "" : ", ") << "{\"time_s\": " << e.time_s << ", \"limit\": \"" << e.limit
+        << "\", \"pump\": \"" << e.pump << "\", \"action\": \""
+        << (e.resumed ? "resumed" : "stopped") << "\"}";
+      first = false;
     }
-    for (std::size_t i = 0; i < v.transfers.size(); ++i) {
-      const BallastTransfer& t = v.transfers[i];
-      add("control.transfer[" + std::to_string(i) + "] ('" + t.from + "' -> '" + t.to + "')",
-          t.from_index, t.to_index, t.schedule);
-    }
-    for (const TankConfig& t : v.tanks) names_.push_back(t.name);
-  }
+  j << "]";
+  return j.str();
+}
 
-  bool empty() const { return pumps_.empty(); }
+/// summary.json: `ballast`, one entry per scheduled pump.
+std::string pumpsJson(const BallastControl& ballast, double run_end_s) {
+  std::ostringstream j;
+  j << std::setprecision(10) << "[";
+  for (int i = 0; i < ballast.numScheduled(); ++i) {
+    const BallastPumpState& p = ballast.pumps()[static_cast<std::size_t>(i)];
+    j << (i ? ", " : "") << "{\"pump\": \"" << p.label
+      << "\", \"scheduled_volume_m2\": " << p.schedule.volume()
+      << ", \"delivered_volume_m2\": " << p.delivered_m2 << ", \"stopped_by_limit\": " << p.stops
+      << ", \"schedule_within_run\": " << (p.schedule.end() <= run_end_s ? "true" : "false")
+      << "}";
+  }
+  j << "]";
+  return j.str();
+}
 
-  /// Sets every tank's inflow for the step [t, t + dt].
-  void beginStep(VesselSimulation& vessel, double t, double dt, std::ostream& report, bool interactive) {
-    if (pumps_.empty()) return;
-    const std::size_t n = names_.size();
-    std::vector<int> stopped_by(pumps_.size(), -1);  // tank whose limit stops pump i
-    for (Pump& p : pumps_) p.applied = p.schedule.meanOver(t, t + dt);
-    std::vector<bool> refused(n, false);
-    std::vector<std::string> limit(n);
-    for (std::size_t pass = 0; pass <= n; ++pass) {
-      std::vector<double> net(n, 0.0);
-      for (std::size_t i = 0; i < pumps_.size(); ++i) {
-        if (stopped_by[i] >= 0) continue;
-        if (pumps_[i].from >= 0) net[static_cast<std::size_t>(pumps_[i].from)] -= pumps_[i].applied;
-        net[static_cast<std::size_t>(pumps_[i].to)] += pumps_[i].applied;
-      }
-      bool changed = false;
-      for (std::size_t k = 0; k < n; ++k) {
-        // A refused tank's inflow is 0 already (and the core counted its event once): call it
-        // again only if pumps the other way remain.
-        if (refused[k] && net[k] == 0.0) continue;
-        const double got = vessel.setBallastFlow(static_cast<int>(k), net[k]);
-        if (net[k] == 0.0 || got != 0.0) continue;
-        refused[k] = true;
-        limit[k] = net[k] > 0 ? "full" : "empty";
-        changed = true;
-        // Stop the pumps that push this tank towards the limit (at both ends of a transfer).
-        const int kk = static_cast<int>(k);
-        for (std::size_t i = 0; i < pumps_.size(); ++i) {
-          const Pump& p = pumps_[i];
-          const double into_k = (p.to == kk ? p.applied : 0.0) - (p.from == kk ? p.applied : 0.0);
-          if (stopped_by[i] < 0 && into_k != 0.0 && (into_k > 0) == (net[k] > 0))
-            stopped_by[i] = kk;
-        }
-      }
-      if (!changed) break;
-    }
-    for (std::size_t i = 0; i < pumps_.size(); ++i) {
-      Pump& p = pumps_[i];
-      if (p.applied == 0.0) continue;  // not scheduled in this step: state unchanged
-      const bool limited = stopped_by[i] >= 0;
-      if (limited) p.applied = 0.0;
-      if (limited == p.limited) continue;
-      p.limited = limited;
-      const int k = limited ? stopped_by[i] : p.last_limit_tank;
-      const std::string lim = limited ? limit[static_cast<std::size_t>(k)] : p.last_limit;
-      p.last_limit_tank = k;
-      p.last_limit = lim;
-      events_.push_back({t, k, lim, p.label, !limited});
-      if (limited) ++p.stops;
-      std::ostringstream msg;
-      msg << "ballast: t = " << t << " s: tank '" << names_[static_cast<std::size_t>(k)] << "' ";
-      if (limited)
-        msg << "is " << lim << " (its liquid, at a wall or calm-equivalent, within 2 % of the "
-            << "side-wall " << (lim == "full" ? "top" : "bottom") << "): " << p.label << " stopped after "
-            << p.delivered << " of " << p.schedule.volume() << " m^2/m";
-      else
-        msg << "is no longer " << lim << ": " << p.label << " runs again";
-      report << (interactive ? "\n" : "") << msg.str() << "\n" << std::flush;
-    }
+/// One line per scheduled pump for the text report.
+void reportPumps(const BallastControl& ballast, std::ostream& out, double run_end_s) {
+  for (int i = 0; i < ballast.numScheduled(); ++i) {
+    const BallastPumpState& p = ballast.pumps()[static_cast<std::size_t>(i)];
+    out << "pump " << p.label << ": delivered " << p.delivered_m2 << " of "
+        << p.schedule.volume() << " m^2/m"
+        << (p.stops ? ", stopped by a tank limit " + std::to_string(p.stops) + " time(s)" : "")
+        << (p.schedule.end() > run_end_s ? " (the schedule runs past the end of the run)" : "")
+        << "\n";
   }
-
-  /// After an accepted step of dt: the volumes the pumps delivered.
-  void endStep(double dt) {
-    for (Pump& p : pumps_) p.delivered += p.applied * dt;
-  }
-
-  /// summary.json fragments.
-  std::string tankEventsJson(int k) const {
-    std::ostringstream j;
-    j << std::setprecision(10) << "[";
-    bool first = true;
-    for (const LimitEvent& e : events_)
-      if (e.tank == k) {
-        j << (first ? "" : ", ") << "{\"time_s\": " << e.time_s << ", \"limit\": \"" << e.limit
-          << "\", \"pump\": \"" << e.pump << "\", \"action\": \""
-          << (e.resumed ? "resumed" : "stopped") << "\"}";
-        first = false;
-      }
-    j << "]";
-    return j.str();
-  }
-  std::string pumpsJson(double run_end_s) const {
-    std::ostringstream j;
-    j << std::setprecision(10) << "[";
-    for (std::size_t i = 0; i < pumps_.size(); ++i) {
-      const Pump& p = pumps_[i];
-      j << (i ? ", " : "") << "{\"pump\": \"" << p.label
-        << "\", \"scheduled_volume_m2\": " << p.schedule.volume()
-        << ", \"delivered_volume_m2\": " << p.delivered << ", \"stopped_by_limit\": " << p.stops
-        << ", \"schedule_within_run\": " << (p.schedule.end() <= run_end_s ? "true" : "false")
-        << "}";
-    }
-    j << "]";
-    return j.str();
-  }
-  /// One line per pump for the text report.
-  void report(std::ostream& out, double run_end_s) const {
-    for (const Pump& p : pumps_)
-      out << "pump " << p.label << ": delivered " << p.delivered << " of "
-          << p.schedule.volume() << " m^2/m"
-          << (p.stops ? ", stopped by a tank limit " + std::to_string(p.stops) + " time(s)" : "")
-          << (p.schedule.end() > run_end_s ? " (the schedule runs past the end of the run)" : "")
-          << "\n";
-  }
-
- private:
-  struct Pump {
-    std::string label;
-    int from = -1;  // −1: the sea (control.ballast)
-    int to = -1;
-    PumpSchedule schedule;
-    double applied = 0.0;  // flow of the current step [m²/s]
-    double delivered = 0.0;
-    bool limited = false;
-    int stops = 0;
-    int last_limit_tank = -1;
-    std::string last_limit;
-  };
-  void add(const std::string& label, int from, int to, const PumpSchedule& schedule) {
-    Pump p;
-    p.label = label;
-    p.from = from;
-    p.to = to;
-    p.schedule = schedule;
-    pumps_.push_back(p);
-  }
-  std::vector<Pump> pumps_;
-  std::vector<std::string> names_;
-  std::vector<LimitEvent> events_;
-};
+}
 
 }  // namespace
 
@@ -229,7 +135,14 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
   if (!csv) throw std::runtime_error("cannot write '" + csv_path + ".tmp'");
 
   const IncidentWaveField& field = vessel.waves();
-  BallastControl ballast(sc.vessel);
+  const BallastControl& ballast = vessel.ballast();
+  std::size_t reported = 0;  // ballast events printed so far
+  const auto reportBallastEvents = [&]() {
+    for (; reported < ballast.events().size(); ++reported)
+      status << (interactive ? "\n" : "")
+             << describeBallastEvent(ballast, ballast.events()[reported], sc.vessel.tanks) << "\n"
+             << std::flush;
+  };
   const auto& tanks = sc.vessel.tanks;
   const bool has_vessel = !tanks.empty() || vessel.coupled();
 
@@ -308,9 +221,15 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
       status << line << (interactive ? "" : "\n") << std::flush;
     }
     if (n < steps) {
-      ballast.beginStep(vessel, t, sc.time_step_s, status, interactive);
-      vessel.step();
-      ballast.endStep(sc.time_step_s);
+      // The pumps' stops and resumptions are decided at the start of the step: reported even
+      // if the step then fails.
+      try {
+        vessel.step();
+      } catch (...) {
+        reportBallastEvents();
+        throw;
+      }
+      reportBallastEvents();
     }
   }
   if (interactive) status << "\n";
@@ -376,11 +295,11 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
          << ", \"first_event_time_s\": " << ev.first_event_time_s
          << ", \"pumped_volume_m2\": " << vessel.tank(k).pumpedVolume()
          << ", \"ballast_limit\": " << ev.ballast_limit
-         << ", \"ballast_limit_events\": " << ballast.tankEventsJson(k) << "}";
+         << ", \"ballast_limit_events\": " << tankEventsJson(ballast, k) << "}";
   }
   json << "],\n";
-  ballast.report(out, steps * sc.time_step_s);
-  json << "  \"ballast\": " << ballast.pumpsJson(steps * sc.time_step_s) << ",\n";
+  reportPumps(ballast, out, steps * sc.time_step_s);
+  json << "  \"ballast\": " << pumpsJson(ballast, steps * sc.time_step_s) << ",\n";
   if (const CoupledSimulation* c = vessel.coupled()) {
     const CouplingStatistics& st = c->statistics();
     json << "  \"isitimfb\": {\"stages\": " << st.stages

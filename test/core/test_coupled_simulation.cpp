@@ -2,10 +2,12 @@
 // Coupled body + tank dynamics against closed-form oscillators and linear sloshing theory.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
 
+#include "sloshing_vessel_sim/core/body/planar_motion.hpp"
 #include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
 #include "sloshing_vessel_sim/core/flows/linear_sloshing.hpp"
 #include "sloshing_vessel_sim/core/hull/hydrostatics.hpp"
@@ -334,6 +336,48 @@ TEST(CoupledSimulation, BallastTransferBetweenSideTanksGivesTheStaticHeel) {
       -sim.tank(0).pumpedVolume(), a * 180 / kPi, sim.pose()[2] / a - 1);
   EXPECT_NEAR(sim.tank(1).pumpedVolume(), dV, 1e-9);
   EXPECT_NEAR(sim.pose()[2] / a, 1.0, 0.01);
+}
+
+}  // namespace
+}  // namespace svs
+
+namespace svs {
+namespace {
+
+// The IMU reading against a second method: the point's earth position r_o + R_EB(α) p_B
+// differentiated twice by central differences along a prescribed motion with all three DOF
+// moving, then f_B = R_EBᵀ (a_p − g). At rest it is (0, +g).
+TEST(ImuReading, MatchesTheFiniteDifferenceOfTheMountPointsPath) {
+  PrescribedMotionConfig pc;
+  pc.sway = {{0.3, 2.1, 0.4}};
+  pc.heave = {{0.2, 1.7, -0.3}};
+  pc.roll = {{0.25, 2.9, 1.1}, {0.05, 1.3, 0.0}};
+  const PrescribedMotion motion(pc);
+  const Eigen::Vector2d p_B(0.8, 1.5);
+  const double g = 9.80665, h = 1e-4;
+  auto point = [&](double t) {
+    const PlanarMotion m = motion.at(t);
+    const double c = std::cos(m.q[2]), s = std::sin(m.q[2]);
+    return Eigen::Vector2d(m.q[0] + c * p_B.x() - s * p_B.y(), m.q[1] + s * p_B.x() + c * p_B.y());
+  };
+  double worst = 0;
+  for (double t : {0.3, 1.1, 2.45, 3.7}) {
+    const PlanarMotion m = motion.at(t);
+    const Eigen::Vector2d a_fd = (point(t + h) - 2.0 * point(t) + point(t - h)) / (h * h);
+    const Eigen::Vector2d f_E = a_fd - Eigen::Vector2d(0.0, -g);
+    const double c = std::cos(m.q[2]), s = std::sin(m.q[2]);
+    const Eigen::Vector2d f_B(c * f_E.x() + s * f_E.y(), -s * f_E.x() + c * f_E.y());
+    const ImuReading r = imuReading(m, p_B, g);
+    worst = std::max(worst, (r.specific_force_B - f_B).norm());
+    EXPECT_DOUBLE_EQ(r.roll_rad, m.q[2]);
+    EXPECT_DOUBLE_EQ(r.roll_rate_rad_s, m.v[2]);
+  }
+  std::printf("[ MEASURED ] IMU specific force vs finite differences: max error %.2e m/s^2\n",
+              worst);
+  EXPECT_LT(worst, 1e-5);  // central differences, h = 1e-4 s: O(h² a'''') + round-off 1e-8/h²
+  const ImuReading rest = imuReading(PlanarMotion(), p_B, g);
+  EXPECT_DOUBLE_EQ(rest.specific_force_B.x(), 0.0);
+  EXPECT_DOUBLE_EQ(rest.specific_force_B.y(), g);
 }
 
 }  // namespace

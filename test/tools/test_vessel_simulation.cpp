@@ -116,5 +116,217 @@ TEST(VesselSimulation, BadInputIsRefusedAndChangesNothing) {
   EXPECT_GT(sim.pose()[2], 0.0);
 }
 
+// The body-axes wrench is turned by the roll and added to the earth-axes one: at α = 0.2 rad,
+// F_E = R_EB(α) F_B with R_EB = [cos α, −sin α; sin α, cos α] (docs/notation.md: positive roll
+// turns +y towards +z), the moment unchanged; reset() zeroes it.
+TEST(VesselSimulation, BodyAxesControlWrenchTurnsWithTheRoll) {
+  ScenarioConfig sc = shipped("default");
+  sc.vessel.body.initial = Eigen::Vector3d(0.0, 0.0, 0.2);
+  VesselSimulation sim(sc);
+  sim.setControlWrench(Eigen::Vector3d(1.0, 2.0, 3.0));
+  sim.setBodyControlWrench(Eigen::Vector3d(30.0, 100.0, 5.0));
+  EXPECT_THROW(sim.setBodyControlWrench(Eigen::Vector3d(0.0, NAN, 0.0)), std::invalid_argument);
+  const double a = sim.pose()[2], c = std::cos(a), s = std::sin(a);
+  ASSERT_NEAR(a, 0.2, 1e-15);
+  Eigen::Vector3d control = Eigen::Vector3d::Constant(NAN);
+  for (const auto& [name, f] : sim.loads())
+    if (name == "control") control = f;
+  EXPECT_NEAR(control[0], 1.0 + c * 30.0 - s * 100.0, 1e-12);
+  EXPECT_NEAR(control[1], 2.0 + s * 30.0 + c * 100.0, 1e-12);
+  EXPECT_NEAR(control[2], 3.0 + 5.0, 1e-12);
+  sim.reset();
+  EXPECT_EQ(sim.bodyControlWrench(), Eigen::Vector3d::Zero());
+}
+
+// Ballast schedules run inside VesselSimulation::step() (BallastControl), with no runner: the
+// shipped two_side_tanks.yaml transfer (0.001 m²/s from port to starboard over [10, 15.367] s,
+// 1 s ramps) moves exactly flow·(stop − start) = 5.367e-3 m²/m, the step-mean flows adding up
+// to the schedule's integral.
+TEST(VesselSimulation, BallastSchedulesRunInsideStep) {
+  const ScenarioConfig sc = shipped("two_side_tanks");
+  ASSERT_EQ(sc.vessel.transfers.size(), 1u);
+  const PumpSchedule& s = sc.vessel.transfers[0].schedule;
+  const double V = s.flow_m2_s * (s.stop_s - s.start_s);
+  ASSERT_NEAR(V, 5.367e-3, 1e-15);
+  VesselSimulation sim(sc);
+  EXPECT_EQ(sim.appliedPumpFlow(0), 0.0);  // before the first step
+  EXPECT_THROW(sim.appliedPumpFlow(2), std::out_of_range);
+  double peak = 0.0;
+  while (sim.time() < s.end() + 2 * sc.time_step_s) {
+    sim.step();
+    EXPECT_EQ(sim.appliedPumpFlow(0), -sim.appliedPumpFlow(1));  // the same flow at both ends
+    peak = std::max(peak, sim.appliedPumpFlow(1));
+  }
+  std::printf("[ MEASURED ] two_side_tanks transfer through step() alone: pumped %.15g / %.15g "
+              "m^2/m of %.15g (rel. errors %.2e, %.2e), peak flow %.6g m^2/s\n",
+              sim.tank(1).pumpedVolume(), -sim.tank(0).pumpedVolume(), V,
+              sim.tank(1).pumpedVolume() / V - 1, -sim.tank(0).pumpedVolume() / V - 1, peak);
+  EXPECT_NEAR(sim.tank(1).pumpedVolume() / V, 1.0, 1e-12);
+  EXPECT_NEAR(-sim.tank(0).pumpedVolume() / V, 1.0, 1e-12);
+  EXPECT_NEAR(sim.ballast().pumps()[0].delivered_m2 / V, 1.0, 1e-12);
+  EXPECT_EQ(sim.ballast().pumps()[0].label, "control.transfer[0] ('port' -> 'starboard')");
+  EXPECT_NEAR(peak, s.flow_m2_s, 1e-12 * s.flow_m2_s);
+  EXPECT_EQ(sim.appliedPumpFlow(1), 0.0);  // after the ramp-down
+  EXPECT_TRUE(sim.ballastEvents().empty());
+  EXPECT_EQ(sim.ballast().numScheduled(), 1);
+}
+
+ScenarioConfig transferCase() {
+  return shippedWith("two_side_tanks",
+                     {"waves.type=calm", "control.constant_wrench.mx=0",
+                      "control.transfer=[{from: port, to: starboard, flow: 0.001, start: 0.5, "
+                      "stop: 5.5, ramp: 0.5}]"});
+}
+
+// A held command on either end of a transfer suspends the transfer at BOTH ends (the other
+// tank's pumped volume stops changing) and releasePump() resumes it; the transfer then
+// delivers its volume less what the suspension withheld.
+TEST(VesselSimulation, AHeldPumpCommandSuspendsATransferAtBothEnds) {
+  const ScenarioConfig sc = transferCase();
+  const double dt = sc.time_step_s, flow = 0.001, q = 0.0005;
+  VesselSimulation sim(sc);
+  for (int i = 0; i < 30; ++i) sim.step();  // t = 1.5 s: at full flow since 1.0 s
+  EXPECT_NEAR(sim.appliedPumpFlow(1), flow, 1e-12 * flow);
+  EXPECT_THROW(sim.commandPump(2, q), std::out_of_range);
+  EXPECT_THROW(sim.commandPump(0, NAN), std::invalid_argument);
+  EXPECT_THROW(sim.commandPump(0, 2e3), std::invalid_argument);
+  EXPECT_THROW(sim.releasePump(-1), std::out_of_range);
+  EXPECT_FALSE(sim.ballast().commandHeld(0));
+
+  // 1. Port's own pump (the transfer's `from` end) fills from the sea.
+  sim.commandPump(0, q);
+  double port = sim.tank(0).pumpedVolume();
+  const double stb = sim.tank(1).pumpedVolume();
+  for (int i = 0; i < 10; ++i) {
+    sim.step();
+    EXPECT_EQ(sim.tank(1).pumpedVolume(), stb) << "step " << i;  // the transfer stopped
+    EXPECT_EQ(sim.appliedPumpFlow(1), 0.0);
+    EXPECT_EQ(sim.appliedPumpFlow(0), q);
+  }
+  EXPECT_NEAR(sim.tank(0).pumpedVolume(), port + 10 * q * dt, 1e-15);
+  EXPECT_TRUE(sim.ballast().pumps()[0].suspended);
+  EXPECT_TRUE(sim.ballastEvents().empty());
+
+  // 2. Released: the transfer runs again at both ends.
+  sim.releasePump(0);
+  for (int i = 0; i < 10; ++i) sim.step();
+  EXPECT_NEAR(sim.appliedPumpFlow(0), -flow, 1e-12 * flow);
+  EXPECT_NEAR(sim.appliedPumpFlow(1), flow, 1e-12 * flow);
+  EXPECT_NEAR(sim.tank(1).pumpedVolume(), stb + 10 * flow * dt, 1e-15);
+  EXPECT_FALSE(sim.ballast().pumps()[0].suspended);
+
+  // 3. A command of 0 held on starboard (the `to` end) stops the transfer at port too.
+  sim.commandPump(1, 0.0);
+  port = sim.tank(0).pumpedVolume();
+  for (int i = 0; i < 10; ++i) {
+    sim.step();
+    EXPECT_EQ(sim.tank(0).pumpedVolume(), port) << "step " << i;
+    EXPECT_EQ(sim.appliedPumpFlow(0), 0.0);
+  }
+  sim.releasePump(1);
+  while (sim.time() < 7.0) sim.step();
+  const BallastPumpState& p = sim.ballast().pumps()[0];
+  const double V = flow * 5.0 - flow * 20 * dt;  // 20 steps of full flow withheld
+  std::printf("[ MEASURED ] transfer suspended for %.3f s by commands: delivered %.15g of "
+              "%.15g m^2/m expected (rel. error %.2e)\n",
+              p.suspended_s, sim.tank(1).pumpedVolume(), V, sim.tank(1).pumpedVolume() / V - 1);
+  EXPECT_NEAR(p.suspended_s, 20 * dt, 1e-12);
+  EXPECT_NEAR(sim.tank(1).pumpedVolume() / V, 1.0, 1e-12);
+  EXPECT_NEAR(p.delivered_m2 / V, 1.0, 1e-12);
+  EXPECT_NEAR(-sim.tank(0).pumpedVolume(), V - 10 * q * dt, 1e-12 * V);
+  EXPECT_EQ(p.stops, 0);
+}
+
+// A command that fills a tank into its overfill limit is refused there (applied 0) with an
+// event naming the command; pumping out again is accepted and reported as a resumption.
+TEST(VesselSimulation, APumpCommandIntoATankLimitIsRefusedWithAnEvent) {
+  VesselSimulation sim(shippedWith("prescribed_tank", {"tanks.0.fill_depth=0.9"}));
+  const double q = 0.05;  // 0.029 m/s of depth in the 1.73 m tank: full within ~3 s
+  sim.commandPump(0, q);
+  int n = 0;
+  while (sim.ballastEvents().empty() && n < 200) {
+    sim.step();
+    ++n;
+    if (sim.ballastEvents().empty()) {
+      EXPECT_EQ(sim.appliedPumpFlow(0), q) << "step " << n;
+    }
+  }
+  ASSERT_EQ(sim.ballastEvents().size(), 1u);
+  const BallastLimitEvent e = sim.ballastEvents()[0];
+  std::printf("[ MEASURED ] command %.3g m^2/s refused at t = %.2f s after %.6g m^2/m pumped\n",
+              q, e.time_s, sim.tank(0).pumpedVolume());
+  EXPECT_EQ(e.tank, 0);
+  EXPECT_EQ(e.limit, "full");
+  EXPECT_EQ(e.pump, "command (tank 'tank1')");
+  EXPECT_FALSE(e.resumed);
+  EXPECT_NEAR(e.time_s, (n - 1) * sim.scenario().time_step_s, 1e-12);
+  EXPECT_NEAR(e.delivered_m2, (n - 1) * q * sim.scenario().time_step_s, 1e-12);
+  EXPECT_EQ(sim.appliedPumpFlow(0), 0.0);
+  EXPECT_GE(sim.tank(0).events().ballast_limit, 1);
+  const double v = sim.tank(0).pumpedVolume();
+  for (int i = 0; i < 5; ++i) sim.step();  // held at the limit: refused, no new event
+  EXPECT_EQ(sim.tank(0).pumpedVolume(), v);
+  EXPECT_EQ(sim.ballastEvents().size(), 1u);
+  EXPECT_EQ(sim.ballast().pumps()[static_cast<std::size_t>(sim.ballast().numScheduled())].stops,
+            1);
+  sim.commandPump(0, -q);  // pumping out is allowed
+  sim.step();
+  EXPECT_EQ(sim.appliedPumpFlow(0), -q);
+  ASSERT_EQ(sim.ballastEvents().size(), 2u);
+  EXPECT_TRUE(sim.ballastEvents()[1].resumed);
+  EXPECT_EQ(sim.ballastEvents()[1].limit, "full");
+  sim.reset();
+  EXPECT_TRUE(sim.ballastEvents().empty());
+  EXPECT_FALSE(sim.ballast().commandHeld(0));
+  EXPECT_EQ(sim.appliedPumpFlow(0), 0.0);
+}
+
+// Checkpoint / restore / reset with pumps active: a schedule, a held command suspending it at
+// the checkpoint, its release and a limit stop after it: the restored run repeats the
+// uninterrupted one exactly (states, pumped volumes, flows, events), reset() the first run.
+TEST(VesselSimulation, CheckpointRestoreReproduceARunWithPumpsExactly) {
+  VesselSimulation sim(shippedWith(
+      "prescribed_tank", {"tanks.0.fill_depth=0.9",
+                          "control.ballast=[{tank: tank1, flow: 0.05, start: 0.5, stop: 30}]"}));
+  const auto run = [&sim](bool release, int n) {
+    if (release) sim.releasePump(0);
+    std::vector<double> out = trajectory(&sim, n);
+    out.push_back(sim.tank(0).pumpedVolume());
+    out.push_back(sim.appliedPumpFlow(0));
+    out.push_back(sim.ballast().pumps()[0].delivered_m2);
+    out.push_back(sim.ballast().pumps()[0].suspended_s);
+    out.push_back(sim.tank(0).events().ballast_limit);
+    for (const BallastLimitEvent& e : sim.ballastEvents()) {
+      out.push_back(e.time_s);
+      out.push_back(e.pump_index);
+      out.push_back(e.resumed);
+      out.push_back(e.delivered_m2);
+    }
+    out.push_back(static_cast<double>(sim.ballastEvents().size()));
+    return out;
+  };
+  const std::vector<double> first = run(false, 20);  // t = 1 s: the ballast pump runs
+  sim.commandPump(0, -0.02);
+  for (int i = 0; i < 10; ++i) sim.step();
+  const auto cp = sim.checkpoint();  // the command held, the schedule suspended
+  const std::vector<double> a = run(true, 80);
+  ASSERT_FALSE(sim.ballastEvents().empty()) << "the scenario must reach the full limit";
+  EXPECT_EQ(sim.ballastEvents()[0].pump, "control.ballast[0] (tank 'tank1')");
+  EXPECT_EQ(sim.ballastEvents()[0].limit, "full");
+  sim.restore(*cp);
+  EXPECT_TRUE(sim.ballast().commandHeld(0));
+  EXPECT_EQ(sim.ballast().commandFlow(0), -0.02);
+  EXPECT_TRUE(sim.ballastEvents().empty());
+  const std::vector<double> b = run(true, 80);
+  EXPECT_TRUE(a == b) << "the restored run differs";
+  std::printf("[ MEASURED ] pumps through a checkpoint: %zu ballast events, pumped %.10g m^2/m; "
+              "restored run identical: %s\n",
+              sim.ballastEvents().size(), sim.tank(0).pumpedVolume(), a == b ? "yes" : "no");
+  sim.reset();
+  EXPECT_FALSE(sim.ballast().commandHeld(0));
+  EXPECT_TRUE(sim.ballastEvents().empty());
+  EXPECT_TRUE(run(false, 20) == first) << "the reset run differs";
+}
+
 }  // namespace
 }  // namespace svs

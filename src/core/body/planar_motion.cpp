@@ -64,4 +64,17 @@ PlanarMotion PrescribedMotion::at(double t) const {
   return m;
 }
 
+ImuReading imuReading(const PlanarMotion& m, const Eigen::Vector2d& p_B, double g) {
+  const double c = std::cos(m.q[2]), s = std::sin(m.q[2]);
+  const Eigen::Vector2d r_E(c * p_B.x() - s * p_B.y(), s * p_B.x() + c * p_B.y());  // R p_B
+  const Eigen::Vector2d turned(-r_E.y(), r_E.x());                                  // J R p_B
+  const Eigen::Vector2d a_E =
+      m.a.head<2>() + m.a[2] * turned - m.v[2] * m.v[2] * r_E - Eigen::Vector2d(0.0, -g);
+  ImuReading out;
+  out.specific_force_B = Eigen::Vector2d(c * a_E.x() + s * a_E.y(), -s * a_E.x() + c * a_E.y());
+  out.roll_rad = m.q[2];
+  out.roll_rate_rad_s = m.v[2];
+  return out;
+}
+
 }  // namespace svs

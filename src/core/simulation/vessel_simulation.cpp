@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace svs {
 
@@ -12,9 +13,12 @@ struct VesselSimulation::Checkpoint {
   long steps = 0;
   IncidentWaveField waves;
   Eigen::Vector3d wrench = Eigen::Vector3d::Zero();
+  Eigen::Vector3d body_wrench = Eigen::Vector3d::Zero();
   std::vector<PrescribedTankSimulation::Checkpoint> prescribed;
   std::unique_ptr<CoupledSimulation::Checkpoint> coupled;
   std::unique_ptr<HullHydrodynamics::Checkpoint> sea;
+  BallastControl ballast;
+  std::vector<double> inflow, applied;
 };
 
 VesselSimulation::VesselSimulation(const ScenarioConfig& scenario) : scenario_(scenario) {
@@ -28,6 +32,10 @@ void VesselSimulation::build() {
   const VesselScenario& v = scenario_.vessel;
   waves_ = IncidentWaveField(scenario_.waves, 0.0);
   wrench_ = v.constant_wrench;
+  body_wrench_.setZero();
+  ballast_ = BallastControl(v);
+  inflow_.assign(v.tanks.size(), 0.0);
+  applied_.assign(v.tanks.size(), 0.0);
   if (v.body.motion == BodyMotionMode::kPrescribed) {
     motion_ = PrescribedMotion(v.body.prescribed);
     for (const TankConfig& t : v.tanks)
@@ -44,8 +52,15 @@ void VesselSimulation::build() {
   coupled_->addLoad("roll_damping", [bl, bq](double, const PlanarMotion& m) {
     return Eigen::Vector3d(0, 0, -bl * m.v[2] - bq * m.v[2] * std::abs(m.v[2]));
   });
+  // Earth-axes part plus the body-axes part turned by the stage's roll: F_E = R_EB(α) F_B
+  // (docs/notation.md; the moment about x is the same in both frames).
   const Eigen::Vector3d* wrench = &wrench_;
-  coupled_->addLoad("control", [wrench](double, const PlanarMotion&) { return *wrench; });
+  const Eigen::Vector3d* body_wrench = &body_wrench_;
+  coupled_->addLoad("control", [wrench, body_wrench](double, const PlanarMotion& m) {
+    const double c = std::cos(m.q[2]), s = std::sin(m.q[2]);
+    const Eigen::Vector3d& b = *body_wrench;
+    return Eigen::Vector3d(*wrench + Eigen::Vector3d(c * b[0] - s * b[1], s * b[0] + c * b[1], b[2]));
+  });
   if (v.outer_flow_enabled) {
     // The sea: hydrostatics and Froude–Krylov on the body-exact wetted surface, the scattered
     // + radiated part from the outer flow (docs/coupled_vessel.md).
@@ -86,8 +101,13 @@ void VesselSimulation::checkOuterStability() {
 
 void VesselSimulation::step() {
   const double dt = scenario_.time_step_s;
+  // The pumps' step starts at steps_·dt (as the offline runner's n·dt did), not at the
+  // integrator's running sum of dt.
+  ballast_.beginStep(steps_ * dt, dt, [this](int k, double q) { return setInflow(k, q); });
+  applied_ = inflow_;
   for (auto& p : prescribed_) p->step(dt);
   if (coupled_) coupled_->step(dt);
+  ballast_.endStep(dt);
   ++steps_;
 }
 
@@ -104,24 +124,65 @@ Eigen::Vector3d VesselSimulation::velocity() const {
   return coupled_ ? coupled_->velocity() : motion_.at(time()).v;
 }
 
+Eigen::Vector3d VesselSimulation::acceleration() const {
+  return coupled_ ? coupled_->acceleration() : motion_.at(time()).a;
+}
+
 void VesselSimulation::setSeaState(const SeaStateConfig& sea) { waves_.setSeaState(sea, time()); }
 
-void VesselSimulation::setControlWrench(const Eigen::Vector3d& w) {
+namespace {
+void checkWrench(const Eigen::Vector3d& w, const char* what) {
   for (int i = 0; i < 3; ++i)
     if (!std::isfinite(w[i]) || std::abs(w[i]) > 1e12)
-      throw std::invalid_argument(std::string("control wrench ") + (i == 0   ? "fy"
-                                                                   : i == 1 ? "fz"
-                                                                            : "mx") +
+      throw std::invalid_argument(std::string(what) + (i == 0   ? " fy"
+                                                       : i == 1 ? " fz"
+                                                                : " mx") +
                                   ": value " + formatValue(w[i]) +
                                   " is outside the allowed range [-1e12, 1e12] " +
                                   (i == 2 ? "N m/m" : "N/m"));
+}
+}  // namespace
+
+void VesselSimulation::setControlWrench(const Eigen::Vector3d& w) {
+  checkWrench(w, "control wrench");
   wrench_ = w;
 }
 
+void VesselSimulation::setBodyControlWrench(const Eigen::Vector3d& w) {
+  checkWrench(w, "body-axes control wrench");
+  body_wrench_ = w;
+}
+
 double VesselSimulation::setBallastFlow(int k, double flow) {
+  tankConfig(k);
   if (!std::isfinite(flow))
     throw std::invalid_argument("ballast flow: value " + formatValue(flow) + " is not finite");
-  return tank(k).setInflow(flow, tankState(k));
+  return setInflow(k, flow);
+}
+
+double VesselSimulation::setInflow(int k, double flow) {
+  const double got = tank(k).setInflow(flow, tankState(k));
+  inflow_[static_cast<std::size_t>(k)] = got;
+  return got;
+}
+
+void VesselSimulation::commandPump(int k, double flow) {
+  const std::string& name = tankConfig(k).name;
+  if (!std::isfinite(flow) || std::abs(flow) > 1e3)
+    throw std::invalid_argument("pump command of tank '" + name + "': value " +
+                                formatValue(flow) +
+                                " m^2/s is outside the allowed range [-1000, 1000]");
+  ballast_.command(k, flow);
+}
+
+void VesselSimulation::releasePump(int k) {
+  tankConfig(k);
+  ballast_.release(k);
+}
+
+double VesselSimulation::appliedPumpFlow(int k) const {
+  tankConfig(k);
+  return applied_[static_cast<std::size_t>(k)];
 }
 
 const TankConfig& VesselSimulation::tankConfig(int k) const {
@@ -173,9 +234,13 @@ std::shared_ptr<const VesselSimulation::Checkpoint> VesselSimulation::checkpoint
   c->steps = steps_;
   c->waves = waves_;
   c->wrench = wrench_;
+  c->body_wrench = body_wrench_;
   for (const auto& p : prescribed_) c->prescribed.push_back(p->checkpoint());
   if (coupled_) c->coupled = std::make_unique<CoupledSimulation::Checkpoint>(coupled_->checkpoint());
   if (sea_) c->sea = std::make_unique<HullHydrodynamics::Checkpoint>(sea_->checkpoint());
+  c->ballast = ballast_;
+  c->inflow = inflow_;
+  c->applied = applied_;
   return c;
 }
 
@@ -186,9 +251,13 @@ void VesselSimulation::restore(const Checkpoint& c) {
   steps_ = c.steps;
   waves_ = c.waves;
   wrench_ = c.wrench;
+  body_wrench_ = c.body_wrench;
   for (std::size_t k = 0; k < prescribed_.size(); ++k) prescribed_[k]->restore(c.prescribed[k]);
   if (coupled_) coupled_->restore(*c.coupled);
   if (sea_) sea_->restore(*c.sea);
+  ballast_ = c.ballast;
+  inflow_ = c.inflow;
+  applied_ = c.applied;
 }
 
 void VesselSimulation::reset() { restore(*initial_); }

@@ -18,6 +18,18 @@ struct PlanarMotion {
   Eigen::Vector3d a = Eigen::Vector3d::Zero();  ///< (ÿ_o, z̈_o, α̈) [m/s², m/s², rad/s²]
 };
 
+/// What an ideal strapdown IMU fixed to the body at p_B reads (docs/notation.md frames):
+/// the specific force f = a_p − g in body axes, a_p the earth-frame acceleration of the point,
+/// g = (0, −g) the gravity vector (at rest f_B = (0, +g)); the angular rate is α̇ about x.
+struct ImuReading {
+  Eigen::Vector2d specific_force_B = Eigen::Vector2d::Zero();  ///< (f_y, f_z) body axes [m/s²]
+  double roll_rad = 0.0;                                        ///< α [rad]
+  double roll_rate_rad_s = 0.0;                                 ///< α̇ [rad/s]
+};
+/// The reading at body point p_B [m] for the motion m (q, v, a) and gravity g [m/s²]:
+/// a_p = a_o + α̈ J R p_B − α̇² R p_B, R = R_EB(α), J the +90° turn; f_B = Rᵀ (a_p − g).
+ImuReading imuReading(const PlanarMotion& m, const Eigen::Vector2d& p_B, double gravity_m_s2);
+
 /// One term x(t) = amplitude · cos(2π t / period + phase).
 struct HarmonicTerm {
   double amplitude = 0.0;  ///< [m] (sway, heave) or [rad] (roll), finite
