@@ -24,7 +24,8 @@ if(SVS_SANITIZE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs geometry_msgs std_srvs tf2 tf2_ros tf2_geometry_msgs message_generation)
+  roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs std_srvs tf2 tf2_ros tf2_geometry_msgs
+  diagnostic_updater visualization_msgs message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_path(CERF_INCLUDE_DIR cerf.h REQUIRED)
@@ -37,7 +38,8 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES svs_core
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs std_srvs tf2 tf2_ros message_runtime)
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs sensor_msgs rosgraph_msgs std_srvs tf2 tf2_ros
+  diagnostic_updater visualization_msgs message_runtime)
 
 # ---------------------------------------------------------------------------------------------
 # Core: ROS-free solver library (Eigen, std, libcerf). Its tests link only this target.
@@ -104,6 +106,7 @@ target_compile_options(vessel_sim PRIVATE ${SVS_WARNINGS})
 add_library(svs_ros
   src/ros/ros_param_source.cpp
   src/ros/sea_state_conversions.cpp
+  src/ros/vessel_markers.cpp
   src/ros/vessel_sim_node.cpp)
 target_include_directories(svs_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(svs_ros PUBLIC svs_core ${catkin_LIBRARIES})
@@ -174,8 +177,19 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/wave_node.test DEPENDENCIES vessel_sim_node)
   add_rostest(test/ros/bad_config.test DEPENDENCIES vessel_sim_node)
   add_rostest(test/ros/vessel_node.test DEPENDENCIES vessel_sim_node)
+  add_rostest(test/ros/sim_node.test DEPENDENCIES vessel_sim_node)
+  add_rostest(test/ros/anti_roll_moment.test DEPENDENCIES vessel_sim_node)
+  add_rostest(test/ros/anti_roll_tank.test DEPENDENCIES vessel_sim_node)
+  add_rostest(test/ros/ballast.test DEPENDENCIES vessel_sim_node)
 endif()
 
 install(TARGETS vessel_sim vessel_sim_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# Example controller nodes (rospy); their shared module goes next to them.
+catkin_install_python(PROGRAMS
+  nodes/anti_roll_moment_controller.py
+  nodes/anti_roll_tank_controller.py
+  nodes/ballast_controller.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES nodes/vessel_control_common.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -30,7 +30,7 @@
 // RTF (real-time factor Δt / step time), tail_terms (mean number of uniform-tail terms per
 // timed step).
 //
-//   build/ws/build/.../bench_outer --benchmark_min_time=0.2s
+//   .build/ws/build/.../bench_outer --benchmark_min_time=0.2s
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

@@ -1,6 +1,7 @@
 # A sea state request (same fields and ranges as the scenario's `waves.*` keys; README).
 string type              # calm | regular | irregular
-int8 direction           # +1: waves travel towards +y (from starboard), -1: towards -y
+int8 direction           # +1: waves travel towards +y (from starboard), -1: towards -y,
+                         # 0: keep the current direction (so {type: calm} alone is valid)
 float64 ramp_time        # [s] cross-fade time from the current sea, [0, 1e4]
 # regular
 float64 height           # [m] crest-to-trough height, (0, 30], H/lambda <= 1/7

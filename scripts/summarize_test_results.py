@@ -38,4 +38,4 @@ def main(root: str) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else "build/ws/build/test_results"))
+    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else ".build/ws/build/test_results"))

@@ -11,7 +11,7 @@ svs::SeaStateConfig fromMsg(const sloshing_vessel_sim::SeaState& msg,
   if (!svs::parseSeaStateType(msg.type, &c.type))
     errors.add("sea_state.type",
                "value '" + msg.type + "' is not one of calm | regular | irregular");
-  c.direction = msg.direction;
+  if (msg.direction != 0) c.direction = msg.direction;  // 0: keep the current direction
   c.ramp_time_s = msg.ramp_time;
   c.height_m = msg.height;
   c.period_s = msg.period;

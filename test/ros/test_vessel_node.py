@@ -1,59 +1,25 @@
 #!/usr/bin/python3
 """rostest: the node runs the default free-floating barge through VesselSimulation in a calm
-sea: ~pose and the tf world -> base_link, one ~tank/<name>/free_surface per tank, ~loads, the
-roll response to ~control_wrench (bad wrenches ignored), a ballast pump command on
-~tank/<name>/pump_flow (pumped volume and liquid area) and ~reset.
-
-Debian 12 ships no Python modules for geometry_msgs, std_srvs or tf2_msgs (only their C++
-headers and .msg/.srv files), so the test builds those message classes at run time with genpy
-from the installed definitions (the way rosbag reads unknown types)."""
+sea, on simulation time (/clock): ~pose and the tf world -> base_link with the same stamps,
+one ~tank/<name>/free_surface per tank, ~imu, ~loads, the roll response to ~control_wrench
+(bad wrenches ignored), a ballast pump command on ~tank/<name>/pump_flow (pumped volume and
+liquid area) and ~reset. Message classes are Debian's (python3-geometry-msgs, ...)."""
 import math
 import os
-import threading
+import sys
 import time
-import unittest
 
-import genpy.dynamic
 import rospy
 import rostest
+from geometry_msgs.msg import PoseStamped, WrenchStamped
+from sensor_msgs.msg import Imu
 from sloshing_vessel_sim.msg import LoadBreakdown, TankFreeSurface
 from std_msgs.msg import Float64
+from std_srvs.srv import Trigger
+from tf2_msgs.msg import TFMessage
 
-SHARE = "/usr/share"
-TF_MESSAGE = "geometry_msgs/TransformStamped[] transforms\n"
-
-
-def _definition(name):
-    pkg, typ = name.split("/")
-    with open(os.path.join(SHARE, pkg, "msg", typ + ".msg")) as f:
-        return f.read()
-
-
-def message_class(name, deps, text=None):
-    """The genpy class of message `name` whose nested types are `deps` (full names)."""
-    full = text if text is not None else _definition(name)
-    for d in deps:
-        full += "\n" + "=" * 80 + "\nMSG: " + d + "\n" + _definition(d)
-    return genpy.dynamic.generate_dynamic(name, full)[name]
-
-
-PoseStamped = message_class("geometry_msgs/PoseStamped", [
-    "std_msgs/Header", "geometry_msgs/Pose", "geometry_msgs/Point", "geometry_msgs/Quaternion"])
-Wrench = message_class("geometry_msgs/Wrench", ["geometry_msgs/Vector3"])
-TFMessage = message_class("tf2_msgs/TFMessage", [
-    "geometry_msgs/TransformStamped", "std_msgs/Header", "geometry_msgs/Transform",
-    "geometry_msgs/Vector3", "geometry_msgs/Quaternion"], text=TF_MESSAGE)
-
-
-class Trigger:
-    """std_srvs/Trigger (md5 as in /usr/include/std_srvs/Trigger.h)."""
-    _type = "std_srvs/Trigger"
-    _md5sum = "937c9679a518e3a18d831e57125ea522"
-    _request_class = genpy.dynamic.generate_dynamic(
-        "std_srvs/TriggerRequest", "")["std_srvs/TriggerRequest"]
-    _response_class = genpy.dynamic.generate_dynamic(
-        "std_srvs/TriggerResponse", "bool success\nstring message\n")["std_srvs/TriggerResponse"]
-
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+from topic_test_case import TopicTestCase  # noqa: E402
 
 # The default barge (config/default.yaml): box hull B = 3 m, T = 0.6 m, so the displacement is
 # ∇ = B T = 1.8 m² and ρ g ∇ = 1025 · 9.80665 · 1.8 = 18093 N/m. Centre of buoyancy
@@ -71,45 +37,27 @@ def roll_of(q):
     return 2.0 * math.atan2(q.x, q.w)
 
 
-class VesselNodeTest(unittest.TestCase):
+class VesselNodeTest(TopicTestCase):
     @classmethod
     def setUpClass(cls):
-        cls.lock = threading.Lock()
-        cls.poses, cls.tfs, cls.loads = [], {}, []
+        cls.tfs = {}
         cls.tanks = rospy.get_param("/vessel_sim/tanks")
-        cls.surfaces = {t["name"]: [] for t in cls.tanks}
-        cls.subs = [
-            rospy.Subscriber("/vessel_sim/pose", PoseStamped, cls._append(cls.poses)),
-            rospy.Subscriber("/tf", TFMessage, cls._on_tf),
-            rospy.Subscriber("/vessel_sim/loads", LoadBreakdown, cls._append(cls.loads))]
-        for name, store in cls.surfaces.items():
-            cls.subs.append(rospy.Subscriber("/vessel_sim/tank/%s/free_surface" % name,
-                                             TankFreeSurface, cls._append(store)))
-        cls.wrench_pub = rospy.Publisher("/vessel_sim/control_wrench", Wrench, queue_size=10)
+        cls.poses = cls.record("/vessel_sim/pose", PoseStamped)
+        cls.loads = cls.record("/vessel_sim/loads", LoadBreakdown)
+        cls.imus = cls.record("/vessel_sim/imu", Imu)
+        cls.surfaces = {t["name"]: cls.record("/vessel_sim/tank/%s/free_surface" % t["name"],
+                                              TankFreeSurface) for t in cls.tanks}
+        cls.tf_sub = rospy.Subscriber("/tf", TFMessage, cls._on_tf)
+        cls.wrench_pub = rospy.Publisher("/vessel_sim/control_wrench", WrenchStamped,
+                                         queue_size=10)
         cls.pump_pub = rospy.Publisher("/vessel_sim/tank/%s/pump_flow" % cls.tanks[0]["name"],
                                        Float64, queue_size=10)
-
-    @classmethod
-    def _append(cls, store):
-        def cb(msg):
-            with cls.lock:
-                store.append(msg)
-        return cb
 
     @classmethod
     def _on_tf(cls, msg):
         with cls.lock:
             for t in msg.transforms:
                 cls.tfs[(t.child_frame_id, t.header.stamp)] = t
-
-    def wait_for(self, store, predicate, timeout=20.0, what="message"):
-        end = time.time() + timeout
-        while time.time() < end and not rospy.is_shutdown():
-            with self.lock:
-                if store and predicate(store[-1]):
-                    return store[-1]
-            time.sleep(0.02)
-        self.fail("timed out waiting for " + what)
 
     def sim_time(self):
         with self.lock:
@@ -120,10 +68,12 @@ class VesselNodeTest(unittest.TestCase):
         return msg.mx[list(msg.names).index("control")]
 
     def send_wrench(self, **kw):
-        w = Wrench()
+        m = WrenchStamped()
+        m.header.frame_id = kw.get("frame", "world")
+        w = m.wrench
         w.force.x, w.force.y, w.force.z = kw.get("fx", 0.0), kw.get("fy", 0.0), kw.get("fz", 0.0)
         w.torque.x, w.torque.y, w.torque.z = kw.get("mx", 0.0), kw.get("my", 0.0), kw.get("mz", 0.0)
-        self.wrench_pub.publish(w)
+        self.wrench_pub.publish(m)
 
     def assert_pose_and_tf(self, pose):
         self.assertEqual(pose.header.frame_id, "world")
@@ -181,13 +131,29 @@ class VesselNodeTest(unittest.TestCase):
         self.assertAlmostEqual(self.assert_pose_and_tf(pose), 0.0, delta=1e-3)  # calm, upright
         # (3): a free surface per tank, inside its tank, in the body frame.
         self.check_surfaces()
+        # (3b): simulation time: every stamp is the simulation time of the state it carries,
+        # and the pose, the tf and the free surfaces of one state share it.
+        with self.lock:
+            fs = self.surfaces[self.tanks[0]["name"]][-1]
+            stamps = {p.header.stamp for p in self.poses}
+        self.assertAlmostEqual(fs.header.stamp.to_sec(), fs.sim_time, delta=1e-9)
+        self.assertIn(fs.header.stamp, stamps)
+        self.assertGreater(rospy.get_rostime().to_sec(), 0.0)  # /clock drives this test too
+        # (3c): ~imu at rest in a calm sea: upright, reading +g along body z.
+        imu = self.wait_for(self.imus, lambda m: True, what="~imu")
+        self.assertEqual(imu.header.frame_id, "imu_link")
+        self.assertAlmostEqual(imu.linear_acceleration.z, G, delta=1e-3)
+        self.assertAlmostEqual(imu.linear_acceleration.y, 0.0, delta=1e-3)
+        self.assertAlmostEqual(roll_of(imu.orientation), 0.0, delta=1e-3)
         loads = self.wait_for(self.loads, lambda m: True, what="~loads")
         self.assertEqual(loads.header.frame_id, "world")
         self.assertEqual(len(loads.names), len(loads.mx))
         self.assertAlmostEqual(self.control_mx(loads), 0.0)
 
-        # (4): M_x = +200 N m/m heels the barge to positive roll (force.x is ignored, warned).
+        # (4): M_x = +200 N m/m heels the barge to positive roll (force.x is ignored, warned);
+        # a frame that is neither the body's nor the earth's is refused (nothing changes).
         rospy.sleep(0.5)  # let the publisher connect
+        self.send_wrench(mx=-TORQUE, frame="map")
         t0 = self.sim_time()
         self.send_wrench(mx=TORQUE, fx=5.0)
         self.wait_for(self.loads, lambda m: abs(self.control_mx(m) - TORQUE) < 1e-9,
