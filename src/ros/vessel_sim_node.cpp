@@ -455,7 +455,11 @@ void VesselSimNode::advance(double target_s, double wall_budget_s) {
 }
 
 ros::Time VesselSimNode::stamp() const {
-  if (node_config_.publish_clock) return ros::Time(std::max(0.0, sim_->time()));
+  if (node_config_.publish_clock) {  // rounded to the nanosecond (27.15 s, not 27.149999999)
+    ros::Time t;
+    t.fromNSec(static_cast<uint64_t>(std::llround(std::max(0.0, sim_->time()) * 1e9)));
+    return t;
+  }
   return ros::Time::now();
 }
 
