@@ -2,6 +2,8 @@
 #include "sloshing_vessel_sim/ros/ros_param_source.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 
@@ -16,6 +18,20 @@ bool asNumber(XmlRpc::XmlRpcValue& v, double* out) {
   if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) {
     *out = static_cast<int>(v);
     return true;
+  }
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeString) {
+    // rosparam reads YAML 1.1, where an exponent needs a dot and a sign: `9.7e7` or `2e4` in a
+    // scenario file arrive as strings (the offline runner's YAML 1.2 reads them as numbers).
+    // A string that is one decimal number, and nothing else, is taken as that number.
+    const std::string text = static_cast<std::string>(v);
+    const char* begin = text.c_str();
+    char* end = nullptr;
+    const double d = std::strtod(begin, &end);
+    const bool decimal = text.find_first_not_of("0123456789+-.eE") == std::string::npos;
+    if (!text.empty() && decimal && end == begin + text.size() && std::isfinite(d)) {
+      *out = d;
+      return true;
+    }
   }
   return false;
 }
