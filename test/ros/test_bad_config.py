@@ -20,6 +20,8 @@ class BadConfigTest(unittest.TestCase):
         rospy.set_param(ns + "/waves/heigth", 0.1)
         rospy.set_param(ns + "/base_frame", "")
         rospy.set_param(ns + "/loads_rate", 500.0)
+        rospy.set_param(ns + "/control_wrench_timeout", -1.0)
+        rospy.set_param(ns + "/imu/position", [0.5])
         exe = find_in_workspaces(project="sloshing_vessel_sim", path="vessel_sim_node",
                                  first_match_only=True)
         self.assertTrue(exe, "vessel_sim_node not found in the workspace")
@@ -34,6 +36,10 @@ class BadConfigTest(unittest.TestCase):
         self.assertIn("waves.heigth: unknown key", out)
         self.assertIn("base_frame: must not be empty", out)
         self.assertIn("loads_rate: value 500 is outside the allowed range [0, 100] Hz", out)
+        self.assertIn("control_wrench_timeout: value -1 is outside the allowed range [0, 10000] s",
+                      out)
+        self.assertIn("imu.position: must be a list [y, z] of 2 numbers (body frame, m), got 1",
+                      out)
 
 
 if __name__ == "__main__":
