@@ -107,7 +107,7 @@ TEST(VesselSimulation, BadInputIsRefusedAndChangesNothing) {
         << e.what();
   }
   EXPECT_EQ(sim.controlWrench(), Eigen::Vector3d::Zero());
-  EXPECT_THROW(sim.setBallastFlow(3, 0.01), std::out_of_range);
+  EXPECT_THROW(sim.commandPump(3, 0.01), std::out_of_range);
   VesselSimulation other(shipped("default"));
   EXPECT_THROW(sim.restore(*other.checkpoint()), std::invalid_argument);
   // A valid change is taken: a heeling moment heels the barge the right way.

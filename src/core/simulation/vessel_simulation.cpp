@@ -153,13 +153,6 @@ void VesselSimulation::setBodyControlWrench(const Eigen::Vector3d& w) {
   body_wrench_ = w;
 }
 
-double VesselSimulation::setBallastFlow(int k, double flow) {
-  tankConfig(k);
-  if (!std::isfinite(flow))
-    throw std::invalid_argument("ballast flow: value " + formatValue(flow) + " is not finite");
-  return setInflow(k, flow);
-}
-
 double VesselSimulation::setInflow(int k, double flow) {
   const double got = tank(k).setInflow(flow, tankState(k));
   inflow_[static_cast<std::size_t>(k)] = got;

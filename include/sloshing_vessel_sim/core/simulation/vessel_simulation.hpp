@@ -64,14 +64,6 @@ class VesselSimulation {
   /// hull); zero at the start and after reset(). @throws std::invalid_argument as above.
   void setBodyControlWrench(const Eigen::Vector3d& wrench);
   const Eigen::Vector3d& bodyControlWrench() const { return body_wrench_; }
-  /// Low level (prefer commandPump()): sets tank k's inflow [m²/s per unit length] directly,
-  /// now; returns the flow applied (0 at an overfill/empty limit of the tank's current state,
-  /// counted in its events; TankFlow::setInflow(q, state)). It holds until changed, except
-  /// on a tank the ballast control drives (BallastControl::drives(): a schedule touches it, or
-  /// a command was held on it), whose inflow step() sets again.
-  /// @throws std::out_of_range for a bad k, std::invalid_argument for a non-finite flow.
-  double setBallastFlow(int k, double flow_m2_s);
-
   /// Holds flow [m²/s per unit length] (+ fills, − empties) for tank k's own pump, between the
   /// sea and the tank through its bottom, from the next step on, until the next command,
   /// releasePump(k), reset(), or restore() of a checkpoint taken without it. While it is held,
