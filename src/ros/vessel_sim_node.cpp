@@ -141,6 +141,7 @@ VesselSimNode::VesselSimNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
 
   for (const auto& w : scenario_.waves.warnings("waves")) ROS_WARN_STREAM(w);
   sim_ = std::make_unique<svs::VesselSimulation>(scenario_);
+  for (const auto& w : sim_->warnings()) ROS_WARN_STREAM(w);
   accepted_sea_state_ = scenario_.waves;
   profile_y_ = Eigen::VectorXd::LinSpaced(n.profile_points, n.profile_y_min_m, n.profile_y_max_m);
   bool use_sim_time = false;
@@ -203,6 +204,7 @@ VesselSimNode::VesselSimNode(const ros::NodeHandle& nh, const ros::NodeHandle& p
   pump_applied_.assign(static_cast<std::size_t>(sim_->numTanks()), 0.0);
   for (int k = 0; k < sim_->numTanks(); ++k) {
     tank_names_.push_back(sim_->tankConfig(k).name);
+    max_pump_flows_.push_back(sim_->maxPumpFlow(k));
     pending_pump_flows_.push_back(std::make_unique<LatestValueBuffer<double>>());
     pump_subs_.push_back(pnh_.subscribe<std_msgs::Float64>(
         "tank/" + sim_->tankConfig(k).name + "/pump_flow", 10,
@@ -302,11 +304,13 @@ void VesselSimNode::onControlWrench(const geometry_msgs::WrenchStamped::ConstPtr
 
 void VesselSimNode::onPumpFlow(int k, const std_msgs::Float64::ConstPtr& msg) {
   const double q = msg->data;
-  if (!std::isfinite(q) || std::abs(q) > 1e3) {
+  const double range = max_pump_flows_[static_cast<std::size_t>(k)];
+  if (!std::isfinite(q) || std::abs(q) > range) {
     ROS_WARN_STREAM("tank/" << tank_names_[static_cast<std::size_t>(k)]
                             << "/pump_flow rejected, nothing changed: "
-                            << "data: value " << q
-                            << " m^2/s is outside the allowed range [-1000, 1000]");
+                            << "data: value " << q << " m^2/s is outside the allowed range ["
+                            << -range << ", " << range
+                            << "] (0.1 breadth sqrt(g height) of the tank)");
     return;
   }
   pending_pump_flows_[static_cast<std::size_t>(k)]->put(q);

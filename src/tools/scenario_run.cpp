@@ -33,6 +33,16 @@ void commitFile(const std::string& tmp, const std::string& final_path) {
     throw std::runtime_error("cannot rename '" + tmp + "' to '" + final_path + "'");
 }
 
+std::string jsonEscape(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) continue;  // messages are one line
+    out += c;
+  }
+  return out;
+}
+
 std::string describeSeaState(const SeaStateConfig& w) {
   std::ostringstream s;
   s << seaStateTypeName(w.type);
@@ -128,6 +138,7 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
   // Built first: a scenario refused here (e.g. by the outer flow's growth test) leaves no
   // output behind.
   VesselSimulation vessel(sc);
+  for (const std::string& w : vessel.warnings()) status << "warning: " << w << "\n";
   makeDirectory(out_dir);
   const std::string csv_path = out_dir + "/timeseries.csv";
   const std::string json_path = out_dir + "/summary.json";
@@ -171,6 +182,10 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
   const long every = std::max(1L, std::lround(sc.output_interval_s / sc.time_step_s));
   std::vector<double> record, sway, heave, roll;
   std::vector<double> max_wall(tanks.size(), 0.0);
+  std::vector<double> volume_error(tanks.size(), 0.0);  // of the last row written
+  long steps_done = 0;
+  std::string failure;  // the failed step's message, empty if the run completed
+  double failure_time = 0.0;
   const auto start = Clock::now();
   auto last_status = start;
   for (long n = 0; n <= steps; ++n) {
@@ -194,6 +209,7 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
           csv << "," << vessel.tank(k).elevationAt(s, y);
         // Monitored every output row (method.md §3): volume, energy, node quality.
         const TankDiagnostics d = vessel.tankDiagnosticsAfterLoads(k);
+        volume_error[static_cast<std::size_t>(k)] = d.volume_error;
         csv << "," << d.volume_error << "," << d.kinetic_energy_J_m << "," << d.spacing_ratio
             << "," << vessel.tank(k).pumpedVolume();
       }
@@ -222,17 +238,22 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
     }
     if (n < steps) {
       // The pumps' stops and resumptions are decided at the start of the step: reported even
-      // if the step then fails.
+      // if the step then fails. A failed step ends the run, but not its record: the rows up
+      // to it and a summary with the reason are still written.
       try {
         vessel.step();
-      } catch (...) {
+      } catch (const std::exception& e) {
         reportBallastEvents();
-        throw;
+        failure = e.what();
+        failure_time = t;
+        break;
       }
       reportBallastEvents();
+      steps_done = n + 1;
     }
   }
   if (interactive) status << "\n";
+  const double run_end = steps_done * sc.time_step_s;
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   csv.close();
   if (!csv) throw std::runtime_error("error writing '" + csv_path + ".tmp'");
@@ -281,16 +302,17 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
   }
   json << "  \"tanks\": [";
   for (int k = 0; k < vessel.numTanks(); ++k) {
-    const TankDiagnostics d = vessel.tankDiagnostics(k);
+    // The last row's figures: a failed run's state may not solve again.
+    const double verr = volume_error[static_cast<std::size_t>(k)];
     const TankEvents& ev = vessel.tank(k).events();
     out << "tank " << tanks[static_cast<std::size_t>(k)].name << ": max |wall elevation| "
-        << max_wall[static_cast<std::size_t>(k)] << " m, volume error " << d.volume_error
+        << max_wall[static_cast<std::size_t>(k)] << " m, volume error " << verr
         << ", events " << ev.total() << " (roof " << ev.roof_contact << ", recoveries "
         << ev.recoveries << ", ballast limit " << ev.ballast_limit << "), pumped volume "
         << vessel.tank(k).pumpedVolume() << " m^2/m\n";
     json << (k ? ", " : "") << "{\"name\": \"" << tanks[static_cast<std::size_t>(k)].name
          << "\", \"max_wall_elevation_m\": " << max_wall[static_cast<std::size_t>(k)]
-         << ", \"volume_error\": " << d.volume_error << ", \"events\": " << ev.total()
+         << ", \"volume_error\": " << verr << ", \"events\": " << ev.total()
          << ", \"roof_contact\": " << ev.roof_contact << ", \"recoveries\": " << ev.recoveries
          << ", \"first_event_time_s\": " << ev.first_event_time_s
          << ", \"pumped_volume_m2\": " << vessel.tank(k).pumpedVolume()
@@ -298,8 +320,8 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
          << ", \"ballast_limit_events\": " << tankEventsJson(ballast, k) << "}";
   }
   json << "],\n";
-  reportPumps(ballast, out, steps * sc.time_step_s);
-  json << "  \"ballast\": " << pumpsJson(ballast, steps * sc.time_step_s) << ",\n";
+  reportPumps(ballast, out, run_end);
+  json << "  \"ballast\": " << pumpsJson(ballast, run_end) << ",\n";
   if (const CoupledSimulation* c = vessel.coupled()) {
     const CouplingStatistics& st = c->statistics();
     json << "  \"isitimfb\": {\"stages\": " << st.stages
@@ -322,11 +344,17 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
           << " stages used the calm wetted surface for the instantaneous part (the pose changed "
              "the wetted surface's topology)\n";
   }
-  const double rtf = wall > 0 ? sc.duration_s / wall : 0.0;
-  out << "run:       " << steps << " steps of " << sc.time_step_s << " s in " << wall
+  const double rtf = wall > 0 ? run_end / wall : 0.0;
+  out << "run:       " << steps_done << " steps of " << sc.time_step_s << " s in " << wall
       << " s wall time, real-time factor " << rtf << "\n";
-  json << "  \"steps\": " << steps << ",\n  \"wall_time_s\": " << wall
-       << ",\n  \"real_time_factor\": " << rtf << "\n}\n";
+  if (!failure.empty())
+    out << "FAILED:    the step from t = " << failure_time << " s: " << failure << "\n";
+  json << "  \"status\": \"" << (failure.empty() ? "completed" : "failed") << "\",\n";
+  if (!failure.empty())
+    json << "  \"failure\": {\"time_s\": " << failure_time << ", \"message\": \""
+         << jsonEscape(failure) << "\"},\n";
+  json << "  \"simulated_time_s\": " << run_end << ",\n  \"steps\": " << steps_done
+       << ",\n  \"wall_time_s\": " << wall << ",\n  \"real_time_factor\": " << rtf << "\n}\n";
   {
     std::ofstream js(json_path + ".tmp");
     js << json.str();
@@ -335,6 +363,10 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
   commitFile(csv_path + ".tmp", csv_path);
   commitFile(json_path + ".tmp", json_path);
   out << "wrote:     " << csv_path << ", " << json_path << "\n";
+  if (!failure.empty())
+    throw std::runtime_error("step from t = " + formatValue(failure_time) + " s failed: " +
+                             failure + " (" + csv_path + " holds the rows up to it, " +
+                             json_path + " the reason)");
   return 0;
 }
 

@@ -166,6 +166,7 @@ int main(int argc, char** argv) {
     // (outer_flow.stability_check), the wetted surface and the tank meshes.
     try {
       const svs::VesselSimulation sim(scenario);
+      for (const auto& w : sim.warnings()) std::cerr << "warning: " << w << "\n";
       std::cout << args.scenario << ": OK";
       if (sim.outerStability().duration_s > 0)
         std::cout << " (outer flow: free response decays, ratio " << sim.outerStability().ratio

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -342,6 +343,57 @@ TEST(TankFlow, WallPressureForceEqualsMomentumRateNonlinear) {
       A, T, sim.flow().events().total(), 100 * worst_y / peak_y, peak_y, worst_z, peak_z);
   EXPECT_LT(worst_y, 0.01 * peak_y);
   EXPECT_LT(worst_z, 0.05 * peak_z + 1e-3 * weight);
+}
+
+TEST(TankFlow, AStepAboveTheStabilityLimitIsSubSteppedAndMatchesASmallStep) {
+  // A shallow tank (l 0.2 m, fill 0.02 m, 33 markers): the shortest wave the markers carry,
+  // k = π/Δs, oscillates at ω = √(g k tanh kh) ≈ 70 rad/s, and RK4 needs ω dt ≤ 2√2: the
+  // limit is 0.9·2√2/ω ≈ 0.036 s (measured without sub-steps: 0.038 s runs, 0.039 s grows).
+  // A step of 0.06 s (T/40 of the forcing) diverged within 0.3 s before the tank sub-stepped.
+  TankConfig c = rectangularTank(0.2, 0.02, 33);
+  c.height_m = 0.1;
+  const double k = kPi / (0.2 / 32), omega = std::sqrt(kG * k * std::tanh(k * 0.02));
+  PrescribedTankSimulation probe(c, kG, PrescribedMotion());
+  EXPECT_NEAR(probe.flow().stableTimeStep(), 0.9 * 2 * std::sqrt(2.0) / omega, 1e-12);
+  PrescribedMotionConfig pm;
+  pm.sway.push_back({-0.002, 2.43, 0.0});
+  pm.ramp_time_s = 2.43;
+  const auto run = [&](double dt, double t_end, TankEvents* ev) {
+    PrescribedTankSimulation sim(c, kG, PrescribedMotion(pm));
+    const int steps = static_cast<int>(std::lround(t_end / dt));
+    for (int i = 0; i < steps; ++i) sim.step(dt);
+    *ev = sim.flow().events();
+    return sim.state().markers(1, 0) - 0.02;
+  };
+  TankEvents big, small;
+  const double eta_big = run(0.06, 4.8, &big), eta_small = run(0.02, 4.8, &small);
+  std::printf("[ MEASURED ] shallow tank at t = 4.8 s: wall elevation %.6e m (dt 0.06 s, %ld "
+              "split steps), %.6e m (dt 0.02 s)\n",
+              eta_big, big.stability_substeps, eta_small);
+  EXPECT_EQ(big.stability_substeps, 80);  // every step split (into 2)
+  EXPECT_EQ(small.stability_substeps, 0);
+  EXPECT_EQ(big.recoveries, 0);
+  EXPECT_GT(std::abs(eta_small), 1e-5);
+  EXPECT_NEAR(eta_big, eta_small, 0.005 * std::abs(eta_small));
+}
+
+TEST(TankFlow, AFailedAttemptsNonFiniteWallPressureDoesNotFailTheRedoneStep) {
+  // The porous-wall leakage of a stage uses the previous stage's wall pressure. A failed
+  // attempt can leave it non-finite; the redone step (after restore and smoothing) must not
+  // fail on it again. Before, every recovery of the default barge at H 0.2 m, T 2.4 s failed
+  // with "a known boundary value is not finite" and the run stopped at t = 27.5 s (now 31 s).
+  TankConfig c = rectangularTank(1.73, 0.6, 21);
+  c.dissipation = DissipationMode::kMu;
+  c.mu_s_m = 1e-3;
+  PrescribedTankSimulation sim(c, kG, PrescribedMotion());
+  TankFlow::Checkpoint cp = sim.flow().checkpoint();
+  cp.wall_dynamic_pressure.setConstant(std::numeric_limits<double>::quiet_NaN());
+  sim.flow().restore(cp);
+  TankStateRate rate;
+  const TankFrame frame(PlanarMotion(), c.position_B);
+  ASSERT_NO_THROW(sim.flow().evaluate(sim.state(), frame, &rate));
+  EXPECT_TRUE(rate.markers.allFinite());
+  EXPECT_TRUE(rate.phi.allFinite());
 }
 
 TEST(TankFlow, ViolentResonantSloshingIsReportedNotFatal) {

@@ -190,6 +190,32 @@ TEST(RunnerCli, BadScenarioFailsWithExitTwoAndWritesNothing) {
   EXPECT_FALSE(exists(dir + "/out"));
 }
 
+TEST(RunnerCli, AFailedRunKeepsItsRowsAndWritesASummaryWithTheReason) {
+  // A failure that is not a tank's: ISITIMFB capped at one iteration cannot converge at the
+  // first step (a non-recoverable step error). Exit 1, the time series up to the failure
+  // under its real name, and a summary saying why.
+  const std::string dir = tempDir("failed");
+  const std::string cmd = std::string(SVS_VESSEL_SIM) + " run " SVS_SOURCE_DIR
+                          "/config/default.yaml --duration 1 --set coupling.method=isitimfb "
+                          "--set coupling.max_iterations=1 --out " + dir + "/out >/dev/null 2>" +
+                          dir + "/err.txt";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  const std::string err = readFile(dir + "/err.txt");
+  EXPECT_NE(err.find("ISITIMFB did not converge"), std::string::npos) << err;
+  EXPECT_FALSE(exists(dir + "/out/timeseries.csv.tmp"));
+  const std::string csv = readFile(dir + "/out/timeseries.csv");
+  EXPECT_EQ(csv.rfind("t,sway,heave,roll", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2) << csv;  // header + the t = 0 row
+  const std::string json = readFile(dir + "/out/summary.json");
+  EXPECT_NE(json.find("\"status\": \"failed\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"failure\": {\"time_s\": 0, \"message\": \"ISITIMFB did not converge"),
+            std::string::npos)
+      << json;
+  EXPECT_NE(json.find("\"simulated_time_s\": 0,"), std::string::npos) << json;
+}
+
 TEST(RunnerCli, HydroTableWritesTheCoefficientsAndRefusesBadInput) {
   const std::string dir = tempDir("hydro");
   // Bad periods and a scenario without the outer flow: exit 2, every error, nothing written.
@@ -543,7 +569,7 @@ control:
         "control.ballast.1.stop: value 2 is outside the allowed range (5, 1000000] s",
         "control.ballast.2.flow: is required",
         "control.transfer.0.to: value 'stbd' is not a tank name; valid names: port | starboard",
-        "control.transfer.0.flow: value -0.01 is outside the allowed range [0, 1000] m^2/s",
+        "control.transfer.0.flow: value -0.01 is outside the allowed range [0, 0.",
         "control.transfer.1.to: value 'port' is the same tank as control.transfer.1.from",
         "control.transfer.1.ramp: value 0 is outside the allowed range (0, 10000] s"};
     for (const char* msg : expected)
@@ -588,7 +614,9 @@ TEST(RunnerCli, BallastTransferStopsBeforeTheHeeledTankDriesAtAWall) {
             std::string::npos)
       << log;
   const std::string summary = readFile(dir + "/out/summary.json");
-  EXPECT_NE(summary.find("\"ballast_limit\": 2"), std::string::npos) << summary;
+  // One stop (two with the limit from the state alone, before it counted the coming step's
+  // volume).
+  EXPECT_NE(summary.find("\"ballast_limit\": 1"), std::string::npos) << summary;
   // A sweep of the same case passes the case's ballast reports on (its progress it drops).
   const std::string sweep =
       std::string(SVS_VESSEL_SIM) + " sweep " SVS_SOURCE_DIR

@@ -281,6 +281,51 @@ TEST(VesselSimulation, APumpCommandIntoATankLimitIsRefusedWithAnEvent) {
   EXPECT_EQ(sim.appliedPumpFlow(0), 0.0);
 }
 
+// The whole command range, filling and emptying at its ends, in the free-floating default
+// scenario: the flow is refused before the step that would carry the liquid past a limit
+// (the step's volume counts), so the tank never overfills or runs dry and no step fails.
+// Before, a command of 10 m^2/s (inside the old fixed range of ±1000) pumped 1.0 m^2/m into
+// 0.69 m^2/m of free space and the free surface diverged; ±1000 failed the first step.
+TEST(VesselSimulation, PumpCommandsAtTheEndsOfTheRangeNeverFailAStepOrPassALimit) {
+  const double range = 0.541;  // 0.1 l sqrt(g H) = 0.5418 m^2/s, rounded down to 3 digits
+  for (const double sign : {1.0, -1.0}) {
+    VesselSimulation sim(shipped("default"));
+    EXPECT_NEAR(sim.maxPumpFlow(0), range, 1e-12);
+    try {
+      sim.commandPump(0, sign * 1.01 * range);
+      FAIL() << "expected invalid_argument";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("outside the allowed range [-0.541, 0.541]"),
+                std::string::npos)
+          << e.what();
+    }
+    sim.commandPump(0, sign * range);
+    const TankConfig& c = sim.tankConfig(0);
+    double top = 0, bottom = c.height_m;
+    for (int i = 0; i < 80; ++i) {
+      ASSERT_NO_THROW(sim.step()) << "step " << i;
+      const TankState& st = sim.tankState(0);
+      top = std::max({top, st.markers(1, 0), st.markers(1, st.markers.cols() - 1)});
+      bottom = std::min({bottom, st.markers(1, 0), st.markers(1, st.markers.cols() - 1)});
+    }
+    const double depth = c.fill_depth_m + sim.tank(0).pumpedVolume() / c.breadth_m;
+    std::printf("[ MEASURED ] command %+.4g m^2/s for 4 s: refused at t = %.2f s, calm depth "
+                "%.4f m, contacts within [%.4f, %.4f] m of the 1 m wall\n",
+                sign * range, sim.ballastEvents().empty() ? -1.0 : sim.ballastEvents()[0].time_s,
+                depth, bottom, top);
+    ASSERT_EQ(sim.ballastEvents().size(), 1u);
+    EXPECT_EQ(sim.ballastEvents()[0].limit, sign > 0 ? "full" : "empty");
+    EXPECT_EQ(sim.tank(0).events().recoveries, 0);
+    EXPECT_LT(top, 0.98 * c.height_m);
+    EXPECT_GT(bottom, 0.02 * c.height_m);
+    // Stopped within one step's volume of the limit the depth is compared against.
+    const double step_rise = range * sim.scenario().time_step_s / c.breadth_m;
+    if (sign > 0) {
+      EXPECT_GT(depth, 0.98 * c.height_m - 2 * step_rise - 0.05);
+    }
+  }
+}
+
 // Checkpoint / restore / reset with pumps active: a schedule, a held command suspending it at
 // the checkpoint, its release and a limit stop after it: the restored run repeats the
 // uninterrupted one exactly (states, pumped volumes, flows, events), reset() the first run.

@@ -137,6 +137,7 @@ class VesselSimNode {
   std::atomic<bool> pause_requested_{false};
   std::vector<std::unique_ptr<LatestValueBuffer<double>>> pending_pump_flows_;
   std::vector<std::string> tank_names_;  // set once, read by callbacks
+  std::vector<double> max_pump_flows_;   // each tank's pump range [m^2/s per m], the same
   std::mutex sea_state_mutex_;           // guards accepted_sea_state_ (read by callbacks)
   svs::SeaStateConfig accepted_sea_state_;
 

@@ -215,9 +215,17 @@ void CoupledSimulation::step(double dt) {
         tanks_[k].recover(&tank_states_[k], t_, dissipate);
     };
   for (auto& f : flows_) f.second->beginStep(t0, dt);
+  // Within every tank's explicit stability limit (apparent gravity from the last vertical
+  // acceleration, roll neglected): equal sub-steps of the whole coupled step, and those split
+  // again on a recovery.
+  int base = 1;
+  const double gravity_scale = 1.0 + std::abs(a_[1]) / g_;
+  for (std::size_t k = 0; k < tanks_.size(); ++k)
+    base = std::max(base, tanks_[k].stabilitySubsteps(dt, tank_states_[k], gravity_scale));
   stepWithRecovery(
       [&](int sub) {
-        for (int i = 0; i < sub; ++i) tryStep(dt / sub);
+        const int n = sub * base;
+        for (int i = 0; i < n; ++i) tryStep(dt / n);
       },
       [&] {
         q_ = q0;

@@ -243,6 +243,9 @@ void TankFlowImpl::evaluate(const TankState& st, const TankFrame& frame, TankSta
 
   // Porous-wall leakage q_d = (μ/ρ)(p_d − p̄_d) from the last stage's p_d (lagged one stage,
   // docs/tank_flow.md §Dissipation); the mean uses this geometry's weights, so ∫ q_d dS = 0.
+  // A failed attempt may have left a non-finite p_d behind (its last stage's pressure): the
+  // redone step starts without leakage for one stage rather than fail on it again.
+  if (mu > 0.0 && !p_d.allFinite()) p_d.setZero();
   if (mu > 0.0) {
     double area = 0.0, mean = 0.0;
     for (int s : seg.walls)

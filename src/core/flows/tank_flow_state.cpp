@@ -39,27 +39,28 @@ void TankFlow::evaluate(const TankState& state, const TankFrame& frame, TankStat
 }
 TankLoads TankFlow::loads(const TankFrame& frame) { return impl_->loads(frame); }
 
-double TankFlow::setInflow(double q_m2_s) {
+double TankFlow::setInflow(double q_m2_s, double dt) {
   const double depth = (impl_->initial_volume + impl_->pumped_volume_m2) / impl_->cfg.breadth_m;
-  return applyInflow(q_m2_s, depth, depth);
+  return applyInflow(q_m2_s, depth, depth, dt);
 }
 
-double TankFlow::setInflow(double q_m2_s, const TankState& state) {
+double TankFlow::setInflow(double q_m2_s, const TankState& state, double dt) {
   const double depth = (impl_->initial_volume + impl_->pumped_volume_m2) / impl_->cfg.breadth_m;
   const Eigen::Index n = state.markers.cols();
   const double za = state.markers(1, 0), zb = state.markers(1, n - 1);
-  return applyInflow(q_m2_s, std::min({depth, za, zb}), std::max({depth, za, zb}));
+  return applyInflow(q_m2_s, std::min({depth, za, zb}), std::max({depth, za, zb}), dt);
 }
 
-double TankFlow::applyInflow(double q_m2_s, double lowest, double highest) {
-  // Overfill / empty limits: no inflow once the liquid (calm-equivalent depth, and with a
-  // state its contact points) is within 2 % of the wall height of the top (or bottom) of the
-  // vertical side walls.
+double TankFlow::applyInflow(double q_m2_s, double lowest, double highest, double dt) {
+  // Overfill / empty limits: no inflow if the liquid (calm-equivalent depth, and with a state
+  // its contact points), raised by the step's volume over the breadth, would end within 2 % of
+  // the wall height of the top (or bottom) of the vertical side walls.
   TankFlowImpl& m = *impl_;
   const double lo = m.cfg.sideWallBottom(), hi = m.cfg.sideWallTop();
   const double margin = 0.02 * (hi - lo);
   double q = q_m2_s;
-  if ((q > 0 && highest >= hi - margin) || (q < 0 && lowest <= lo + margin)) {
+  const double rise = std::isfinite(q) ? q * std::max(dt, 0.0) / m.cfg.breadth_m : 0.0;
+  if ((q > 0 && highest + rise >= hi - margin) || (q < 0 && lowest + rise <= lo + margin)) {
     if (!m.ballast_limited) ++m.events.ballast_limit;
     m.ballast_limited = true;
     q = 0.0;
@@ -75,6 +76,28 @@ double TankFlow::pumpedVolume() const { return impl_->pumped_volume_m2; }
 Eigen::Vector3d TankFlow::loadsAt(const TankFrame& frame) { return impl_->loadsAt(frame); }
 void TankFlow::commitAcceleration(const TankFrame& frame, const Eigen::Vector3d& a) {
   impl_->commitAcceleration(frame, a);
+}
+
+double TankFlow::stableTimeStep(const TankState& s, double gravity_scale) const {
+  const TankFlowImpl& m = *impl_;
+  const double even = m.cfg.breadth_m / (m.n_fs - 1);
+  double ds = even;
+  for (Eigen::Index i = 1; i < s.markers.cols(); ++i)
+    ds = std::min(ds, (s.markers.col(i) - s.markers.col(i - 1)).norm());
+  ds = std::max(ds, 0.25 * even);
+  const double k = 3.14159265358979323846 / ds;
+  const double depth = std::max(m.cfg.fill_depth_m, ds);
+  const double omega = std::sqrt(std::max(gravity_scale, 0.1) * m.g * k * std::tanh(k * depth));
+  return 0.9 * 2.0 * std::sqrt(2.0) / omega;
+}
+
+double TankFlow::stableTimeStep() const { return stableTimeStep(calmState()); }
+
+int TankFlow::stabilitySubsteps(double dt, const TankState& s, double gravity_scale) {
+  const double limit = stableTimeStep(s, gravity_scale);
+  const int n = static_cast<int>(std::min(1024.0, std::ceil(dt / limit * (1.0 - 1e-12))));
+  if (n > 1) ++impl_->events.stability_substeps;
+  return std::max(1, n);
 }
 
 TankState TankFlow::initialState(const std::function<double(double)>& eta,
@@ -535,9 +558,13 @@ void PrescribedTankSimulation::step(double dt) {
   const TankState start = state_;
   const double t0 = t_;
   const long steps0 = steps_;
+  // Within the tank's explicit stability limit: split into equal sub-steps (and those again
+  // on a recovery).
+  const int base = flow_.stabilitySubsteps(dt, state_);
   stepWithRecovery(
       [&](int sub) {
-        for (int i = 0; i < sub; ++i) tryStep(dt / sub);
+        const int n = sub * base;
+        for (int i = 0; i < n; ++i) tryStep(dt / n);
       },
       [&] {
         state_ = start;

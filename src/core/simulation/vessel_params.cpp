@@ -153,20 +153,21 @@ int loadTankName(ParamSource& p, const std::string& key, const std::vector<TankC
   return -1;
 }
 
-// flow, start, stop, ramp of a pump entry; the flow's range is [flow_lo, 1e3] m²/s.
-PumpSchedule loadSchedule(ParamSource& p, const std::string& k, double flow_lo,
+// flow, start, stop, ramp of a pump entry; the flow's range is [flow_lo, flow_hi] m²/s.
+PumpSchedule loadSchedule(ParamSource& p, const std::string& k, double flow_lo, double flow_hi,
                           ConfigErrors& errors) {
   PumpSchedule s;
   if (!p.has(k + ".flow"))
     errors.add(k + ".flow", "is required: the pump flow per unit length [m^2/s], range [" +
-                                formatValue(flow_lo) + ", 1000]");
+                                formatValue(flow_lo) + ", " + formatValue(flow_hi) + "]");
   s.flow_m2_s = p.getDouble(k + ".flow", 0.0);
   s.start_s = p.getDouble(k + ".start", s.start_s);
   if (!p.has(k + ".stop"))
     errors.add(k + ".stop", "is required: the time the pump switches off [s], range (start, 1e6]");
   s.stop_s = p.getDouble(k + ".stop", s.start_s + 1.0);
   s.ramp_s = p.getDouble(k + ".ramp", s.ramp_s);
-  errors.requireInRange(k + ".flow", s.flow_m2_s, flow_lo, 1e3, "m^2/s");
+  errors.requireInRange(k + ".flow", s.flow_m2_s, flow_lo, flow_hi,
+                        "m^2/s (0.1 breadth sqrt(g height) of the tank)");
   errors.requireInRange(k + ".start", s.start_s, 0.0, 1e6, "s");
   if (p.has(k + ".stop"))
     errors.requireAboveAtMost(k + ".stop", s.stop_s, std::isfinite(s.start_s) ? s.start_s : 0.0,
@@ -175,13 +176,19 @@ PumpSchedule loadSchedule(ParamSource& p, const std::string& k, double flow_lo,
   return s;
 }
 
-void loadPumps(ParamSource& p, VesselScenario* s, ConfigErrors& errors) {
+void loadPumps(ParamSource& p, double g, VesselScenario* s, ConfigErrors& errors) {
+  // Each pump's range is its tank's (TankConfig::maxPumpFlow), a transfer's the smaller of
+  // its two tanks'; 1e3 if a tank name is bad (reported on its own).
+  const auto range = [&](int tank) {
+    return tank >= 0 ? s->tanks[static_cast<std::size_t>(tank)].maxPumpFlow(g) : 1e3;
+  };
   const int nb = p.listSize("control.ballast");
   for (int i = 0; i < nb; ++i) {
     const std::string k = "control.ballast." + std::to_string(i);
     BallastPump b;
     b.tank_index = loadTankName(p, k + ".tank", s->tanks, &b.tank, errors);
-    b.schedule = loadSchedule(p, k, -1e3, errors);
+    const double hi = range(b.tank_index);
+    b.schedule = loadSchedule(p, k, -hi, hi, errors);
     s->ballast.push_back(b);
   }
   const int nt = p.listSize("control.transfer");
@@ -193,7 +200,7 @@ void loadPumps(ParamSource& p, VesselScenario* s, ConfigErrors& errors) {
     if (t.from_index >= 0 && t.from_index == t.to_index)
       errors.add(k + ".to", "value '" + t.to + "' is the same tank as " + k +
                                 ".from; a transfer needs two different tanks");
-    t.schedule = loadSchedule(p, k, 0.0, errors);
+    t.schedule = loadSchedule(p, k, 0.0, std::min(range(t.from_index), range(t.to_index)), errors);
     s->transfers.push_back(t);
   }
 }
@@ -343,7 +350,7 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
         errors.add("tanks." + std::to_string(i) + ".name",
                    "value '" + s.tanks[i].name + "' is used by tanks." + std::to_string(j) +
                        " already; names must be unique");
-  loadPumps(p, &s, errors);
+  loadPumps(p, g, &s, errors);
   if (s.outer_flow_enabled && has_hull && b.motion == BodyMotionMode::kFree && errors.empty()) {
     // A floating section must be in equilibrium at its draught: dry mass + liquid = ρ∇.
     UprightHydrostatics up;

@@ -28,6 +28,31 @@ VesselSimulation::VesselSimulation(const ScenarioConfig& scenario) : scenario_(s
 
 VesselSimulation::~VesselSimulation() = default;
 
+std::vector<std::string> VesselSimulation::warnings() const {
+  std::vector<std::string> out;
+  const double dt = scenario_.time_step_s;
+  for (int k = 0; k < numTanks(); ++k) {
+    const TankConfig& c = tankConfig(k);
+    const TankFlow& flow = coupled_ ? coupled_->tank(k)
+                                    : prescribed_[static_cast<std::size_t>(k)]->flow();
+    // Rounded down to 3 significant digits: the advice stays true as printed.
+    const double raw = flow.stableTimeStep();
+    const double scale = std::pow(10.0, std::floor(std::log10(raw)) - 2);
+    const double limit = std::floor(raw / scale) * scale;
+    if (dt <= raw) continue;
+    out.push_back("tanks." + std::to_string(k) + " ('" + c.name + "'): simulation.time_step " +
+                  formatValue(dt) + " s is above the tank's explicit stability limit " +
+                  formatValue(limit) + " s (" + std::to_string(c.numerics.free_surface_nodes) +
+                  " free-surface markers over " + formatValue(c.breadth_m) +
+                  " m), so every step is split into at least " +
+                  std::to_string(static_cast<int>(std::ceil(dt / raw))) +
+                  " sub-steps; to avoid that, set simulation.time_step <= " + formatValue(limit) +
+                  " s or fewer markers (tanks." + std::to_string(k) +
+                  ".numerics.free_surface_nodes: the limit grows as their spacing's square root)");
+  }
+  return out;
+}
+
 void VesselSimulation::build() {
   const VesselScenario& v = scenario_.vessel;
   waves_ = IncidentWaveField(scenario_.waves, 0.0);
@@ -154,18 +179,24 @@ void VesselSimulation::setBodyControlWrench(const Eigen::Vector3d& w) {
 }
 
 double VesselSimulation::setInflow(int k, double flow) {
-  const double got = tank(k).setInflow(flow, tankState(k));
+  const double got = tank(k).setInflow(flow, tankState(k), scenario_.time_step_s);
   inflow_[static_cast<std::size_t>(k)] = got;
   return got;
 }
 
 void VesselSimulation::commandPump(int k, double flow) {
-  const std::string& name = tankConfig(k).name;
-  if (!std::isfinite(flow) || std::abs(flow) > 1e3)
-    throw std::invalid_argument("pump command of tank '" + name + "': value " +
-                                formatValue(flow) +
-                                " m^2/s is outside the allowed range [-1000, 1000]");
+  const TankConfig& c = tankConfig(k);
+  const double range = maxPumpFlow(k);
+  if (!std::isfinite(flow) || std::abs(flow) > range)
+    throw std::invalid_argument("pump command of tank '" + c.name + "': value " +
+                                formatValue(flow) + " m^2/s is outside the allowed range [" +
+                                formatValue(-range) + ", " + formatValue(range) +
+                                "] (0.1 breadth sqrt(g height) of the tank)");
   ballast_.command(k, flow);
+}
+
+double VesselSimulation::maxPumpFlow(int k) const {
+  return tankConfig(k).maxPumpFlow(scenario_.gravity_m_s2);
 }
 
 void VesselSimulation::releasePump(int k) {

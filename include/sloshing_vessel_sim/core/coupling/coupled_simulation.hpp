@@ -99,6 +99,7 @@ class CoupledSimulation {
   const Eigen::Vector3d& acceleration() const { return a_; }
   int numTanks() const { return static_cast<int>(tanks_.size()); }
   TankFlow& tank(int k) { return tanks_[static_cast<std::size_t>(k)]; }
+  const TankFlow& tank(int k) const { return tanks_[static_cast<std::size_t>(k)]; }
   const TankState& tankState(int k) const { return tank_states_[static_cast<std::size_t>(k)]; }
   const CouplingStatistics& statistics() const { return stats_; }
 

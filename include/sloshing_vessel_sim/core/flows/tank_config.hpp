@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,15 @@ struct TankConfig {
   /// surface meets the vertical side walls, so the upper chamfers are dry).
   double calmLiquidArea() const {
     return breadth_m * fill_depth_m - lower_chamfer.width_m * lower_chamfer.height_m;
+  }
+  /// The pump-flow range of this tank, |Q| ≤ 0.1 · l · √(g H) [m²/s per m] rounded down to 3
+  /// significant digits: the liquid rises at most at a tenth of the long-wave speed over the
+  /// tank height (inflow Froude number 0.1), so the pumped inflow stays a slow perturbation of
+  /// the sloshing flow; the default tank (1.73 m × 1 m, 0.541 m²/s) fills from empty in 3.2 s.
+  double maxPumpFlow(double gravity_m_s2) const {
+    const double q = 0.1 * breadth_m * std::sqrt(gravity_m_s2 * height_m);
+    const double unit = std::pow(10.0, std::floor(std::log10(q)) - 2);
+    return std::floor(q / unit) * unit;
   }
   double sideWallBottom() const { return lower_chamfer.present() ? lower_chamfer.height_m : 0.0; }
   double sideWallTop() const {

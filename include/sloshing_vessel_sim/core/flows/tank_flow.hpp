@@ -94,6 +94,9 @@ struct TankEvents {
   int breaking_dissipation = 0;    ///< recoveries that also removed energy (breaking model)
   int ballast_limit = 0;           ///< a pump flow was refused: the tank is full or empty
   double first_event_time_s = -1;  ///< time of the first event of any kind, −1 if none
+  /// Steps split into sub-steps because they exceeded stableTimeStep() (numerics, not an
+  /// event of the flow: not in total()).
+  long stability_substeps = 0;
   int total() const {
     return roof_contact + wall_crossing + steep_crest + overturning + stage_clip + recoveries +
            ballast_limit;
@@ -113,6 +116,18 @@ class TankFlow {
   const TankConfig& config() const;
   int numMarkers() const;
   double dissipationMu() const;  ///< μ actually used [s/m]
+
+  /// The explicit stability limit of the classical RK4 step for this free surface [s]: the
+  /// highest wave the markers carry, k = π/Δs with Δs the smallest marker spacing (not below a
+  /// quarter of the even spacing l/(N−1)), oscillates at ω = sqrt(g' k tanh(k h)); RK4 is
+  /// stable on the imaginary axis for ω dt ≤ 2√2, and the limit keeps 10 % below that
+  /// (docs/tank_flow.md §Time step). g' = gravity_scale · g is the apparent gravity.
+  double stableTimeStep(const TankState& state, double gravity_scale = 1.0) const;
+  /// The same for the calm, evenly spaced surface.
+  double stableTimeStep() const;
+  /// Sub-steps needed to advance dt [s] within stableTimeStep(state, gravity_scale); counts a
+  /// split step in TankEvents::stability_substeps.
+  int stabilitySubsteps(double dt_s, const TankState& state, double gravity_scale = 1.0);
 
   /// Calm liquid at rest (markers evenly spaced on z = h, Φ = 0).
   TankState calmState() const;
@@ -146,15 +161,17 @@ class TankFlow {
   TankDiagnostics diagnostics(const TankState& state, const TankFrame& frame) const;
 
   /// Ballast pump: volumetric flow Q into the tank per unit length [m²/s] (< 0 pumps out),
-  /// entering uniformly through the bottom as Neumann inflow, from the next stage on. Refused
-  /// (set to 0, counted in TankEvents::ballast_limit) when the calm-equivalent depth is within
-  /// 2 % of the side-wall top (filling) or bottom (emptying). Returns the flow applied.
-  double setInflow(double q_m2_s);
-  /// The same, and refused also when the liquid at a wall of `state` is that close: the lower
-  /// contact point within 2 % of the side-wall bottom (emptying) or the higher within 2 % of
-  /// its top (filling). A heeled or sloshing tank dries at one wall long before its
-  /// calm-equivalent depth reaches the limit, and a dry bottom is beyond this model.
-  double setInflow(double q_m2_s, const TankState& state);
+  /// entering uniformly through the bottom as Neumann inflow, from the next stage on, for a
+  /// step of dt [s]. Refused (set to 0, counted in TankEvents::ballast_limit) when the
+  /// calm-equivalent depth, raised by the step's volume Q·dt over the breadth, would come
+  /// within 2 % of the side-wall top (filling) or bottom (emptying). Returns the flow applied.
+  double setInflow(double q_m2_s, double dt_s = 0.0);
+  /// The same, and refused also when the liquid at a wall of `state`, raised by the same
+  /// Q·dt/l, would come that close: the lower contact point to the side-wall bottom
+  /// (emptying) or the higher to its top (filling). A heeled or sloshing tank dries at one wall
+  /// long before its calm-equivalent depth reaches the limit, and a dry bottom is beyond this
+  /// model. So no flow, however large, can carry the liquid past a limit within the step.
+  double setInflow(double q_m2_s, const TankState& state, double dt_s = 0.0);
   /// Adds Q·dt to the pumped volume after a step of dt [s] (exact for Q constant in the step).
   void accountInflow(double dt_s);
   /// Volume delivered by the pump since the reference volume was set [m²].
@@ -193,7 +210,7 @@ class TankFlow {
   void restore(const Checkpoint& c);
 
  private:
-  double applyInflow(double q_m2_s, double lowest_m, double highest_m);
+  double applyInflow(double q_m2_s, double lowest_m, double highest_m, double dt_s);
   void regridSpline(TankState* state) const;
   std::unique_ptr<TankFlowImpl> impl_;
 };
@@ -212,6 +229,7 @@ class PrescribedTankSimulation {
   double time() const { return t_; }
   const TankState& state() const { return state_; }
   TankFlow& flow() { return flow_; }
+  const TankFlow& flow() const { return flow_; }
   /// Loads and diagnostics at the current state and time (one extra BEM stage).
   TankLoads loads();
   TankDiagnostics diagnostics();

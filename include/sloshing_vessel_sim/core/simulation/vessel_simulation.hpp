@@ -39,6 +39,10 @@ class VesselSimulation {
   VesselSimulation& operator=(const VesselSimulation&) = delete;
 
   const ScenarioConfig& scenario() const { return scenario_; }
+  /// What the user should know before running, one sentence each: a tank whose explicit
+  /// stability limit (TankFlow::stableTimeStep) is below simulation.time_step is advanced in
+  /// sub-steps, slower than it need be; the sentence names the limit and the two ways out.
+  std::vector<std::string> warnings() const;
   bool freeMotion() const { return coupled_ != nullptr; }
 
   /// One step of scenario().time_step_s. Before it the ballast control sets the tanks'
@@ -73,8 +77,11 @@ class VesselSimulation {
   /// "command (tank 'NAME')" is recorded; the command's pump stays stopped (no new event for
   /// another value refused, after a release too) until a command runs again (a resumed event).
   /// @throws std::out_of_range for a bad k, std::invalid_argument for a flow that is not
-  ///         finite or outside [-1e3, 1e3] m²/s (nothing changes).
+  ///         finite or outside ±maxPumpFlow(k) (nothing changes).
   void commandPump(int k, double flow_m2_s);
+  /// Tank k's pump-flow range [m²/s per m]: TankConfig::maxPumpFlow (0.1 l √(g H)).
+  /// @throws std::out_of_range for a bad k.
+  double maxPumpFlow(int k) const;
   /// Releases tank k's command: from the next step on its schedules run again (and without
   /// any its inflow is 0). @throws std::out_of_range for a bad k.
   void releasePump(int k);
