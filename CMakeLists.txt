@@ -60,6 +60,7 @@ add_library(svs_core
   src/core/flows/exact_outer_flow.cpp
   src/core/flows/linear_sloshing.cpp
   src/core/flows/outer_flow.cpp
+  src/core/flows/reduced_tank_model.cpp
   src/core/flows/tank_config.cpp
   src/core/flows/tank_flow.cpp
   src/core/flows/tank_flow_state.cpp
@@ -153,6 +154,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_linear_sloshing.cpp
     test/core/test_outer_flow.cpp
     test/core/test_record_statistics.cpp
+    test/core/test_reduced_tank_model.cpp
     test/core/test_sea_state.cpp
     test/core/test_tank_flow.cpp
     test/core/test_transient_green_function.cpp

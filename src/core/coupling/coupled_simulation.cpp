@@ -180,6 +180,16 @@ void CoupledSimulation::tryStep(double dt) {
       st = &stage;
     }
     evaluate(t_ + c[s] * dt, q, v, *st, &k_[s]);
+    if (s == 0) {
+      // The step's start must hold a physical solution (the first stage solved it: no extra
+      // solve), else the step fails like a BEM failure and is redone after a recovery.
+      PlanarMotion m0;
+      m0.q = q_;
+      m0.v = v_;
+      for (std::size_t k = 0; k < tanks_.size(); ++k)
+        tanks_[k].checkKineticEnergy(tank_states_[k], TankFrame(m0, tanks_[k].config().position_B),
+                                     t_);
+    }
   }
   q_ += dt / 6.0 * (k_[0].dq + 2 * k_[1].dq + 2 * k_[2].dq + k_[3].dq);
   v_ += dt / 6.0 * (k_[0].dv + 2 * k_[1].dv + 2 * k_[2].dv + k_[3].dv);
@@ -215,6 +225,8 @@ void CoupledSimulation::step(double dt) {
         tanks_[k].recover(&tank_states_[k], t_, dissipate);
     };
   for (auto& f : flows_) f.second->beginStep(t0, dt);
+  std::vector<Eigen::VectorXd> p_d0;  // put back before a redone attempt
+  for (const TankFlow& tk : tanks_) p_d0.push_back(tk.wallDynamicPressure());
   // Within every tank's explicit stability limit (apparent gravity from the last vertical
   // acceleration, roll neglected): equal sub-steps of the whole coupled step, and those split
   // again on a recovery.
@@ -231,6 +243,7 @@ void CoupledSimulation::step(double dt) {
         q_ = q0;
         v_ = v0;
         tank_states_ = s0;
+        for (std::size_t k = 0; k < tanks_.size(); ++k) tanks_[k].setWallDynamicPressure(p_d0[k]);
         t_ = t0;
         steps_ = n0;
       },

@@ -3,6 +3,8 @@
 // motion RK4 driver.
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
@@ -30,6 +32,7 @@ TankFlow::~TankFlow() = default;
 const TankConfig& TankFlow::config() const { return impl_->cfg; }
 int TankFlow::numMarkers() const { return impl_->n_fs; }
 double TankFlow::dissipationMu() const { return impl_->mu; }
+double TankFlow::gravity() const { return impl_->g; }
 const TankEvents& TankFlow::events() const { return impl_->events; }
 const Eigen::VectorXd& TankFlow::wallPressure() const { return impl_->pressure; }
 const Eigen::Matrix2Xd& TankFlow::wallNodes() const { return impl_->x_wall; }
@@ -180,6 +183,22 @@ TankDiagnostics TankFlow::diagnostics(const TankState& s, const TankFrame& frame
   }
   d.spacing_ratio = smax / smin;
   return d;
+}
+
+void TankFlow::checkKineticEnergy(const TankState& s, const TankFrame& frame, double t) const {
+  const TankFlowImpl& m = *impl_;
+  const double mass = m.cfg.liquid_density * (m.initial_volume + m.pumped_volume_m2);
+  const double ke = diagnostics(s, frame).kinetic_energy_J_m;
+  const double rigid = 0.5 * mass * frame.velocity(Eigen::Vector2d::Zero()).squaredNorm();
+  const double limit = 2.0 * mass * m.g * m.cfg.height_m;
+  if (!(ke - rigid <= limit)) {
+    std::ostringstream msg;
+    msg << std::setprecision(4) << "tank '" << m.cfg.name
+        << "': the liquid's kinetic energy relative to the tank, " << ke - rigid
+        << " J/m, is above twice its weight times the tank height (" << limit
+        << " J/m) at t = " << t << " s: not a physical solution";
+    throw std::runtime_error(msg.str());
+  }
 }
 
 void TankFlow::setReferenceVolume(const TankState& s) {
@@ -475,6 +494,14 @@ TankFlow::Checkpoint TankFlow::checkpoint() const {
   return c;
 }
 
+const Eigen::VectorXd& TankFlow::wallDynamicPressure() const { return impl_->p_d; }
+void TankFlow::setWallDynamicPressure(const Eigen::VectorXd& p_d) {
+  if (p_d.size() != impl_->p_d.size())
+    throw std::invalid_argument("wall dynamic pressure of a different tank mesh");
+  impl_->p_d = p_d;
+}
+void TankFlow::resetWallDynamicPressure() { impl_->p_d.setZero(); }
+
 void TankFlow::restore(const Checkpoint& c) {
   TankFlowImpl& m = *impl_;
   if (c.wall_dynamic_pressure.size() != m.p_d.size())
@@ -556,6 +583,7 @@ void PrescribedTankSimulation::step(double dt) {
   // A failed step (violent flow beyond potential theory) is redone from its start after a
   // recovery smoothing, with sub-steps: fast wall jets need a smaller step.
   const TankState start = state_;
+  const Eigen::VectorXd p_d0 = flow_.wallDynamicPressure();
   const double t0 = t_;
   const long steps0 = steps_;
   // Within the tank's explicit stability limit: split into equal sub-steps (and those again
@@ -568,6 +596,7 @@ void PrescribedTankSimulation::step(double dt) {
       },
       [&] {
         state_ = start;
+        flow_.setWallDynamicPressure(p_d0);
         t_ = t0;
         steps_ = steps0;
       },
@@ -589,6 +618,7 @@ void PrescribedTankSimulation::tryStep(double dt) {
     }
     const TankFrame frame = frameAt(t_ + c[k] * dt);
     flow_.evaluate(*s, frame, &k_[k]);
+    if (k == 0) flow_.checkKineticEnergy(state_, frame, t_);  // the step's start is physical
     if (porous) flow_.loads(frame);  // wall p_d for the next stage's leakage
   }
   state_.markers +=

@@ -116,6 +116,7 @@ class TankFlow {
   const TankConfig& config() const;
   int numMarkers() const;
   double dissipationMu() const;  ///< μ actually used [s/m]
+  double gravity() const;        ///< g [m/s²]
 
   /// The explicit stability limit of the classical RK4 step for this free surface [s]: the
   /// highest wave the markers carry, k = π/Δs with Δs the smallest marker spacing (not below a
@@ -183,6 +184,13 @@ class TankFlow {
   /// Redistributes markers evenly in arc length along the free-surface spline, Φ with it.
   void regrid(TankState* state) const;
 
+  /// Throws std::runtime_error (naming the tank and time t) if the last evaluate()'s liquid
+  /// moves relative to the tank with a kinetic energy above twice its weight times the tank
+  /// height, ½ρ∮ΦΦ_n − ½ m |V_e(0)|² > 2 m g H: no sloshing can hold that much (the liquid
+  /// falling the whole height holds m g H), so the BEM solution has stopped being physical even
+  /// though it solved; the drivers treat it as a failed step.
+  void checkKineticEnergy(const TankState& state, const TankFrame& frame, double t_s) const;
+
   /// Checks and repairs `state` after a step (walls, roof, order, steepness), counting events
   /// at time t [s]. Returns true if anything was repaired.
   bool enforceConstraints(TankState* state, double t_s);
@@ -208,6 +216,12 @@ class TankFlow {
   };
   Checkpoint checkpoint() const;
   void restore(const Checkpoint& c);
+  /// The wall dynamic pressure the next stage's porous leakage uses (part of the checkpoint):
+  /// a driver puts it back before it redoes a failed step, so the attempt starts as the first
+  /// one did; `reset` (zeros) starts a surface without history (no leakage for one stage).
+  const Eigen::VectorXd& wallDynamicPressure() const;
+  void setWallDynamicPressure(const Eigen::VectorXd& p_d);
+  void resetWallDynamicPressure();
 
  private:
   double applyInflow(double q_m2_s, double lowest_m, double highest_m, double dt_s);

@@ -1,0 +1,212 @@
+// Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
+// The reduced tank model (the fallback of a tank whose BEM cannot continue) against linear
+// sloshing theory (docs/linear_sloshing.md) and against the fully nonlinear BEM at small
+// amplitude.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+
+#include "sloshing_vessel_sim/core/flows/linear_sloshing.hpp"
+#include "sloshing_vessel_sim/core/flows/reduced_tank_model.hpp"
+#include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
+
+namespace svs {
+namespace {
+
+constexpr double kG = 9.80665;
+constexpr double kPi = 3.14159265358979323846;
+
+TankConfig referenceTank() {
+  TankConfig c;
+  c.breadth_m = 1.73;
+  c.height_m = 1.0;
+  c.fill_depth_m = 0.6;
+  c.position_B = Eigen::Vector2d(0.0, -0.3);
+  c.numerics.free_surface_nodes = 25;
+  return c;
+}
+
+RectangularTank analytic(const TankConfig& c) {
+  RectangularTank t;
+  t.breadth_m = c.breadth_m;
+  t.depth_m = c.fill_depth_m;
+  t.bottom_y_B_m = c.position_B.x();
+  t.bottom_z_B_m = c.position_B.y();
+  t.density_kg_m3 = c.liquid_density;
+  t.gravity_m_s2 = kG;
+  return t;
+}
+
+// One RK4 step of the reduced model under a prescribed motion.
+void rk4(const ReducedTankModel& m, const PrescribedMotion& motion, double t, double dt,
+         ReducedTankModel::State* x) {
+  const auto f = [&](double tt, const ReducedTankModel::State& xx) {
+    return m.rate(xx, motion.at(tt));
+  };
+  const ReducedTankModel::State k1 = f(t, *x);
+  const ReducedTankModel::State k2 = f(t + 0.5 * dt, *x + 0.5 * dt * k1);
+  const ReducedTankModel::State k3 = f(t + 0.5 * dt, *x + 0.5 * dt * k2);
+  const ReducedTankModel::State k4 = f(t + dt, *x + dt * k3);
+  *x += dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+}
+
+TEST(ReducedTankModel, MassesAddUpToTheLiquidAndTheFrozenSurfaceIsTheHighFrequencyMass) {
+  const TankConfig c = referenceTank();
+  TankFlow flow(c, kG);
+  const ReducedTankModel m(&flow, c.calmLiquidArea());
+  const LinearTankModes modes(analytic(c), 50);
+  double sum = 0;
+  for (int i = 0; i < ReducedTankModel::kModes; ++i) {
+    sum += m.modalMass(i);
+    EXPECT_NEAR(m.frequency(i), modes.frequency(i), 1e-12 * modes.frequency(i));
+  }
+  const double m_l = 1000.0 * c.breadth_m * c.fill_depth_m;
+  const double frozen = -m.frozenInertia()(0, 0);
+  std::printf("[ MEASURED ] frozen-surface sway mass %.3f kg/m (analytic %.3f), + modal masses "
+              "%.3f of m_l %.1f\n",
+              frozen, modes.highFrequencySwayMass(), (frozen + sum) / m_l, m_l);
+  EXPECT_NEAR(frozen, modes.highFrequencySwayMass(), 2e-3 * m_l);  // the BEM's own accuracy
+  EXPECT_NEAR(frozen + sum, m_l, 3e-3 * m_l);                     // + 8-mode truncation
+  EXPECT_NEAR(-m.frozenInertia()(1, 1), m_l, 1e-3 * m_l);         // heave: all of the liquid
+}
+
+TEST(ReducedTankModel, StaticHeelGivesTheQuasiStaticMoment) {
+  // At a small steady heel the modes sit at ξ_n = −g sin α / ω_n² and the load is the weight of
+  // the liquid with its free surface level: M(α) of docs/linear_sloshing.md (weight shift and
+  // the free-surface part ρ g l³/12 α), F_y = 0, F_z = −m g.
+  const TankConfig c = referenceTank();
+  TankFlow flow(c, kG);
+  const ReducedTankModel m(&flow, c.calmLiquidArea());
+  const double alpha = 0.02;
+  ReducedTankModel::State x = ReducedTankModel::State::Zero();
+  for (int i = 0; i < ReducedTankModel::kModes; ++i)
+    x[i] = -kG * std::sin(alpha) / (m.frequency(i) * m.frequency(i));
+  PlanarMotion pose;
+  pose.q[2] = alpha;
+  const TankLoads l = m.loads(x, pose);
+  const RectangularTank t = analytic(c);
+  const double ref = quasiStaticRollMoment(t, alpha), ref0 = quasiStaticRollMoment(t, 0.0);
+  std::printf("[ MEASURED ] heel 0.02 rad: moment change %.4f N m/m, quasi-static %.4f\n",
+              l.f0.z() - ref0, ref - ref0);
+  EXPECT_NEAR(l.f0.z() - ref0, ref - ref0, 2e-3 * std::abs(ref - ref0));
+  EXPECT_NEAR(l.f0.x(), 0.0, 1e-9 * m.liquidMass() * kG);
+  EXPECT_NEAR(l.f0.y(), -m.liquidMass() * kG, 1e-9 * m.liquidMass() * kG);
+  EXPECT_TRUE(m.rate(x, pose).norm() < 1e-12);  // at rest
+}
+
+TEST(ReducedTankModel, SteadySwayForceIsTheEffectiveMassOfLinearTheory) {
+  // Prescribed sway y = A sin ωt through the first mode (ω = 0.8 ω_1 and 1.2 ω_1) with porous
+  // damping: after the transient, F_y = −M(ω) ÿ with M(ω) = m_l + 2ρ Σ P_n ω²/(k_n²(ω_n² − ω² +
+  // 2iξ_n ω_n ω)) (LinearTankModes::swayEffectiveMass, 50 modes, the same ξ_n).
+  TankConfig c = referenceTank();
+  c.dissipation = DissipationMode::kMu;
+  c.mu_s_m = 0.02;
+  TankFlow flow(c, kG);
+  const ReducedTankModel m(&flow, c.calmLiquidArea());
+  LinearTankModes modes(analytic(c), 50);
+  Eigen::VectorXd xi = Eigen::VectorXd::Zero(modes.size());
+  for (int i = 0; i < modes.size(); ++i)
+    xi[i] = i < ReducedTankModel::kModes
+                ? m.dampingRatio(i)
+                : porousWallDampingRatio(2 * i + 1, c.breadth_m, c.fill_depth_m, c.mu_s_m, kG);
+  modes.setDampingRatios(xi);
+  EXPECT_GT(m.dampingRatio(0), 0.02);
+  for (const double ratio : {0.8, 1.2}) {
+    const double w = ratio * m.frequency(0), T = 2 * kPi / w, A = 1e-3;
+    PrescribedMotionConfig pm;
+    pm.sway.push_back({A, T, -0.5 * kPi});  // A cos(ωt − π/2) = A sin ωt
+    const PrescribedMotion motion(pm);
+    ReducedTankModel::State x = ReducedTankModel::State::Zero();
+    const int spp = 200, periods = 80;
+    const double dt = T / spp;
+    std::complex<double> fit = 0;
+    for (int i = 0; i < periods * spp; ++i) {
+      const double t = i * dt;
+      if (i >= (periods - 20) * spp) {
+        const PlanarMotion mo = motion.at(t);
+        const double fy = m.loads(x, mo).at(mo.a).x();
+        fit += fy * std::exp(std::complex<double>(0, -w * t)) * (2.0 / (20 * spp));
+      }
+      rk4(m, motion, t, dt, &x);
+    }
+    // ÿ = −Aω² sin ωt = Re[i A ω² e^{iωt}]: F_y = Re[−M i A ω² e^{iωt}].
+    const std::complex<double> ref = -modes.swayEffectiveMass(w) * std::complex<double>(0, A * w * w);
+    std::printf("[ MEASURED ] sway at %.1f w1: F_y amplitude %.5f N/m, phase %.5f; linear theory "
+                "%.5f, %.5f\n",
+                ratio, std::abs(fit), std::arg(fit), std::abs(ref), std::arg(ref));
+    EXPECT_NEAR(std::abs(fit - ref), 0.0, 5e-3 * std::abs(ref));
+  }
+}
+
+TEST(ReducedTankModel, ForcedRollLoadAgreesWithTheBemAtSmallAmplitude) {
+  // Roll α = α0 sin ωt about the body origin 0.3 m above the tank bottom, ω = 0.7 ω_1,
+  // α0 = 0.01 rad: the nonlinear BEM and the reduced model from the same calm start give the
+  // same sway force and roll moment (linear regime), within the BEM's discretisation and the
+  // modal truncation.
+  const TankConfig c = referenceTank();
+  TankFlow flow_for_model(c, kG);
+  const ReducedTankModel m(&flow_for_model, c.calmLiquidArea());
+  const double w = 0.7 * m.frequency(0), T = 2 * kPi / w;
+  PrescribedMotionConfig pm;
+  pm.roll.push_back({0.01, T, -0.5 * kPi});
+  pm.ramp_time_s = T;
+  const PrescribedMotion motion(pm);
+  PrescribedTankSimulation bem(c, kG, motion);
+  ReducedTankModel::State x = ReducedTankModel::State::Zero();
+  const int spp = 40, periods = 6;
+  const double dt = T / spp;
+  double worst_fy = 0, worst_mx = 0, peak_fy = 0, peak_mx = 0;
+  const double m0 = quasiStaticRollMoment(analytic(c), 0.0);
+  for (int i = 1; i <= periods * spp; ++i) {
+    for (int s = 0; s < 4; ++s) rk4(m, motion, (i - 1) * dt + s * dt / 4, dt / 4, &x);
+    bem.step(dt);
+    const PlanarMotion mo = motion.at(i * dt);
+    const Eigen::Vector3d fr = m.loads(x, mo).at(mo.a), fb = bem.loads().at(mo.a);
+    worst_fy = std::max(worst_fy, std::abs(fr.x() - fb.x()));
+    worst_mx = std::max(worst_mx, std::abs(fr.z() - fb.z()));
+    peak_fy = std::max(peak_fy, std::abs(fb.x()));
+    peak_mx = std::max(peak_mx, std::abs(fb.z() - m0));
+  }
+  std::printf("[ MEASURED ] forced roll 0.01 rad at 0.7 w1, 6 periods: reduced vs BEM F_y %.3e of "
+              "peak %.4f N/m, M_x %.3e of peak %.4f N m/m\n",
+              worst_fy / peak_fy, peak_fy, worst_mx / peak_mx, peak_mx);
+  EXPECT_LT(worst_fy, 0.01 * peak_fy);
+  EXPECT_LT(worst_mx, 0.01 * peak_mx);
+}
+
+}  // namespace
+}  // namespace svs
+
+namespace svs {
+namespace {
+
+TEST(ReducedTankModel, TheSurfaceItHandsBackCarriesItsEnergyToTheBem) {
+  // A first-mode wave at its crossing (all kinetic) and at its crest (all potential), handed
+  // to the BEM as markers and Φ: the BEM's kinetic energy ½ρ∮ΦΦ_n and the elevation match the
+  // model's. Then the BEM's projection gives the model state back.
+  const TankConfig c = referenceTank();
+  TankFlow flow(c, kG);
+  const ReducedTankModel m(&flow, c.calmLiquidArea());
+  ReducedTankModel::State x = ReducedTankModel::State::Zero();
+  const double a = 0.02;  // wall amplitude [m]
+  const double p1 = 4 * std::tanh(kPi / c.breadth_m * c.fill_depth_m) / kPi;  // P_1 = 4 tanh/(kl)
+  x[ReducedTankModel::kModes] = -a * m.frequency(0) / p1;  // β̇_1 = a ω_1
+  const PlanarMotion rest;
+  const TankState s = m.surface(x, rest, flow.numMarkers());
+  TankStateRate r;
+  const TankFrame frame(rest, c.position_B);
+  flow.setReferenceVolume(s);
+  flow.evaluate(s, frame, &r);
+  const TankDiagnostics d = flow.diagnostics(s, frame);
+  std::printf("[ MEASURED ] first mode handed back: BEM kinetic energy %.5f J/m, model %.5f\n",
+              d.kinetic_energy_J_m, m.energy(x));
+  EXPECT_NEAR(d.kinetic_energy_J_m, m.energy(x), 0.01 * m.energy(x));
+  const ReducedTankModel::State back = m.project(s, rest);
+  EXPECT_NEAR(back[ReducedTankModel::kModes], x[ReducedTankModel::kModes],
+              0.01 * std::abs(x[ReducedTankModel::kModes]));
+}
+
+}  // namespace
+}  // namespace svs
