@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -184,6 +185,7 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
   std::vector<double> max_wall(tanks.size(), 0.0);
   std::vector<double> volume_error(tanks.size(), 0.0);  // of the last row written
   long steps_done = 0;
+  long unsolved_rows = 0;  // rows whose loads could not be solved (nan)
   std::string failure;  // the failed step's message, empty if the run completed
   double failure_time = 0.0;
   const auto start = Clock::now();
@@ -195,9 +197,29 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
       const Eigen::Vector3d q = vessel.pose();
       csv << t << "," << q[0] << "," << q[1] << "," << q[2];
       for (Eigen::Index i = 0; i < eta.size(); ++i) csv << "," << eta[i];
+      // The loads and tank diagnostics solve the tanks once more at this state. A state whose
+      // solution is not physical gives them as nan here (and a status line); the next step
+      // then recovers from it or fails.
+      std::vector<std::pair<std::string, Eigen::Vector3d>> loads;
+      std::vector<TankDiagnostics> diagnostics;
+      try {
+        if (has_vessel) loads = vessel.loads();
+        for (int k = 0; k < vessel.numTanks(); ++k)
+          diagnostics.push_back(vessel.tankDiagnosticsAfterLoads(k));
+      } catch (const std::exception& e) {
+        loads.clear();
+        diagnostics.clear();
+        ++unsolved_rows;
+        status << (interactive ? "\n" : "") << "t = " << t
+               << " s: the loads of this row are not available (nan): " << e.what() << "\n";
+      }
+      const double nan = std::numeric_limits<double>::quiet_NaN();
       if (has_vessel)
-        for (const auto& l : vessel.loads())
-          csv << "," << l.second[0] << "," << l.second[1] << "," << l.second[2];
+        for (std::size_t i = 0; i < load_names.size(); ++i) {
+          const Eigen::Vector3d f = i < loads.size() ? loads[i].second
+                                                     : Eigen::Vector3d::Constant(nan);
+          csv << "," << f[0] << "," << f[1] << "," << f[2];
+        }
       for (int k = 0; k < vessel.numTanks(); ++k) {
         const TankState& s = vessel.tankState(k);
         const double h = tanks[static_cast<std::size_t>(k)].fill_depth_m;
@@ -208,10 +230,14 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
         for (double y : tanks[static_cast<std::size_t>(k)].probes_y_m)
           csv << "," << vessel.tank(k).elevationAt(s, y);
         // Monitored every output row (method.md §3): volume, energy, node quality.
-        const TankDiagnostics d = vessel.tankDiagnosticsAfterLoads(k);
-        volume_error[static_cast<std::size_t>(k)] = d.volume_error;
-        csv << "," << d.volume_error << "," << d.kinetic_energy_J_m << "," << d.spacing_ratio
-            << "," << vessel.tank(k).pumpedVolume();
+        if (diagnostics.empty()) {
+          csv << "," << nan << "," << nan << "," << nan;
+        } else {
+          const TankDiagnostics& d = diagnostics[static_cast<std::size_t>(k)];
+          volume_error[static_cast<std::size_t>(k)] = d.volume_error;
+          csv << "," << d.volume_error << "," << d.kinetic_energy_J_m << "," << d.spacing_ratio;
+        }
+        csv << "," << vessel.tank(k).pumpedVolume();
       }
       csv << "\n";
       if (eta.size() > 0 && t >= sc.waves.ramp_time_s) record.push_back(eta[0]);
@@ -353,6 +379,10 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
   if (!failure.empty())
     json << "  \"failure\": {\"time_s\": " << failure_time << ", \"message\": \""
          << jsonEscape(failure) << "\"},\n";
+  if (unsolved_rows > 0)
+    out << "rows:      " << unsolved_rows
+        << " output row(s) without loads (nan): their state's solution was not physical\n";
+  json << "  \"unsolved_output_rows\": " << unsolved_rows << ",\n";
   json << "  \"simulated_time_s\": " << run_end << ",\n  \"steps\": " << steps_done
        << ",\n  \"wall_time_s\": " << wall << ",\n  \"real_time_factor\": " << rtf << "\n}\n";
   {

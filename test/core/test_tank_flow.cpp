@@ -398,10 +398,10 @@ TEST(TankFlow, AFailedAttemptsNonFiniteWallPressureDoesNotFailTheRedoneStep) {
 
 TEST(TankFlow, ASolutionBeyondThePhysicalKineticEnergyIsRefused) {
   // Φ = A cos(k (y + l/2)) on a flat surface (first mode, k = π/l) carries the kinetic energy
-  // ½ρ∫ΦΦ_n dy = ρ A² k tanh(kh) l / 4 (the mode's Dirichlet-to-Neumann factor k tanh kh). The
-  // check refuses more than 2 m g H relative to the tank: at half the limit it passes, at
-  // twice it throws naming the tank. (A diverging step accepted with 10⁴–10⁶ J/m and forces of
-  // 10⁶ N/m, as in the violent runs of issue 13, is refused this way.)
+  // ½ρ∫ΦΦ_n dy = ρ A² k tanh(kh) l / 4 (the mode's Dirichlet-to-Neumann factor k tanh kh). A
+  // stage whose liquid holds more than 2 m g H relative to the tank is refused: at half the
+  // limit it solves, at twice it throws naming the tank. (A diverging step accepted with
+  // 10⁴–10⁶ J/m and forces of 10⁶ N/m, as in the violent runs of issue 13, is refused so.)
   const double l = 1.73, h = 0.6;
   TankConfig c = rectangularTank(l, h, 33);
   c.height_m = 1.0;
@@ -413,15 +413,14 @@ TEST(TankFlow, ASolutionBeyondThePhysicalKineticEnergyIsRefused) {
     const TankState s = sim.flow().initialState(
         [](double) { return 0.0; }, [=](double y) { return amp * std::cos(k * (y + 0.5 * l)); });
     TankStateRate r;
-    sim.flow().evaluate(s, frame, &r);
-    const double ke = sim.flow().diagnostics(s, frame).kinetic_energy_J_m;
-    EXPECT_NEAR(ke, fraction * limit, 0.01 * fraction * limit);
     if (fraction < 1) {
-      EXPECT_NO_THROW(sim.flow().checkKineticEnergy(s, frame, 1.0));
+      ASSERT_NO_THROW(sim.flow().evaluate(s, frame, &r));
+      const double ke = sim.flow().diagnostics(s, frame).kinetic_energy_J_m;
+      EXPECT_NEAR(ke, fraction * limit, 0.01 * fraction * limit);
     } else {
       try {
-        sim.flow().checkKineticEnergy(s, frame, 1.0);
-        FAIL() << "expected the check to refuse " << ke << " J/m";
+        sim.flow().evaluate(s, frame, &r);
+        FAIL() << "expected the stage to be refused";
       } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("tank 'tank': the liquid's kinetic energy"),
                   std::string::npos)

@@ -180,16 +180,6 @@ void CoupledSimulation::tryStep(double dt) {
       st = &stage;
     }
     evaluate(t_ + c[s] * dt, q, v, *st, &k_[s]);
-    if (s == 0) {
-      // The step's start must hold a physical solution (the first stage solved it: no extra
-      // solve), else the step fails like a BEM failure and is redone after a recovery.
-      PlanarMotion m0;
-      m0.q = q_;
-      m0.v = v_;
-      for (std::size_t k = 0; k < tanks_.size(); ++k)
-        tanks_[k].checkKineticEnergy(tank_states_[k], TankFrame(m0, tanks_[k].config().position_B),
-                                     t_);
-    }
   }
   q_ += dt / 6.0 * (k_[0].dq + 2 * k_[1].dq + 2 * k_[2].dq + k_[3].dq);
   v_ += dt / 6.0 * (k_[0].dv + 2 * k_[1].dv + 2 * k_[2].dv + k_[3].dv);

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
@@ -314,7 +316,37 @@ void TankFlowImpl::evaluate(const TankState& st, const TankFrame& frame, TankSta
       grad_wall.col(i) = dphids[k] * t + q[i] * n_wall.col(i);
     }
   }
+  checkStageEnergy(frame);
   evaluated = true;
+}
+
+void TankFlowImpl::checkStageEnergy(const TankFrame& frame) const {
+  // A stage can solve and still be unphysical (a diverging step accepted with 10⁴–10⁶ J/m and
+  // 10⁶ N/m on the hull, issue 13): its kinetic energy relative to the tank, ½ρ∮ΦΦ_n − ½m|V_e|²
+  // (node trapezoid, O(N), ample for a factor-2 test), must stay below 2 m g H, the liquid
+  // falling the whole tank height twice. Beyond it the stage fails like a BEM failure.
+  double ke = 0.0;
+  for (int s = 0; s < model.numSegments(); ++s) {
+    const Eigen::Matrix2Xd& x = mesh.curve(s).nodes();
+    for (int k = 0; k + 1 < model.numNodes(s); ++k) {
+      const double ds = (x.col(k + 1) - x.col(k)).norm();
+      ke += 0.25 * ds *
+            (phi[model.phiIndex(s, k)] * q[model.qIndex(s, k)] +
+             phi[model.phiIndex(s, k + 1)] * q[model.qIndex(s, k + 1)]);
+    }
+  }
+  const double mass = cfg.liquid_density * (initial_volume + pumped_volume_m2);
+  const double relative =
+      cfg.liquid_density * ke - 0.5 * mass * frame.velocity(Eigen::Vector2d::Zero()).squaredNorm();
+  const double limit = 2.0 * mass * g * cfg.height_m;
+  if (!(relative <= limit) && initial_volume > 0.0) {
+    std::ostringstream msg;
+    msg << std::setprecision(4) << "tank '" << cfg.name
+        << "': the liquid's kinetic energy relative to the tank, " << relative
+        << " J/m, is above twice its weight times the tank height (" << limit
+        << " J/m): not a physical solution";
+    throw std::runtime_error(msg.str());
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

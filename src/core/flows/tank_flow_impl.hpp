@@ -32,6 +32,7 @@ struct TankFlowImpl {
   bool sanitiseFreeSurface();
   void wallWeights(const TankFrame& frame);
   void evaluate(const TankState& state, const TankFrame& frame, TankStateRate* rate);
+  void checkStageEnergy(const TankFrame& frame) const;  // throws: TankFlow::evaluate
   TankLoads loads(const TankFrame& frame);
   Eigen::Vector3d loadsAt(const TankFrame& frame);
   void commitAcceleration(const TankFrame& frame, const Eigen::Vector3d& a);

@@ -3,8 +3,6 @@
 // motion RK4 driver.
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 #include <stdexcept>
 
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
@@ -183,22 +181,6 @@ TankDiagnostics TankFlow::diagnostics(const TankState& s, const TankFrame& frame
   }
   d.spacing_ratio = smax / smin;
   return d;
-}
-
-void TankFlow::checkKineticEnergy(const TankState& s, const TankFrame& frame, double t) const {
-  const TankFlowImpl& m = *impl_;
-  const double mass = m.cfg.liquid_density * (m.initial_volume + m.pumped_volume_m2);
-  const double ke = diagnostics(s, frame).kinetic_energy_J_m;
-  const double rigid = 0.5 * mass * frame.velocity(Eigen::Vector2d::Zero()).squaredNorm();
-  const double limit = 2.0 * mass * m.g * m.cfg.height_m;
-  if (!(ke - rigid <= limit)) {
-    std::ostringstream msg;
-    msg << std::setprecision(4) << "tank '" << m.cfg.name
-        << "': the liquid's kinetic energy relative to the tank, " << ke - rigid
-        << " J/m, is above twice its weight times the tank height (" << limit
-        << " J/m) at t = " << t << " s: not a physical solution";
-    throw std::runtime_error(msg.str());
-  }
 }
 
 void TankFlow::setReferenceVolume(const TankState& s) {
@@ -618,7 +600,6 @@ void PrescribedTankSimulation::tryStep(double dt) {
     }
     const TankFrame frame = frameAt(t_ + c[k] * dt);
     flow_.evaluate(*s, frame, &k_[k]);
-    if (k == 0) flow_.checkKineticEnergy(state_, frame, t_);  // the step's start is physical
     if (porous) flow_.loads(frame);  // wall p_d for the next stage's leakage
   }
   state_.markers +=

@@ -137,7 +137,9 @@ class TankFlow {
                          const std::function<double(double)>& phi) const;
 
   /// One BEM stage at `state` with the tank frame `frame` (its accelerations are not used).
-  /// Fills `rate`. @throws std::runtime_error (with the time) if the BEM fails.
+  /// Fills `rate`. @throws std::runtime_error (with the time) if the BEM fails, or if its
+  /// solution is unphysical: the liquid's kinetic energy relative to the tank above 2 m g H
+  /// (no sloshing holds that much; docs/tank_flow.md "Beyond potential flow").
   void evaluate(const TankState& state, const TankFrame& frame, TankStateRate* rate);
 
   /// Liquid loads for the last evaluate() (same state and frame): the Φ_t problems with the
@@ -183,13 +185,6 @@ class TankFlow {
 
   /// Redistributes markers evenly in arc length along the free-surface spline, Φ with it.
   void regrid(TankState* state) const;
-
-  /// Throws std::runtime_error (naming the tank and time t) if the last evaluate()'s liquid
-  /// moves relative to the tank with a kinetic energy above twice its weight times the tank
-  /// height, ½ρ∮ΦΦ_n − ½ m |V_e(0)|² > 2 m g H: no sloshing can hold that much (the liquid
-  /// falling the whole height holds m g H), so the BEM solution has stopped being physical even
-  /// though it solved; the drivers treat it as a failed step.
-  void checkKineticEnergy(const TankState& state, const TankFrame& frame, double t_s) const;
 
   /// Checks and repairs `state` after a step (walls, roof, order, steepness), counting events
   /// at time t [s]. Returns true if anything was repaired.
