@@ -323,8 +323,8 @@ void TankFlowImpl::evaluate(const TankState& st, const TankFrame& frame, TankSta
 void TankFlowImpl::checkStageEnergy(const TankFrame& frame) const {
   // A stage can solve and still be unphysical (a diverging step accepted with 10⁴–10⁶ J/m and
   // 10⁶ N/m on the hull, issue 13): its kinetic energy relative to the tank, ½ρ∮ΦΦ_n − ½m|V_e|²
-  // (node trapezoid, O(N), ample for a factor-2 test), must stay below 2 m g H, the liquid
-  // falling the whole tank height twice. Beyond it the stage fails like a BEM failure.
+  // (node trapezoid, O(N), ample for a factor-2 test), must stay below 2 m g H, twice what the
+  // liquid gains falling the whole tank height. Beyond it the stage fails like a BEM failure.
   double ke = 0.0;
   for (int s = 0; s < model.numSegments(); ++s) {
     const Eigen::Matrix2Xd& x = mesh.curve(s).nodes();
