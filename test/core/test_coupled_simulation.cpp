@@ -63,6 +63,25 @@ TEST(CoupledSimulation, DampedSwayOscillatorConvergesAtFourthOrder) {
   EXPECT_NEAR(std::log2(e50 / e100), 4.0, 0.3);
 }
 
+TEST(CoupledSimulation, TheTimeAfterManyStepsIsTheirCountTimesTheStep) {
+  // The outer flow keeps its memory's time as steps · dt and refuses a step that begins more
+  // than 1e-6 dt away from it. A running sum t += 0.05 drifted 5e-8 s by t = 13 074 s and
+  // stopped a 24 h soak there. 300 000 steps (15 000 s) of a supported body: the time is n · dt
+  // to the rounding of one product.
+  RigidBodyConfig b;
+  CoupledSimulation sim(b, {}, kG, CouplingConfig());
+  sim.addLoad("support", heaveSupport(b.mass_kg_m, 1e5, 0.0));
+  sim.setState(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.0);
+  const double dt = 0.05;
+  const long n = 300000;
+  for (long i = 0; i < n; ++i) sim.step(dt);
+  std::printf("[ MEASURED ] after %ld steps of %.2f s: time - n dt = %.3e s\n", n, dt,
+              sim.time() - n * dt);
+  EXPECT_NEAR(sim.time(), n * dt, 1e-9);
+  sim.step(0.025);  // a new step length rebases the count
+  EXPECT_NEAR(sim.time(), n * dt + 0.025, 1e-9);
+}
+
 TEST(CoupledSimulation, RollWithOffsetCentreOfGravityTurnsAboutG) {
   // A pure restoring couple −k α, sway free, heave held: the CoG cannot move sideways, so the
   // body rolls about G with ω² = k / I_G (not k / (I_G + m z_G²)) — checks the mass matrix.

@@ -54,6 +54,9 @@ void CoupledSimulation::setState(const Eigen::Vector3d& q, const Eigen::Vector3d
   q_ = q;
   v_ = v;
   t_ = t;
+  time_base_ = t;
+  dt_base_ = 0.0;
+  steps_since_base_ = 0;
   steps_ = 0;
   for (auto& f : flows_) f.second->reset(t);
   tank_states_.clear();
@@ -239,6 +242,15 @@ void CoupledSimulation::step(double dt) {
       },
       recover, "vessel", t0);
   steps_ = n0 + 1;
+  // The time is the last rebase plus a count of equal steps, not a running sum: summing 0.05 s
+  // drifted 5e-8 s from n·dt in 13 074 s (a 24 h soak), past the outer flow's check of its
+  // memory's time (steps·dt, to 1e-6 dt).
+  if (dt != dt_base_) {
+    time_base_ = t0;
+    dt_base_ = dt;
+    steps_since_base_ = 0;
+  }
+  t_ = time_base_ + static_cast<double>(++steps_since_base_) * dt_base_;
   for (TankFlow& tk : tanks_) tk.accountInflow(dt);  // once per accepted step
   if (!flows_.empty()) {
     // The flows' memory advances with the acceleration of the last stage (at t0 + dt, from the
@@ -257,6 +269,9 @@ CoupledSimulation::Checkpoint CoupledSimulation::checkpoint() const {
   c.v = v_;
   c.a = a_;
   c.t = t_;
+  c.time_base = time_base_;
+  c.dt_base = dt_base_;
+  c.steps_since_base = steps_since_base_;
   c.steps = steps_;
   c.stats = stats_;
   c.tank_states = tank_states_;
@@ -273,6 +288,9 @@ void CoupledSimulation::restore(const Checkpoint& c) {
   v_ = c.v;
   a_ = c.a;
   t_ = c.t;
+  time_base_ = c.time_base;
+  dt_base_ = c.dt_base;
+  steps_since_base_ = c.steps_since_base;
   steps_ = c.steps;
   stats_ = c.stats;
   tank_states_ = c.tank_states;

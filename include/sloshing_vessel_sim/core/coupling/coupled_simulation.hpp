@@ -108,6 +108,8 @@ class CoupledSimulation {
   struct Checkpoint {
     Eigen::Vector3d q, v, a;
     double t = 0;
+    double time_base = 0, dt_base = 0;  ///< time = time_base + steps_since_base · dt_base
+    long steps_since_base = 0;
     long steps = 0;
     CouplingStatistics stats;
     std::vector<TankState> tank_states;
@@ -145,6 +147,8 @@ class CoupledSimulation {
   Eigen::Vector3d a_ = Eigen::Vector3d::Zero();
   std::vector<TankState> tank_states_;
   double t_ = 0.0;
+  double time_base_ = 0.0, dt_base_ = 0.0;  // t_ after a step = time_base_ + n · dt_base_
+  long steps_since_base_ = 0;
   long steps_ = 0;
   CouplingStatistics stats_;
   Derivative k_[4];
