@@ -21,6 +21,11 @@ std::string joinLines(const std::vector<std::string>& lines) {
 ConfigError::ConfigError(const std::vector<std::string>& errors)
     : std::invalid_argument(joinLines(errors)), errors_(errors) {}
 
+double roundDownToSignificantDigits(double v, int digits) {
+  const double unit = std::pow(10.0, std::floor(std::log10(v)) - (digits - 1));
+  return std::floor(v / unit) * unit;
+}
+
 std::string formatValue(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";

@@ -482,7 +482,6 @@ void TankFlow::setWallDynamicPressure(const Eigen::VectorXd& p_d) {
     throw std::invalid_argument("wall dynamic pressure of a different tank mesh");
   impl_->p_d = p_d;
 }
-void TankFlow::resetWallDynamicPressure() { impl_->p_d.setZero(); }
 
 void TankFlow::restore(const Checkpoint& c) {
   TankFlowImpl& m = *impl_;

@@ -37,8 +37,7 @@ std::vector<std::string> VesselSimulation::warnings() const {
                                     : prescribed_[static_cast<std::size_t>(k)]->flow();
     // Rounded down to 3 significant digits: the advice stays true as printed.
     const double raw = flow.stableTimeStep();
-    const double scale = std::pow(10.0, std::floor(std::log10(raw)) - 2);
-    const double limit = std::floor(raw / scale) * scale;
+    const double limit = roundDownToSignificantDigits(raw, 3);
     if (dt <= raw) continue;
     out.push_back("tanks." + std::to_string(k) + " ('" + c.name + "'): simulation.time_step " +
                   formatValue(dt) + " s is above the tank's explicit stability limit " +

@@ -55,5 +55,7 @@ class ConfigErrors {
 
 /// Formats a double for messages: shortest round-trippable form ("0.1", "1e-09", "nan").
 std::string formatValue(double v);
+/// v > 0 rounded down to `digits` significant digits (a limit quoted to the user stays true).
+double roundDownToSignificantDigits(double v, int digits);
 
 }  // namespace svs

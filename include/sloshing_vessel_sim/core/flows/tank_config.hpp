@@ -65,9 +65,7 @@ struct TankConfig {
   /// tank height (inflow Froude number 0.1), so the pumped inflow stays a slow perturbation of
   /// the sloshing flow; the default tank (1.73 m × 1 m, 0.541 m²/s) fills from empty in 3.2 s.
   double maxPumpFlow(double gravity_m_s2) const {
-    const double q = 0.1 * breadth_m * std::sqrt(gravity_m_s2 * height_m);
-    const double unit = std::pow(10.0, std::floor(std::log10(q)) - 2);
-    return std::floor(q / unit) * unit;
+    return roundDownToSignificantDigits(0.1 * breadth_m * std::sqrt(gravity_m_s2 * height_m), 3);
   }
   double sideWallBottom() const { return lower_chamfer.present() ? lower_chamfer.height_m : 0.0; }
   double sideWallTop() const {

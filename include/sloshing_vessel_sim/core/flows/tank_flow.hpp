@@ -213,10 +213,9 @@ class TankFlow {
   void restore(const Checkpoint& c);
   /// The wall dynamic pressure the next stage's porous leakage uses (part of the checkpoint):
   /// a driver puts it back before it redoes a failed step, so the attempt starts as the first
-  /// one did; `reset` (zeros) starts a surface without history (no leakage for one stage).
+  /// one did.
   const Eigen::VectorXd& wallDynamicPressure() const;
   void setWallDynamicPressure(const Eigen::VectorXd& p_d);
-  void resetWallDynamicPressure();
 
  private:
   double applyInflow(double q_m2_s, double lowest_m, double highest_m, double dt_s);
