@@ -628,6 +628,8 @@ void VesselSimNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status
     status.add(tank + "overturnings", e.overturning);
     status.add(tank + "recoveries", e.recoveries);
     status.add(tank + "breaking dissipations", e.breaking_dissipation);
+    status.add(tank + "breaking absorber steps", e.breaking_absorber);
+    status.add(tank + "absorbed energy [J/m]", sim_->tank(k).absorbedEnergy());
     status.add(tank + "pump limit events", e.ballast_limit);
     status.add(tank + "pump flow applied [m^2/s]", pump_applied_[static_cast<std::size_t>(k)]);
   }

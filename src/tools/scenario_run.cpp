@@ -172,7 +172,8 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
     for (std::size_t i = 0; i < t.probes_y_m.size(); ++i)
       csv << ",tank." << t.name << ".probe" << i << ".eta";
     csv << ",tank." << t.name << ".volume_error,tank." << t.name << ".kinetic_energy,tank."
-        << t.name << ".spacing_ratio,tank." << t.name << ".pumped_volume";
+        << t.name << ".spacing_ratio,tank." << t.name << ".pumped_volume,tank." << t.name
+        << ".absorbed_energy";
   }
   csv << "\n" << std::setprecision(10);
 
@@ -237,7 +238,7 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
           volume_error[static_cast<std::size_t>(k)] = d.volume_error;
           csv << "," << d.volume_error << "," << d.kinetic_energy_J_m << "," << d.spacing_ratio;
         }
-        csv << "," << vessel.tank(k).pumpedVolume();
+        csv << "," << vessel.tank(k).pumpedVolume() << "," << vessel.tank(k).absorbedEnergy();
       }
       csv << "\n";
       if (eta.size() > 0 && t >= sc.waves.ramp_time_s) record.push_back(eta[0]);
@@ -334,12 +335,15 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
     out << "tank " << tanks[static_cast<std::size_t>(k)].name << ": max |wall elevation| "
         << max_wall[static_cast<std::size_t>(k)] << " m, volume error " << verr
         << ", events " << ev.total() << " (roof " << ev.roof_contact << ", recoveries "
-        << ev.recoveries << ", ballast limit " << ev.ballast_limit << "), pumped volume "
-        << vessel.tank(k).pumpedVolume() << " m^2/m\n";
+        << ev.recoveries << ", breaking absorber " << ev.breaking_absorber << ", ballast limit "
+        << ev.ballast_limit << "), absorbed energy " << vessel.tank(k).absorbedEnergy()
+        << " J/m, pumped volume " << vessel.tank(k).pumpedVolume() << " m^2/m\n";
     json << (k ? ", " : "") << "{\"name\": \"" << tanks[static_cast<std::size_t>(k)].name
          << "\", \"max_wall_elevation_m\": " << max_wall[static_cast<std::size_t>(k)]
          << ", \"volume_error\": " << verr << ", \"events\": " << ev.total()
          << ", \"roof_contact\": " << ev.roof_contact << ", \"recoveries\": " << ev.recoveries
+         << ", \"breaking_absorber\": " << ev.breaking_absorber
+         << ", \"absorbed_energy_J_m\": " << vessel.tank(k).absorbedEnergy()
          << ", \"first_event_time_s\": " << ev.first_event_time_s
          << ", \"pumped_volume_m2\": " << vessel.tank(k).pumpedVolume()
          << ", \"ballast_limit\": " << ev.ballast_limit

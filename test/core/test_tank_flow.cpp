@@ -377,6 +377,80 @@ TEST(TankFlow, AStepAboveTheStabilityLimitIsSubSteppedAndMatchesASmallStep) {
   EXPECT_NEAR(eta_big, eta_small, 0.005 * std::abs(eta_small));
 }
 
+// The breaking absorber (docs/tank_flow.md §Breaking absorber) in a tank at rest without porous
+// walls, l 1 m, h 0.5 m, 21 markers, Δt = T1/30: a standing wave ka = 0.1, with or without a
+// sharp bump one marker spacing wide. What the absorber removes, ∫ ρ ν φ_n² dS dt, must be
+// what the liquid's energy E = ½ρ∮ΦΦ_n + ρg∫Z dA loses.
+struct AbsorberRun {
+  double lost = 0, absorbed = 0, wave_energy = 0;
+  int absorber_steps = 0;
+  long substeps = 0;
+};
+AbsorberRun runWithAbsorber(double strength, double angle, double bump) {
+  TankConfig c = rectangularTank(1.0, 0.5, 21);
+  c.numerics.breaking_absorber = strength;
+  c.numerics.breaking_angle = angle;
+  PrescribedTankSimulation sim(c, kG, PrescribedMotion());
+  const double k = kPi, a = 0.1 / k, ds = 1.0 / 20, y0 = 0.2;
+  sim.setState(sim.flow().initialState(
+                   [=](double y) {
+                     return a * std::cos(k * (y + 0.5)) +
+                            bump * std::exp(-std::pow((y - y0) / ds, 2));
+                   },
+                   [](double) { return 0.0; }),
+               0.0);
+  PrescribedTankSimulation calm(rectangularTank(1.0, 0.5, 21), kG, PrescribedMotion());
+  const TankDiagnostics dc = calm.diagnostics(), d0 = sim.diagnostics();
+  const double e_calm = dc.kinetic_energy_J_m + dc.potential_energy_J_m;
+  const double e0 = d0.kinetic_energy_J_m + d0.potential_energy_J_m;
+  const double T = 2 * kPi / naturalFrequency(1, 1.0, 0.5, kG);
+  for (int i = 0; i < 60; ++i) sim.step(T / 30);
+  const TankDiagnostics d1 = sim.diagnostics();
+  AbsorberRun r;
+  r.lost = e0 - (d1.kinetic_energy_J_m + d1.potential_energy_J_m);
+  r.absorbed = sim.flow().absorbedEnergy();
+  r.wave_energy = e0 - e_calm;
+  r.absorber_steps = sim.flow().events().breaking_absorber;
+  r.substeps = sim.flow().events().stability_substeps;
+  return r;
+}
+
+TEST(TankFlow, TheBreakingAbsorberActsOnlyWhereTheSurfaceKinks) {
+  const AbsorberRun smooth = runWithAbsorber(1.0, 0.35, 0.0),
+                    bump = runWithAbsorber(1.0, 0.35, 0.02);
+  std::printf("[ MEASURED ] breaking absorber, 2 periods: standing wave ka 0.1 flagged in %d "
+              "steps; with a 2 cm bump one spacing wide in %d steps, absorbed %.2e J/m\n",
+              smooth.absorber_steps, bump.absorber_steps, bump.absorbed);
+  EXPECT_EQ(smooth.absorber_steps, 0);  // a resolved wave turns ~0.03 rad per marker
+  EXPECT_EQ(smooth.absorbed, 0.0);
+  EXPECT_GT(bump.absorber_steps, 0);
+  EXPECT_GT(bump.absorbed, 0.0);
+}
+
+TEST(TankFlow, TheBreakingAbsorberRemovesTheEnergyItAccountsFor) {
+  // breaking_angle 1e-6 flags every curved marker: the absorber acts on the whole wave, so
+  // the energy it removes is far above the conservative run's drift.
+  const AbsorberRun off = runWithAbsorber(0.0, 1e-6, 0.0), on = runWithAbsorber(0.2, 1e-6, 0.0),
+                    strong = runWithAbsorber(5.0, 1e-6, 0.0);
+  std::printf(
+      "[ MEASURED ] breaking absorber everywhere, standing wave ka 0.1, 2 periods: wave energy "
+      "%.4f J/m; off: lost %.2e J/m; c_b 0.2: lost %.4f, absorbed %.4f J/m; c_b 5: lost %.4f, "
+      "absorbed %.4f J/m (%ld steps sub-stepped)\n",
+      off.wave_energy, off.lost, on.lost, on.absorbed, strong.lost, strong.absorbed,
+      strong.substeps);
+  EXPECT_EQ(off.absorbed, 0.0);
+  EXPECT_LT(std::abs(off.lost), 2e-3 * off.wave_energy);
+  EXPECT_GT(on.absorbed, 0.1 * on.wave_energy);
+  // The account closes to the drift of the conservative run plus the O(Δs²) of the lumped
+  // surface quadrature of ∫ ρ ν φ_n² dS.
+  EXPECT_NEAR(on.lost, on.absorbed, 0.02 * on.absorbed);
+  // ν k Δt = 5·√(gπ/Δs)·T1/30 ≈ 5 > 2.5: stable only because the step is split
+  // (stableTimeStep includes the absorber); the wave is then nearly all absorbed.
+  EXPECT_GT(strong.substeps, 0);
+  EXPECT_GT(strong.absorbed, 0.5 * strong.wave_energy);
+  EXPECT_NEAR(strong.lost, strong.absorbed, 0.02 * strong.absorbed);
+}
+
 TEST(TankFlow, AFailedAttemptsNonFiniteWallPressureDoesNotFailTheRedoneStep) {
   // The porous-wall leakage of a stage uses the previous stage's wall pressure. A failed
   // attempt can leave it non-finite; the redone step (after restore and smoothing) must not
@@ -387,7 +461,7 @@ TEST(TankFlow, AFailedAttemptsNonFiniteWallPressureDoesNotFailTheRedoneStep) {
   c.mu_s_m = 1e-3;
   PrescribedTankSimulation sim(c, kG, PrescribedMotion());
   TankFlow::Checkpoint cp = sim.flow().checkpoint();
-  cp.wall_dynamic_pressure.setConstant(std::numeric_limits<double>::quiet_NaN());
+  cp.attempt.wall_dynamic_pressure.setConstant(std::numeric_limits<double>::quiet_NaN());
   sim.flow().restore(cp);
   TankStateRate rate;
   const TankFrame frame(PlanarMotion(), c.position_B);

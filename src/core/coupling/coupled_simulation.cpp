@@ -170,6 +170,8 @@ void CoupledSimulation::evaluate(double t, const Eigen::Vector3d& q, const Eigen
 void CoupledSimulation::tryStep(double dt) {
   const double c[4] = {0.0, 0.5, 0.5, 1.0};
   std::vector<TankState> stage(tank_states_.size());
+  for (std::size_t k = 0; k < tanks_.size(); ++k)
+    tanks_[k].setBreakingAbsorber(tank_states_[k], t_, dt);
   for (int s = 0; s < 4; ++s) {
     Eigen::Vector3d q = q_, v = v_;
     const std::vector<TankState>* st = &tank_states_;
@@ -194,6 +196,9 @@ void CoupledSimulation::tryStep(double dt) {
     s.phi +=
         dt / 6.0 *
         (k_[0].tanks[k].phi + 2 * k_[1].tanks[k].phi + 2 * k_[2].tanks[k].phi + k_[3].tanks[k].phi);
+    tanks_[k].addAbsorbedEnergy(dt / 6.0 *
+                                (k_[0].tanks[k].absorbed_power + 2 * k_[1].tanks[k].absorbed_power +
+                                 2 * k_[2].tanks[k].absorbed_power + k_[3].tanks[k].absorbed_power));
   }
   t_ += dt;
   ++steps_;
@@ -218,8 +223,8 @@ void CoupledSimulation::step(double dt) {
         tanks_[k].recover(&tank_states_[k], t_, dissipate);
     };
   for (auto& f : flows_) f.second->beginStep(t0, dt);
-  std::vector<Eigen::VectorXd> p_d0;  // put back before a redone attempt
-  for (const TankFlow& tk : tanks_) p_d0.push_back(tk.wallDynamicPressure());
+  std::vector<TankFlow::AttemptState> attempt0;  // put back before a redone attempt
+  for (const TankFlow& tk : tanks_) attempt0.push_back(tk.attemptState());
   // Within every tank's explicit stability limit (apparent gravity from the last vertical
   // acceleration, roll neglected): equal sub-steps of the whole coupled step, and those split
   // again on a recovery.
@@ -236,7 +241,7 @@ void CoupledSimulation::step(double dt) {
         q_ = q0;
         v_ = v0;
         tank_states_ = s0;
-        for (std::size_t k = 0; k < tanks_.size(); ++k) tanks_[k].setWallDynamicPressure(p_d0[k]);
+        for (std::size_t k = 0; k < tanks_.size(); ++k) tanks_[k].restoreAttemptState(attempt0[k]);
         t_ = t0;
         steps_ = n0;
       },

@@ -49,6 +49,8 @@ void TankConfig::validate(const std::string& p, ConfigErrors& e) const {
   e.requireIntInRange(n + ".min_wall_nodes", numerics.min_wall_nodes, 3, 200);
   e.requireIntInRange(n + ".regrid_interval", numerics.regrid_interval, 1, 10000);
   e.requireIntInRange(n + ".bspline_order", numerics.bspline_order, 2, 8);
+  e.requireAboveAtMost(n + ".breaking_angle", numerics.breaking_angle, 0.0, 1.5, "rad");
+  e.requireInRange(n + ".breaking_absorber", numerics.breaking_absorber, 0.0, 100.0, "");
 }
 
 }  // namespace svs

@@ -117,6 +117,8 @@ TankFlowImpl::TankFlowImpl(const TankConfig& c, double gravity)
   coef.setZero(4, nmax);
   line_nodes.setZero(2, nmax);
   fs_nodes.setZero(2, n_fs);
+  absorber_nu.setZero(n_fs);
+  absorber_phit.setZero(n_fs);
   switch (cfg.dissipation) {
     case DissipationMode::kNone:
       mu = 0.0;
@@ -281,6 +283,7 @@ void TankFlowImpl::evaluate(const TankState& st, const TankFrame& frame, TankSta
   dphids.head(n_fs).noalias() = fc.nodeArcDerivativeMatrix() * nodal.head(n_fs);
   rate->markers.resize(2, n_fs);
   rate->phi.resize(n_fs);
+  rate->absorbed_power = 0.0;
   for (int k = 0; k < n_fs; ++k) {
     const double u = fc.nodeParameters()[k];
     const Eigen::Vector2d t = fc.unitTangent(u), nrm(t.y(), -t.x());
@@ -299,8 +302,17 @@ void TankFlowImpl::evaluate(const TankState& st, const TankFrame& frame, TankSta
         w.x() * x.x() > 0.0)
       w.x() = 0.0;
     rate->markers.col(i) = w;
+    // Breaking absorber: the surface pressure p_a = ρ ν φ_n enters (T7) as −p_a/ρ and removes
+    // ρ ν φ_n² per unit surface (lumped node weights: half the adjacent node spacings).
+    const double phin = q[model.qIndex(seg.free_surface, k)];
+    absorber_phit[i] = -absorber_nu[i] * phin;
+    if (absorber_nu[i] > 0.0) {
+      const double ds = 0.5 * ((k > 0 ? (fs_nodes.col(k) - fs_nodes.col(k - 1)).norm() : 0.0) +
+                               (k + 1 < n_fs ? (fs_nodes.col(k + 1) - fs_nodes.col(k)).norm() : 0.0));
+      rate->absorbed_power += cfg.liquid_density * absorber_nu[i] * phin * phin * ds;
+    }
     rate->phi[i] = ve.dot(grad) - 0.5 * grad.squaredNorm() - g * (frame.earthHeight(x) - z_ref) +
-                   w.dot(grad);  // (T7)
+                   absorber_phit[i] + w.dot(grad);  // (T7)
     grad_fs.col(i) = grad;
   }
 
@@ -354,13 +366,14 @@ void TankFlowImpl::checkStageEnergy(const TankFrame& frame) const {
 // ---------------------------------------------------------------------------------------------
 
 void TankFlowImpl::freeSurfacePhiT(const TankFrame& frame, Eigen::VectorXd* phit_out) const {
-  // Dirichlet data of every Φ_t problem, from p = 0 in (T4); independent of the body
-  // accelerations.
+  // Dirichlet data of every Φ_t problem, from p = p_a (the breaking absorber's pressure, 0
+  // elsewhere) in (T4); independent of the body accelerations.
   for (int k = 0; k < n_fs; ++k) {
     const int i = n_fs - 1 - k;
     const Eigen::Vector2d x = fs_nodes.col(k), grad = grad_fs.col(i);
     (*phit_out)[model.phiIndex(seg.free_surface, k)] =
-        frame.velocity(x).dot(grad) - 0.5 * grad.squaredNorm() - g * (frame.earthHeight(x) - z_ref);
+        frame.velocity(x).dot(grad) - 0.5 * grad.squaredNorm() -
+        g * (frame.earthHeight(x) - z_ref) + absorber_phit[i];
   }
 }
 

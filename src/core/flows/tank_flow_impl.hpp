@@ -33,6 +33,11 @@ struct TankFlowImpl {
   void wallWeights(const TankFrame& frame);
   void evaluate(const TankState& state, const TankFrame& frame, TankStateRate* rate);
   void checkStageEnergy(const TankFrame& frame) const;  // throws: TankFlow::evaluate
+  /// π / (smallest marker spacing, at least a quarter of the even one): the shortest wave.
+  double shortestWavenumber(const TankState& state) const;
+  /// The breaking absorber's ν per marker for `state` (TankFlow::setBreakingAbsorber); false
+  /// if it acts nowhere. Defined in tank_flow_state.cpp.
+  bool absorberFor(const TankState& state, Eigen::VectorXd* nu) const;
   TankLoads loads(const TankFrame& frame);
   Eigen::Vector3d loadsAt(const TankFrame& frame);
   void commitAcceleration(const TankFrame& frame, const Eigen::Vector3d& a);
@@ -68,6 +73,11 @@ struct TankFlowImpl {
   Eigen::VectorXd dphids, nodal;
   Eigen::MatrixXd coef;
   Eigen::Matrix2Xd line_nodes;
+
+  // Breaking absorber: ν per marker (left to right) for the current step, the absorber's
+  // Φ rate −ν φ_n per marker of the last evaluate(), and the energy it removed.
+  Eigen::VectorXd absorber_nu, absorber_phit;
+  double absorbed_energy_J_m = 0.0;
 
   TankEvents events;
   double initial_volume = 0.0;

@@ -79,17 +79,25 @@ void TankFlow::commitAcceleration(const TankFrame& frame, const Eigen::Vector3d&
   impl_->commitAcceleration(frame, a);
 }
 
-double TankFlow::stableTimeStep(const TankState& s, double gravity_scale) const {
-  const TankFlowImpl& m = *impl_;
-  const double even = m.cfg.breadth_m / (m.n_fs - 1);
+double TankFlowImpl::shortestWavenumber(const TankState& s) const {
+  const double even = cfg.breadth_m / (n_fs - 1);
   double ds = even;
   for (Eigen::Index i = 1; i < s.markers.cols(); ++i)
     ds = std::min(ds, (s.markers.col(i) - s.markers.col(i - 1)).norm());
-  ds = std::max(ds, 0.25 * even);
-  const double k = 3.14159265358979323846 / ds;
-  const double depth = std::max(m.cfg.fill_depth_m, ds);
+  return 3.14159265358979323846 / std::max(ds, 0.25 * even);
+}
+
+double TankFlow::stableTimeStep(const TankState& s, double gravity_scale) const {
+  const TankFlowImpl& m = *impl_;
+  const double k = m.shortestWavenumber(s);
+  const double depth = std::max(m.cfg.fill_depth_m, 3.14159265358979323846 / k);
   const double omega = std::sqrt(std::max(gravity_scale, 0.1) * m.g * k * std::tanh(k * depth));
-  return 0.9 * 2.0 * std::sqrt(2.0) / omega;
+  double limit = 0.9 * 2.0 * std::sqrt(2.0) / omega;
+  // The breaking absorber adds the real rate −ν k to the shortest wave: ω Δt ≤ 0.9·2√2 together
+  // with ν k Δt ≤ 2.5 keeps both roots inside RK4's region (docs/tank_flow.md §Breaking absorber).
+  Eigen::VectorXd nu;
+  if (m.absorberFor(s, &nu)) limit = std::min(limit, 2.5 / (nu.maxCoeff() * k));
+  return limit;
 }
 
 double TankFlow::stableTimeStep() const { return stableTimeStep(calmState()); }
@@ -463,6 +471,19 @@ PrescribedTankSimulation::PrescribedTankSimulation(const TankConfig& config, dou
   setState(flow_.calmState(), 0.0);
 }
 
+TankFlow::AttemptState TankFlow::attemptState() const {
+  return {impl_->p_d, impl_->absorber_nu, impl_->absorbed_energy_J_m};
+}
+
+void TankFlow::restoreAttemptState(const AttemptState& a) {
+  TankFlowImpl& m = *impl_;
+  if (a.wall_dynamic_pressure.size() != m.p_d.size() || a.absorber_nu.size() != m.n_fs)
+    throw std::invalid_argument("tank attempt state of a different tank mesh");
+  m.p_d = a.wall_dynamic_pressure;
+  m.absorber_nu = a.absorber_nu;
+  m.absorbed_energy_J_m = a.absorbed_energy_J_m;
+}
+
 TankFlow::Checkpoint TankFlow::checkpoint() const {
   const TankFlowImpl& m = *impl_;
   Checkpoint c;
@@ -472,29 +493,65 @@ TankFlow::Checkpoint TankFlow::checkpoint() const {
   c.inflow_m2_s = m.inflow_m2_s;
   c.reference_fs_area = m.reference_fs_area;
   c.ballast_limited = m.ballast_limited;
-  c.wall_dynamic_pressure = m.p_d;
+  c.attempt = attemptState();
   return c;
-}
-
-const Eigen::VectorXd& TankFlow::wallDynamicPressure() const { return impl_->p_d; }
-void TankFlow::setWallDynamicPressure(const Eigen::VectorXd& p_d) {
-  if (p_d.size() != impl_->p_d.size())
-    throw std::invalid_argument("wall dynamic pressure of a different tank mesh");
-  impl_->p_d = p_d;
 }
 
 void TankFlow::restore(const Checkpoint& c) {
   TankFlowImpl& m = *impl_;
-  if (c.wall_dynamic_pressure.size() != m.p_d.size())
-    throw std::invalid_argument("tank checkpoint of a different tank mesh");
+  restoreAttemptState(c.attempt);
   m.events = c.events;
   m.initial_volume = c.initial_volume;
   m.pumped_volume_m2 = c.pumped_volume_m2;
   m.inflow_m2_s = c.inflow_m2_s;
   m.reference_fs_area = c.reference_fs_area;
   m.ballast_limited = c.ballast_limited;
-  m.p_d = c.wall_dynamic_pressure;
   m.evaluated = false;
+}
+
+double TankFlow::absorbedEnergy() const { return impl_->absorbed_energy_J_m; }
+void TankFlow::addAbsorbedEnergy(double e) { impl_->absorbed_energy_J_m += e; }
+
+bool TankFlowImpl::absorberFor(const TankState& s, Eigen::VectorXd* nu_out) const {
+  // Under-resolved breaking (docs/tank_flow.md §Breaking absorber): the turning angle θ_i of the
+  // marker polyline at marker i. A resolved wave of slope ka with M markers per wavelength turns
+  // by about 2π ka / M per marker (0.1 rad at ka = 0.3, M = 20); a crest sharpening into a
+  // break, a bore or a wall jet turns by more within a marker or two. The severity
+  // (θ − θ_c)/θ_c, clamped to [0, 1], acts on the marker and, tapered, on two neighbours each
+  // side (the contact points included: a wall jet is damped at its root).
+  const int n = n_fs;
+  Eigen::VectorXd& nu = *nu_out;
+  nu.setZero(n);
+  const double c_b = cfg.numerics.breaking_absorber, theta_c = cfg.numerics.breaking_angle;
+  if (!(c_b > 0.0) || s.markers.cols() != n) return false;
+  const double nu_b = c_b * std::sqrt(g * cfg.breadth_m / (n - 1) / 3.14159265358979323846);
+  const double taper[3] = {1.0, 0.6, 0.2};
+  bool any = false;
+  for (int i = 1; i < n - 1; ++i) {
+    const Eigen::Vector2d a = s.markers.col(i) - s.markers.col(i - 1),
+                          b = s.markers.col(i + 1) - s.markers.col(i);
+    const double theta = std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
+    const double severity = std::clamp((theta - theta_c) / theta_c, 0.0, 1.0);
+    if (!(severity > 0.0)) continue;
+    any = true;
+    for (int j = std::max(0, i - 2); j <= std::min(n - 1, i + 2); ++j)
+      nu[j] = std::max(nu[j], nu_b * severity * taper[std::abs(j - i)]);
+  }
+  return any;
+}
+
+int TankFlow::setBreakingAbsorber(const TankState& s, double t, double dt) {
+  TankFlowImpl& m = *impl_;
+  if (!m.absorberFor(s, &m.absorber_nu)) return 0;
+  // Within the stability limit whatever the driver's sub-steps (stableTimeStep includes the
+  // absorber of the step's first state; a later sub-step may flag more).
+  if (dt > 0.0) {
+    const double cap = 2.5 / (m.shortestWavenumber(s) * dt);
+    m.absorber_nu = m.absorber_nu.cwiseMin(cap);
+  }
+  ++m.events.breaking_absorber;
+  if (m.events.first_event_time_s < 0) m.events.first_event_time_s = t;
+  return static_cast<int>((m.absorber_nu.array() > 0.0).count());
 }
 
 void PrescribedTankSimulation::setState(const TankState& state, double t) {
@@ -564,7 +621,7 @@ void PrescribedTankSimulation::step(double dt) {
   // A failed step (violent flow beyond potential theory) is redone from its start after a
   // recovery smoothing, with sub-steps: fast wall jets need a smaller step.
   const TankState start = state_;
-  const Eigen::VectorXd p_d0 = flow_.wallDynamicPressure();
+  const TankFlow::AttemptState attempt0 = flow_.attemptState();
   const double t0 = t_;
   const long steps0 = steps_;
   // Within the tank's explicit stability limit: split into equal sub-steps (and those again
@@ -577,7 +634,7 @@ void PrescribedTankSimulation::step(double dt) {
       },
       [&] {
         state_ = start;
-        flow_.setWallDynamicPressure(p_d0);
+        flow_.restoreAttemptState(attempt0);
         t_ = t0;
         steps_ = steps0;
       },
@@ -590,6 +647,7 @@ void PrescribedTankSimulation::step(double dt) {
 void PrescribedTankSimulation::tryStep(double dt) {
   const bool porous = flow_.dissipationMu() > 0.0;
   const double c[4] = {0.0, 0.5, 0.5, 1.0};
+  flow_.setBreakingAbsorber(state_, t_, dt);
   for (int k = 0; k < 4; ++k) {
     const TankState* s = &state_;
     if (k > 0) {
@@ -604,6 +662,9 @@ void PrescribedTankSimulation::tryStep(double dt) {
   state_.markers +=
       dt / 6.0 * (k_[0].markers + 2 * k_[1].markers + 2 * k_[2].markers + k_[3].markers);
   state_.phi += dt / 6.0 * (k_[0].phi + 2 * k_[1].phi + 2 * k_[2].phi + k_[3].phi);
+  flow_.addAbsorbedEnergy(dt / 6.0 *
+                          (k_[0].absorbed_power + 2 * k_[1].absorbed_power +
+                           2 * k_[2].absorbed_power + k_[3].absorbed_power));
   t_ += dt;
   ++steps_;
   flow_.enforceConstraints(&state_, t_);

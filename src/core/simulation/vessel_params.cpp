@@ -86,6 +86,8 @@ TankConfig loadTank(ParamSource& p, const std::string& k, int index, ConfigError
   n.regrid_interval =
       static_cast<int>(p.getInt(k + ".numerics.regrid_interval", n.regrid_interval));
   n.bspline_order = static_cast<int>(p.getInt(k + ".numerics.bspline_order", n.bspline_order));
+  n.breaking_angle = p.getDouble(k + ".numerics.breaking_angle", n.breaking_angle);
+  n.breaking_absorber = p.getDouble(k + ".numerics.breaking_absorber", n.breaking_absorber);
   t.validate(k, errors);
   return t;
 }

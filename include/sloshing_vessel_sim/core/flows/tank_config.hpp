@@ -35,6 +35,15 @@ struct TankNumerics {
   int min_wall_nodes = 5;            ///< nodes on each side wall at least, [3, 200]
   int regrid_interval = 4;           ///< steps between arc-length redistributions, [1, 10000]
   int bspline_order = 4;             ///< panel order (4 = cubic), [2, 8]
+  /// Breaking absorber (docs/tank_flow.md §Breaking absorber): a marker whose surface turns by
+  /// more than this angle between its two segments is an under-resolved breaking crest or wall
+  /// jet [rad], (0, 1.5]; the absorber reaches full strength at twice the angle.
+  double breaking_angle = 0.35;
+  /// Absorber strength c_b [-], [0, 100] (0: off, the default: docs/tank_flow.md says where it
+  /// helps and where not yet): a surface pressure ρ ν φ_n with ν = c_b √(g Δs/π) on the
+  /// flagged markers and their neighbours, which damps a wave of the marker scale (k = π/Δs)
+  /// at a damping ratio of about c_b/2.
+  double breaking_absorber = 0.0;
 };
 
 struct TankConfig {

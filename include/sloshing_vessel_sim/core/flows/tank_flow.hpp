@@ -53,10 +53,12 @@ struct TankState {
   Eigen::VectorXd phi;
 };
 
-/// Rates of the free-surface state (same layout).
+/// Rates of the free-surface state (same layout), and the stage's energy rates, which a driver
+/// integrates with the same weights as the state (the energy budget, docs/tank_flow.md).
 struct TankStateRate {
   Eigen::Matrix2Xd markers;
   Eigen::VectorXd phi;
+  double absorbed_power = 0;  ///< rate of energy removal by the breaking absorber, ≥ 0 [W/m]
 };
 
 /// Liquid load on the tank, earth frame, about the body origin, affine in the body
@@ -93,13 +95,16 @@ struct TankEvents {
   int recoveries = 0;              ///< a step failed (BEM geometry) and was redone after smoothing
   int breaking_dissipation = 0;    ///< recoveries that also removed energy (breaking model)
   int ballast_limit = 0;           ///< a pump flow was refused: the tank is full or empty
+  /// (Sub-)steps with the breaking absorber acting on some markers (a breaking crest or wall
+  /// jet the markers cannot resolve).
+  int breaking_absorber = 0;
   double first_event_time_s = -1;  ///< time of the first event of any kind, −1 if none
   /// Steps split into sub-steps because they exceeded stableTimeStep() (numerics, not an
   /// event of the flow: not in total()).
   long stability_substeps = 0;
   int total() const {
     return roof_contact + wall_crossing + steep_crest + overturning + stage_clip + recoveries +
-           ballast_limit;
+           ballast_limit + breaking_absorber;
   }
 };
 
@@ -122,7 +127,8 @@ class TankFlow {
   /// highest wave the markers carry, k = π/Δs with Δs the smallest marker spacing (not below a
   /// quarter of the even spacing l/(N−1)), oscillates at ω = sqrt(g' k tanh(k h)); RK4 is
   /// stable on the imaginary axis for ω dt ≤ 2√2, and the limit keeps 10 % below that
-  /// (docs/tank_flow.md §Time step). g' = gravity_scale · g is the apparent gravity.
+  /// (docs/tank_flow.md §Time step). g' = gravity_scale · g is the apparent gravity. Where the
+  /// breaking absorber acts at `state`, also ν k dt ≤ 2.5 (§Breaking absorber).
   double stableTimeStep(const TankState& state, double gravity_scale = 1.0) const;
   /// The same for the calm, evenly spaced surface.
   double stableTimeStep() const;
@@ -186,6 +192,18 @@ class TankFlow {
   /// Redistributes markers evenly in arc length along the free-surface spline, Φ with it.
   void regrid(TankState* state) const;
 
+  /// Sets the breaking absorber for the (sub-)step starting from `state` (docs/tank_flow.md
+  /// §Breaking absorber): markers where the surface turns by more than
+  /// `numerics.breaking_angle` between its segments, and their neighbours, get a surface
+  /// pressure ρ ν φ_n in the following stages. Counts TankEvents::breaking_absorber at time t [s]
+  /// when any marker is flagged. ν is capped so that a (sub-)step of dt [s] stays stable
+  /// (0: no cap). Returns the number of markers the absorber acts on.
+  int setBreakingAbsorber(const TankState& state, double t_s, double dt_s);
+  /// Energy the absorber removed in accepted steps [J/m] (a driver adds each step's
+  /// ∫ absorbed_power dt with addAbsorbedEnergy).
+  double absorbedEnergy() const;
+  void addAbsorbedEnergy(double e_J_m);
+
   /// Checks and repairs `state` after a step (walls, roof, order, steepness), counting events
   /// at time t [s]. Returns true if anything was repaired.
   bool enforceConstraints(TankState* state, double t_s);
@@ -203,19 +221,24 @@ class TankFlow {
   /// The flow's own state besides TankState (events, reference volume, ballast pump and its
   /// account, and the wall dynamic pressure that the porous-wall leakage of the next stage
   /// uses), for checkpoints. After restore() call evaluate() before loads().
+  /// What a step attempt changes besides TankState and the events: the wall dynamic pressure the
+  /// next stage's porous leakage uses, the absorber and its energy account. A driver puts it
+  /// back before it redoes a failed step, so the attempt starts as the first one did.
+  struct AttemptState {
+    Eigen::VectorXd wall_dynamic_pressure;  ///< p_d at the wall nodes of the last loads() [Pa]
+    Eigen::VectorXd absorber_nu;            ///< absorber ν per marker [m/s]
+    double absorbed_energy_J_m = 0;
+  };
+  AttemptState attemptState() const;
+  void restoreAttemptState(const AttemptState& a);
   struct Checkpoint {
     TankEvents events;
     double initial_volume = 0, pumped_volume_m2 = 0, inflow_m2_s = 0, reference_fs_area = 0;
     bool ballast_limited = false;
-    Eigen::VectorXd wall_dynamic_pressure;  ///< p_d at the wall nodes of the last loads() [Pa]
+    AttemptState attempt;
   };
   Checkpoint checkpoint() const;
   void restore(const Checkpoint& c);
-  /// The wall dynamic pressure the next stage's porous leakage uses (part of the checkpoint):
-  /// a driver puts it back before it redoes a failed step, so the attempt starts as the first
-  /// one did.
-  const Eigen::VectorXd& wallDynamicPressure() const;
-  void setWallDynamicPressure(const Eigen::VectorXd& p_d);
 
  private:
   double applyInflow(double q_m2_s, double lowest_m, double highest_m, double dt_s);
