@@ -61,6 +61,8 @@ add_library(svs_core
   src/core/flows/linear_sloshing.cpp
   src/core/flows/outer_flow.cpp
   src/core/flows/reduced_tank_model.cpp
+  src/core/flows/tank_fallback.cpp
+  src/core/flows/prescribed_tank_simulation.cpp
   src/core/flows/tank_config.cpp
   src/core/flows/tank_flow.cpp
   src/core/flows/tank_flow_state.cpp
@@ -183,6 +185,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/anti_roll_moment.test DEPENDENCIES vessel_sim_node)
   add_rostest(test/ros/anti_roll_tank.test DEPENDENCIES vessel_sim_node)
   add_rostest(test/ros/ballast.test DEPENDENCIES vessel_sim_node)
+  add_rostest(test/ros/fallback_node.test DEPENDENCIES vessel_sim_node)
 endif()
 
 install(TARGETS vessel_sim vessel_sim_node

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "sloshing_vessel_sim/core/flows/prescribed_tank_simulation.hpp"
 #include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
 
 namespace {

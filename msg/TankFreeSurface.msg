@@ -8,3 +8,5 @@ float64 eta_wall_pos     # [m] elevation above the calm fill level at the +y wal
 float64 pump_flow        # [m^2/s per m] ballast flow applied in the last step (+ fills; 0 at a
                          # full/empty limit or without a command on ~tank/<name>/pump_flow)
 float64 pumped_volume    # [m^2/m] volume delivered by the pump since the start or ~reset
+bool reduced_model       # true while the tank runs on its reduced (modal) model: its BEM could
+                         # not continue (docs/tank_flow.md "Reduced model"; ~diagnostics says why)

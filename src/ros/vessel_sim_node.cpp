@@ -549,6 +549,7 @@ void VesselSimNode::publishState() {
     }
     fs.pump_flow = pump_applied_[static_cast<std::size_t>(k)];
     fs.pumped_volume = sim_->tank(k).pumpedVolume();
+    fs.reduced_model = sim_->onReducedModel(k);
     free_surface_pubs_[static_cast<std::size_t>(k)].publish(fs);
   }
 }
@@ -587,6 +588,12 @@ void VesselSimNode::publishMarkers() {
   markers_pub_.publish(markers_->update(*sim_, stamp(), loads));
 }
 
+int VesselSimNode::firstTankOnReducedModel() const {
+  for (int k = 0; k < sim_->numTanks(); ++k)
+    if (sim_->onReducedModel(k)) return k;
+  return -1;
+}
+
 void VesselSimNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
   using diagnostic_msgs::DiagnosticStatus;
   const NodeConfig& n = node_config_;
@@ -597,6 +604,11 @@ void VesselSimNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status
   else if (achieved_rtf_ < 0.8 * n.real_time_factor)
     status.summaryf(DiagnosticStatus::WARN, "behind: real-time factor %.3g of %.3g requested",
                     achieved_rtf_, n.real_time_factor);
+  else if (const int k = firstTankOnReducedModel(); k >= 0)
+    status.summary(DiagnosticStatus::WARN,
+                   "tank " + tank_names_[static_cast<std::size_t>(k)] +
+                       " runs on its reduced model: its BEM could not continue (see its last "
+                       "model switch)");
   else if (pump_limited_)
     status.summary(DiagnosticStatus::WARN, "a pump is stopped at a tank limit");
   else
@@ -630,6 +642,15 @@ void VesselSimNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status
     status.add(tank + "breaking dissipations", e.breaking_dissipation);
     status.add(tank + "breaking absorber steps", e.breaking_absorber);
     status.add(tank + "absorbed energy [J/m]", sim_->tank(k).absorbedEnergy());
+    status.add(tank + "model", sim_->onReducedModel(k) ? "reduced (modal)" : "BEM");
+    status.add(tank + "model switches", e.model_switches);
+    status.add(tank + "time on the reduced model [s]", e.reduced_model_time_s);
+    const auto& log = sim_->tank(k).modelSwitches();
+    if (!log.empty())
+      status.add(tank + "last model switch",
+                 "t = " + std::to_string(log.back().time_s) + " s, " +
+                     (log.back().to_reduced ? "to the reduced model: " : "back to the BEM: ") +
+                     log.back().reason);
     status.add(tank + "pump limit events", e.ballast_limit);
     status.add(tank + "pump flow applied [m^2/s]", pump_applied_[static_cast<std::size_t>(k)]);
   }

@@ -87,6 +87,18 @@ std::string describeBallastEvent(const BallastControl& ballast, const BallastLim
   return msg.str();
 }
 
+/// summary.json: a tank's `switch_log` (TankFlow::modelSwitches).
+std::string switchLogJson(const std::vector<TankModelSwitch>& log) {
+  std::ostringstream j;
+  j << std::setprecision(10) << "[";
+  for (std::size_t i = 0; i < log.size(); ++i)
+    j << (i ? ", " : "") << "{\"time_s\": " << log[i].time_s << ", \"to\": \""
+      << (log[i].to_reduced ? "reduced" : "bem") << "\", \"reason\": \""
+      << jsonEscape(log[i].reason) << "\"}";
+  j << "]";
+  return j.str();
+}
+
 /// summary.json: tank k's `ballast_limit_events`.
 std::string tankEventsJson(const BallastControl& ballast, int k) {
   std::ostringstream j;
@@ -173,7 +185,7 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
       csv << ",tank." << t.name << ".probe" << i << ".eta";
     csv << ",tank." << t.name << ".volume_error,tank." << t.name << ".kinetic_energy,tank."
         << t.name << ".spacing_ratio,tank." << t.name << ".pumped_volume,tank." << t.name
-        << ".absorbed_energy";
+        << ".absorbed_energy,tank." << t.name << ".model";
   }
   csv << "\n" << std::setprecision(10);
 
@@ -238,7 +250,8 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
           volume_error[static_cast<std::size_t>(k)] = d.volume_error;
           csv << "," << d.volume_error << "," << d.kinetic_energy_J_m << "," << d.spacing_ratio;
         }
-        csv << "," << vessel.tank(k).pumpedVolume() << "," << vessel.tank(k).absorbedEnergy();
+        csv << "," << vessel.tank(k).pumpedVolume() << "," << vessel.tank(k).absorbedEnergy() << ","
+            << (vessel.onReducedModel(k) ? 1 : 0);
       }
       csv << "\n";
       if (eta.size() > 0 && t >= sc.waves.ramp_time_s) record.push_back(eta[0]);
@@ -338,12 +351,26 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
         << ev.recoveries << ", breaking absorber " << ev.breaking_absorber << ", ballast limit "
         << ev.ballast_limit << "), absorbed energy " << vessel.tank(k).absorbedEnergy()
         << " J/m, pumped volume " << vessel.tank(k).pumpedVolume() << " m^2/m\n";
+    for (const TankModelSwitch& sw : vessel.tank(k).modelSwitches())
+      out << "tank " << tanks[static_cast<std::size_t>(k)].name << ": t = " << sw.time_s << " s "
+          << (sw.to_reduced ? "BEM -> reduced model: " : "reduced model -> BEM: ") << sw.reason
+          << "\n";
+    if (ev.model_switches > 0)
+      out << "tank " << tanks[static_cast<std::size_t>(k)].name << ": " << ev.model_switches
+          << " model switch(es), " << ev.reduced_model_time_s
+          << " s on the reduced model, impact energy " << ev.impact_energy_J_m << " J/m"
+          << (vessel.onReducedModel(k) ? " (on the reduced model at the end)" : "") << "\n";
     json << (k ? ", " : "") << "{\"name\": \"" << tanks[static_cast<std::size_t>(k)].name
          << "\", \"max_wall_elevation_m\": " << max_wall[static_cast<std::size_t>(k)]
          << ", \"volume_error\": " << verr << ", \"events\": " << ev.total()
          << ", \"roof_contact\": " << ev.roof_contact << ", \"recoveries\": " << ev.recoveries
          << ", \"breaking_absorber\": " << ev.breaking_absorber
          << ", \"absorbed_energy_J_m\": " << vessel.tank(k).absorbedEnergy()
+         << ", \"model_switches\": " << ev.model_switches
+         << ", \"reduced_model_time_s\": " << ev.reduced_model_time_s
+         << ", \"impact_energy_J_m\": " << ev.impact_energy_J_m
+         << ", \"on_reduced_model\": " << (vessel.onReducedModel(k) ? "true" : "false")
+         << ", \"switch_log\": " << switchLogJson(vessel.tank(k).modelSwitches())
          << ", \"first_event_time_s\": " << ev.first_event_time_s
          << ", \"pumped_volume_m2\": " << vessel.tank(k).pumpedVolume()
          << ", \"ballast_limit\": " << ev.ballast_limit

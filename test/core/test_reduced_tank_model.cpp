@@ -10,6 +10,7 @@
 
 #include "sloshing_vessel_sim/core/flows/linear_sloshing.hpp"
 #include "sloshing_vessel_sim/core/flows/reduced_tank_model.hpp"
+#include "sloshing_vessel_sim/core/flows/prescribed_tank_simulation.hpp"
 #include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
 
 namespace svs {
@@ -209,4 +210,67 @@ TEST(ReducedTankModel, TheSurfaceItHandsBackCarriesItsEnergyToTheBem) {
 }
 
 }  // namespace
+TEST(TankFallback, AForcedTankWhoseBemCannotGoOnContinuesOnItsReducedModel) {
+  // docs/openfoam_comparison.md's resonant case: l 1.73 m, H 1 m, h 0.6 m, 33 markers, no
+  // damping, sway A = 3 cm at T = 1.668 s (T1), ramp 2T, Δt = 0.025 s, 20 s. The BEM cannot
+  // continue at t = 9.125 s (after 35 roof contacts). With `fallback: stop` that is an
+  // error naming the tank; by default the tank goes on on its reduced model, the switch in its
+  // log with the time and the reason, and the force stays that of a liquid in this tank:
+  // below interFoam's largest |F_y| of the case (6592 N/m, slams included) at every step.
+  TankConfig c;
+  c.name = "tank1";
+  c.breadth_m = 1.73;
+  c.height_m = 1.0;
+  c.fill_depth_m = 0.6;
+  c.numerics.free_surface_nodes = 33;
+  PrescribedMotionConfig pm;
+  pm.sway.push_back({0.03, 1.668, -0.5 * kPi});
+  pm.ramp_time_s = 3.336;
+  const PrescribedMotion motion(pm);
+  TankConfig stop = c;
+  stop.fallback = TankFallbackMode::kStop;
+  PrescribedTankSimulation stopping(stop, kG, motion);
+  double stopped_at = -1;
+  try {
+    for (int i = 0; i < 800; ++i) stopping.step(0.025);
+  } catch (const std::runtime_error& e) {
+    stopped_at = stopping.time();
+    EXPECT_NE(std::string(e.what()).find("tank 'tank1'"), std::string::npos) << e.what();
+  }
+  ASSERT_GT(stopped_at, 5.0);
+  PrescribedTankSimulation sim(c, kG, motion);
+  double max_fy = 0, max_fy_reduced = 0, reduced_time = 0;
+  int unsolved = 0;  // a step can end in a state only the next step finds unsolvable
+  for (int i = 0; i < 800; ++i) {
+    sim.step(0.025);
+    double fy = 0;
+    try {
+      fy = sim.loads().at(motion.at(sim.time()).a).x();
+    } catch (const std::runtime_error&) {
+      ++unsolved;
+      continue;
+    }
+    ASSERT_TRUE(std::isfinite(fy)) << "t = " << sim.time();
+    max_fy = std::max(max_fy, std::abs(fy));
+    if (sim.onReducedModel()) {
+      max_fy_reduced = std::max(max_fy_reduced, std::abs(fy));
+      reduced_time += 0.025;
+    }
+  }
+  const std::vector<TankModelSwitch>& log = sim.flow().modelSwitches();
+  ASSERT_FALSE(log.empty());
+  std::printf("[ MEASURED ] fallback, forced resonant sway A 3 cm: BEM stops at %.3f s; switched "
+              "at %.3f s, %zu switch(es), %.2f s on the reduced model; max |F_y| %.0f N/m (on the "
+              "reduced model %.0f; interFoam 6592), %d unsolvable row(s)\n",
+              stopped_at, log.front().time_s, log.size(), reduced_time, max_fy, max_fy_reduced,
+              unsolved);
+  EXPECT_TRUE(log.front().to_reduced);
+  EXPECT_NEAR(log.front().time_s, stopped_at, 0.05);
+  EXPECT_NE(log.front().reason.find("tank 'tank1'"), std::string::npos) << log.front().reason;
+  EXPECT_GT(reduced_time, 5.0);
+  EXPECT_GT(max_fy_reduced, 1000.0);  // the liquid still sloshes (BEM before: 2435 N/m)
+  EXPECT_LT(max_fy, 6592.0);
+  EXPECT_LE(unsolved, 1);  // the state the switch replaced
+}
+
 }  // namespace svs

@@ -216,6 +216,58 @@ TEST(RunnerCli, AFailedRunKeepsItsRowsAndWritesASummaryWithTheReason) {
   EXPECT_NE(json.find("\"simulated_time_s\": 0,"), std::string::npos) << json;
 }
 
+// The number after `"key": ` in a summary.json (the first occurrence), NaN if absent.
+double summaryNumber(const std::string& json, const std::string& key) {
+  const std::size_t i = json.find("\"" + key + "\": ");
+  return i == std::string::npos ? std::nan("") : std::stod(json.substr(i + key.size() + 4));
+}
+
+TEST(RunnerCli, ATankWhoseBemCannotGoOnContinuesOnItsReducedModel) {
+  // The default barge at its roll-sloshing peak, H 0.2 m, T 2.4 s: the tank's BEM cannot
+  // continue at t = 27.5 s (a contact point drains down the heeled wall, docs/tank_flow.md).
+  // With `fallback: stop` that ends the run (exit 1, the reason in the summary); by default the
+  // tank goes on on its reduced model, the switch logged with its time and reason, and the
+  // vessel stays physical: before the liquid-load check, the state the BEM left at the switch
+  // threw the barge to a sway of 7.6 m and a roll of 1.2 rad.
+  const std::string dir = tempDir("fallback");
+  const std::string base = std::string(SVS_VESSEL_SIM) + " run " SVS_SOURCE_DIR
+                           "/config/default.yaml --duration 40 --set waves.height=0.2 "
+                           "--set waves.period=2.4 ";
+  const int rc_stop = std::system((base + "--set tanks.0.fallback=stop --out " + dir +
+                                   "/stop >/dev/null 2>&1")
+                                      .c_str());
+  ASSERT_TRUE(WIFEXITED(rc_stop));
+  EXPECT_EQ(WEXITSTATUS(rc_stop), 1);
+  const std::string stop = readFile(dir + "/stop/summary.json");
+  EXPECT_NE(stop.find("\"status\": \"failed\""), std::string::npos) << stop;
+  const double failed_at = summaryNumber(stop, "simulated_time_s");
+  EXPECT_GT(failed_at, 20.0);
+  EXPECT_LT(failed_at, 35.0);
+
+  ASSERT_EQ(std::system((base + "--out " + dir + "/reduced >/dev/null 2>&1").c_str()), 0);
+  const std::string json = readFile(dir + "/reduced/summary.json");
+  EXPECT_NE(json.find("\"status\": \"completed\""), std::string::npos) << json;
+  EXPECT_GE(summaryNumber(json, "model_switches"), 1.0) << json;
+  EXPECT_GT(summaryNumber(json, "reduced_model_time_s"), 0.0) << json;
+  const std::string log_start = "\"switch_log\": [{\"time_s\": ";
+  const std::size_t log = json.find(log_start);
+  ASSERT_NE(log, std::string::npos) << json;
+  const double switched_at = std::stod(json.substr(log + log_start.size()));
+  EXPECT_NEAR(switched_at, failed_at, 0.5) << json;
+  EXPECT_NE(json.find("\"to\": \"reduced\", \"reason\": \"vessel: step at t = "),
+            std::string::npos)
+      << json;
+  std::printf("[ MEASURED ] fallback, default barge H 0.2 m T 2.4 s, 40 s: BEM stops at %.2f s; "
+              "on the reduced model from %.2f s: sway half range %.3f m, roll %.3f rad\n",
+              failed_at, switched_at, summaryNumber(json, "sway_amplitude"),
+              summaryNumber(json, "roll_amplitude"));
+  // The BEM's own run up to its end: sway 0.15 m, roll 0.33 rad (and at H 0.1 m, 0.22 rad).
+  EXPECT_LT(summaryNumber(json, "sway_amplitude"), 0.5);
+  EXPECT_LT(summaryNumber(json, "roll_amplitude"), 0.5);
+  const std::string csv = readFile(dir + "/reduced/timeseries.csv");
+  EXPECT_NE(csv.substr(0, csv.find('\n')).find(",tank.tank1.model"), std::string::npos);
+}
+
 TEST(RunnerCli, HydroTableWritesTheCoefficientsAndRefusesBadInput) {
   const std::string dir = tempDir("hydro");
   // Bad periods and a scenario without the outer flow: exit 2, every error, nothing written.

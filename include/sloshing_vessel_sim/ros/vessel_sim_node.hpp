@@ -109,6 +109,7 @@ class VesselSimNode {
   void publishLoads();
   void publishMarkers();
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+  int firstTankOnReducedModel() const;  // −1 if every tank is on its BEM
 
   ros::NodeHandle nh_, pnh_;
   NodeConfig node_config_;

@@ -3,6 +3,8 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 namespace svs {
@@ -24,6 +26,32 @@ void CouplingConfig::validate(const std::string& p, ConfigErrors& e) const {
 }
 
 namespace {
+// A stage can solve, pass the tank's own kinetic-energy check and still hand the body an
+// unphysical load: in the violent runs of issue 13 a step whose stages stayed below 2 m g H
+// gave the hull 14 rad/s. The liquid's load beyond its weight, at the accepted body
+// accelerations, is bounded by its mass times the largest acceleration a tank point has with
+// gravity, g + |a_T| + |α̈| R (R the farthest tank corner from the body origin); the moment by
+// the same times R. The violent forced cases of docs/openfoam_comparison.md peak at 0.62 of
+// this bound in interFoam (slams included) and 0.2 in the BEM; the garbage states of issue 13
+// carried 3 to 30 times it.
+void checkLiquidLoad(const TankFlow& tk, const TankFrame& frame, const Eigen::Vector3d& a,
+                     const Eigen::Vector3d& f, double g) {
+  const TankConfig& c = tk.config();
+  const double m = c.liquid_density * tk.liquidVolume();
+  const double radius = c.position_B.norm() + std::hypot(0.5 * c.breadth_m, c.height_m);
+  const double acc =
+      g + frame.acceleration(Eigen::Vector2d::Zero()).norm() + std::abs(a[2]) * radius;
+  const double force = std::hypot(f[0], f[1] + m * g), force_limit = m * std::min(acc, 2.0 * g);
+  const double moment_limit = force_limit * radius;
+  if (force <= force_limit && std::abs(f[2]) <= moment_limit) return;
+  std::ostringstream msg;
+  msg << std::setprecision(4) << "tank '" << c.name << "': the liquid's load beyond its weight, "
+      << force << " N/m and " << std::abs(f[2]) << " N m/m, is above its mass times g + the "
+      << "tank's acceleration (" << force_limit << " N/m, " << moment_limit
+      << " N m/m): not a physical solution";
+  throw std::runtime_error(msg.str());
+}
+
 const RigidBodyConfig& checked(const RigidBodyConfig& b, const CouplingConfig& c) {
   ConfigErrors e;
   c.validate("coupling", e);
@@ -60,6 +88,7 @@ void CoupledSimulation::setState(const Eigen::Vector3d& q, const Eigen::Vector3d
   steps_ = 0;
   for (auto& f : flows_) f.second->reset(t);
   tank_states_.clear();
+  fallback_.assign(tanks_.size(), TankFallback());
   for (TankFlow& tk : tanks_) {
     tank_states_.push_back(tk.calmState());
     tk.setReferenceVolume(tank_states_.back());
@@ -92,7 +121,8 @@ Eigen::Vector3d CoupledSimulation::solveIsitimfb(double t, const PlanarMotion& m
     mm.a = x;
     Eigen::Vector3d f = rhs;
     for (std::size_t k = 0; k < tanks_.size(); ++k)
-      f += tanks_[k].loadsAt(TankFrame(mm, tanks_[k].config().position_B));
+      f += fallback_[k].active() ? reduced_affine_[k].at(x)
+                             : tanks_[k].loadsAt(TankFrame(mm, tanks_[k].config().position_B));
     for (auto& fl : flows_) f += fl.second->loadAt(t, mm);
     return Eigen::Vector3d(M.solve(f) - x);
   };
@@ -122,14 +152,32 @@ Eigen::Vector3d CoupledSimulation::solveIsitimfb(double t, const PlanarMotion& m
 }
 
 void CoupledSimulation::evaluate(double t, const Eigen::Vector3d& q, const Eigen::Vector3d& v,
-                                 const std::vector<TankState>& states, Derivative* d,
+                                 const std::vector<TankState>& states,
+                                 const ReducedStates& reduced_x, Derivative* d,
                                  std::vector<Eigen::Vector3d>* tank_loads) {
   PlanarMotion m;
   m.q = q;
   m.v = v;
   d->tanks.resize(tanks_.size());
-  for (std::size_t k = 0; k < tanks_.size(); ++k)
-    tanks_[k].evaluate(states[k], TankFrame(m, tanks_[k].config().position_B), &d->tanks[k]);
+  d->reduced.resize(tanks_.size());
+  reduced_affine_.resize(tanks_.size());
+  for (std::size_t k = 0; k < tanks_.size(); ++k) {
+    if (fallback_[k].active()) {
+      // On the reduced model: the surface markers stand still within the step (they are
+      // rebuilt from the modes after it); the load is the model's.
+      d->tanks[k] = TankStateRate();
+      d->tanks[k].markers.setZero(2, states[k].markers.cols());
+      d->tanks[k].phi.setZero(states[k].phi.size());
+      reduced_affine_[k] = fallback_[k].model().loads(reduced_x[k], m);
+      continue;
+    }
+    try {
+      tanks_[k].evaluate(states[k], TankFrame(m, tanks_[k].config().position_B), &d->tanks[k]);
+    } catch (...) {
+      failed_tank_ = static_cast<int>(k);
+      throw;
+    }
+  }
   Eigen::Vector3d rhs = body_.inertialAndWeightLoad(q[2], v[2]);
   for (const auto& l : loads_) rhs += l.second(t, m);
 
@@ -139,7 +187,9 @@ void CoupledSimulation::evaluate(double t, const Eigen::Vector3d& q, const Eigen
   Eigen::Vector3d a_md = Eigen::Vector3d::Zero(), a_it = Eigen::Vector3d::Zero();
   if (md) {
     for (std::size_t k = 0; k < tanks_.size(); ++k)
-      affine.push_back(tanks_[k].loads(TankFrame(m, tanks_[k].config().position_B)));
+      affine.push_back(fallback_[k].active()
+                           ? reduced_affine_[k]
+                           : tanks_[k].loads(TankFrame(m, tanks_[k].config().position_B)));
     for (auto& fl : flows_) affine.push_back(fl.second->affineLoad(t, m));
     a_md = solveModeDecomposition(m, rhs, &affine);
   }
@@ -155,9 +205,21 @@ void CoupledSimulation::evaluate(double t, const Eigen::Vector3d& q, const Eigen
   ma.a = a;
   for (std::size_t k = 0; k < tanks_.size(); ++k) {
     const TankFrame frame(ma, tanks_[k].config().position_B);
+    if (fallback_[k].active()) {
+      d->reduced[k] = fallback_[k].model().rate(reduced_x[k], ma);
+      if (tank_loads) tank_loads->push_back(reduced_affine_[k].at(a));
+      continue;
+    }
     if (coupling_.method == CouplingMethod::kModeDecomposition)
       tanks_[k].commitAcceleration(frame, a);  // wall pressure at the accepted a
-    if (tank_loads) tank_loads->push_back(md ? affine[k].at(a) : tanks_[k].loadsAt(frame));
+    const Eigen::Vector3d f = md ? affine[k].at(a) : tanks_[k].loadsAt(frame);
+    try {
+      checkLiquidLoad(tanks_[k], frame, a, f, g_);
+    } catch (...) {
+      failed_tank_ = static_cast<int>(k);
+      throw;
+    }
+    if (tank_loads) tank_loads->push_back(f);
   }
   if (tank_loads)
     for (std::size_t f = 0; f < flows_.size(); ++f)
@@ -171,7 +233,9 @@ void CoupledSimulation::tryStep(double dt) {
   const double c[4] = {0.0, 0.5, 0.5, 1.0};
   std::vector<TankState> stage(tank_states_.size());
   for (std::size_t k = 0; k < tanks_.size(); ++k)
-    tanks_[k].setBreakingAbsorber(tank_states_[k], t_, dt);
+    if (!fallback_[k].active()) tanks_[k].setBreakingAbsorber(tank_states_[k], t_, dt);
+  const ReducedStates x0 = reducedStates();
+  ReducedStates xs = x0;
   for (int s = 0; s < 4; ++s) {
     Eigen::Vector3d q = q_, v = v_;
     const std::vector<TankState>* st = &tank_states_;
@@ -181,11 +245,17 @@ void CoupledSimulation::tryStep(double dt) {
       for (std::size_t k = 0; k < stage.size(); ++k) {
         stage[k].markers = tank_states_[k].markers + c[s] * dt * k_[s - 1].tanks[k].markers;
         stage[k].phi = tank_states_[k].phi + c[s] * dt * k_[s - 1].tanks[k].phi;
+        if (fallback_[k].active()) xs[k] = x0[k] + c[s] * dt * k_[s - 1].reduced[k];
       }
       st = &stage;
     }
-    evaluate(t_ + c[s] * dt, q, v, *st, &k_[s]);
+    evaluate(t_ + c[s] * dt, q, v, *st, xs, &k_[s]);
   }
+  for (std::size_t k = 0; k < fallback_.size(); ++k)
+    if (fallback_[k].active())
+      fallback_[k].state() += dt / 6.0 *
+                       (k_[0].reduced[k] + 2 * k_[1].reduced[k] + 2 * k_[2].reduced[k] +
+                        k_[3].reduced[k]);
   q_ += dt / 6.0 * (k_[0].dq + 2 * k_[1].dq + 2 * k_[2].dq + k_[3].dq);
   v_ += dt / 6.0 * (k_[0].dv + 2 * k_[1].dv + 2 * k_[2].dv + k_[3].dv);
   for (std::size_t k = 0; k < tank_states_.size(); ++k) {
@@ -203,10 +273,22 @@ void CoupledSimulation::tryStep(double dt) {
   t_ += dt;
   ++steps_;
   for (std::size_t k = 0; k < tank_states_.size(); ++k) {
-    tanks_[k].enforceConstraints(&tank_states_[k], t_);
+    if (fallback_[k].active()) continue;
+    try {
+      tanks_[k].enforceConstraints(&tank_states_[k], t_);
+    } catch (...) {
+      failed_tank_ = static_cast<int>(k);
+      throw;
+    }
     if (steps_ % tanks_[k].config().numerics.regrid_interval == 0)
       tanks_[k].regrid(&tank_states_[k]);
   }
+}
+
+CoupledSimulation::ReducedStates CoupledSimulation::reducedStates() const {
+  ReducedStates x(fallback_.size(), ReducedTankModel::State::Zero());
+  for (std::size_t k = 0; k < fallback_.size(); ++k) x[k] = fallback_[k].state();
+  return x;
 }
 
 void CoupledSimulation::step(double dt) {
@@ -220,33 +302,58 @@ void CoupledSimulation::step(double dt) {
   if (!tanks_.empty())
     recover = [&](bool dissipate) {
       for (std::size_t k = 0; k < tanks_.size(); ++k)
-        tanks_[k].recover(&tank_states_[k], t_, dissipate);
+        if (!fallback_[k].active()) tanks_[k].recover(&tank_states_[k], t_, dissipate);
     };
   for (auto& f : flows_) f.second->beginStep(t0, dt);
-  std::vector<TankFlow::AttemptState> attempt0;  // put back before a redone attempt
-  for (const TankFlow& tk : tanks_) attempt0.push_back(tk.attemptState());
   // Within every tank's explicit stability limit (apparent gravity from the last vertical
   // acceleration, roll neglected): equal sub-steps of the whole coupled step, and those split
   // again on a recovery.
   int base = 1;
   const double gravity_scale = 1.0 + std::abs(a_[1]) / g_;
   for (std::size_t k = 0; k < tanks_.size(); ++k)
-    base = std::max(base, tanks_[k].stabilitySubsteps(dt, tank_states_[k], gravity_scale));
-  stepWithRecovery(
-      [&](int sub) {
-        const int n = sub * base;
-        for (int i = 0; i < n; ++i) tryStep(dt / n);
-      },
-      [&] {
-        q_ = q0;
-        v_ = v0;
-        tank_states_ = s0;
-        for (std::size_t k = 0; k < tanks_.size(); ++k) tanks_[k].restoreAttemptState(attempt0[k]);
-        t_ = t0;
-        steps_ = n0;
-      },
-      recover, "vessel", t0);
+    if (!fallback_[k].active())
+      base = std::max(base, tanks_[k].stabilitySubsteps(dt, tank_states_[k], gravity_scale));
+  const Eigen::Vector3d a0 = a_;
+  std::vector<TankFlow::AttemptState> attempt0;  // put back before a redone attempt
+  for (const TankFlow& tk : tanks_) attempt0.push_back(tk.attemptState());
+  // "No dead ends": a tank whose BEM still fails after the recoveries continues on its
+  // reduced model (TankFallback: from the start of the last accepted step), and the step is
+  // redone (each tank switches at most once per step).
+  for (;;) {
+    const std::vector<TankFallback> r0 = fallback_;
+    failed_tank_ = -1;
+    try {
+      stepWithRecovery(
+          dt, base, [&](double h) { tryStep(h); },
+          [&] {
+            q_ = q0;
+            v_ = v0;
+            a_ = a0;
+            tank_states_ = s0;
+            for (std::size_t k = 0; k < tanks_.size(); ++k)
+              tanks_[k].restoreAttemptState(attempt0[k]);
+            fallback_ = r0;
+            t_ = t0;
+            steps_ = n0;
+          },
+          recover, "vessel", t0);
+      break;
+    } catch (const NonRecoverableStepError&) {
+      throw;
+    } catch (const std::exception& e) {
+      const int k = failed_tank_;
+      if (k < 0) throw;
+      const auto kk = static_cast<std::size_t>(k);
+      if (fallback_[kk].active() || tanks_[kk].config().fallback == TankFallbackMode::kStop) throw;
+      PlanarMotion m;
+      m.q = q_;
+      m.v = v_;
+      m.a = a_;
+      fallback_[kk].switchToReduced(&tanks_[kk], tank_states_[kk], m, t_, e.what());
+    }
+  }
   steps_ = n0 + 1;
+  for (std::size_t k = 0; k < fallback_.size(); ++k) fallback_[k].acceptedStep(s0[k], dt);
   // The time is the last rebase plus a count of equal steps, not a running sum: summing 0.05 s
   // drifted 5e-8 s from n·dt in 13 074 s (a 24 h soak), past the outer flow's check of its
   // memory's time (steps·dt, to 1e-6 dt).
@@ -257,6 +364,14 @@ void CoupledSimulation::step(double dt) {
   }
   t_ = time_base_ + static_cast<double>(++steps_since_base_) * dt_base_;
   for (TankFlow& tk : tanks_) tk.accountInflow(dt);  // once per accepted step
+  if (!tanks_.empty()) {
+    PlanarMotion m;
+    m.q = q_;
+    m.v = v_;
+    m.a = a_;
+    for (std::size_t k = 0; k < fallback_.size(); ++k)
+      fallback_[k].afterStep(&tanks_[k], m, dt, t_, &tank_states_[k]);
+  }
   if (!flows_.empty()) {
     // The flows' memory advances with the acceleration of the last stage (at t0 + dt, from the
     // RK4 stage state, O(dt³) from the final one).
@@ -280,6 +395,7 @@ CoupledSimulation::Checkpoint CoupledSimulation::checkpoint() const {
   c.steps = steps_;
   c.stats = stats_;
   c.tank_states = tank_states_;
+  c.fallback = fallback_;
   for (const TankFlow& tk : tanks_) c.tanks.push_back(tk.checkpoint());
   return c;
 }
@@ -299,6 +415,7 @@ void CoupledSimulation::restore(const Checkpoint& c) {
   steps_ = c.steps;
   stats_ = c.stats;
   tank_states_ = c.tank_states;
+  fallback_ = c.fallback;
   for (std::size_t k = 0; k < tanks_.size(); ++k) tanks_[k].restore(c.tanks[k]);
 }
 
@@ -306,7 +423,7 @@ std::vector<std::pair<std::string, Eigen::Vector3d>> CoupledSimulation::loadBrea
   std::vector<std::pair<std::string, Eigen::Vector3d>> out;
   Derivative d;
   std::vector<Eigen::Vector3d> tank_loads;
-  evaluate(t_, q_, v_, tank_states_, &d, &tank_loads);
+  evaluate(t_, q_, v_, tank_states_, reducedStates(), &d, &tank_loads);
   PlanarMotion m;
   m.q = q_;
   m.v = v_;

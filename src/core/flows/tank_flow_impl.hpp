@@ -80,6 +80,7 @@ struct TankFlowImpl {
   double absorbed_energy_J_m = 0.0;
 
   TankEvents events;
+  std::vector<TankModelSwitch> switches;
   double initial_volume = 0.0;
   double pumped_volume_m2 = 0.0;  ///< ∫ Q dt since the reference volume was set [m²]
   double inflow_m2_s = 0.0;       ///< ballast pump flow into the tank, per unit length [m²/s]

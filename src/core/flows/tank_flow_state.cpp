@@ -7,6 +7,7 @@
 
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
 #include "sloshing_vessel_sim/core/flows/linear_sloshing.hpp"
+#include "sloshing_vessel_sim/core/flows/prescribed_tank_simulation.hpp"
 #include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
 #include "tank_flow_impl.hpp"
 
@@ -32,6 +33,16 @@ int TankFlow::numMarkers() const { return impl_->n_fs; }
 double TankFlow::dissipationMu() const { return impl_->mu; }
 double TankFlow::gravity() const { return impl_->g; }
 const TankEvents& TankFlow::events() const { return impl_->events; }
+const std::vector<TankModelSwitch>& TankFlow::modelSwitches() const { return impl_->switches; }
+void TankFlow::recordModelSwitch(const TankModelSwitch& s) {
+  impl_->switches.push_back(s);
+  ++impl_->events.model_switches;
+  if (impl_->events.first_event_time_s < 0) impl_->events.first_event_time_s = s.time_s;
+}
+void TankFlow::accountReducedModel(double dt, double impact_energy) {
+  impl_->events.reduced_model_time_s += dt;
+  impl_->events.impact_energy_J_m += impact_energy;
+}
 const Eigen::VectorXd& TankFlow::wallPressure() const { return impl_->pressure; }
 const Eigen::Matrix2Xd& TankFlow::wallNodes() const { return impl_->x_wall; }
 
@@ -74,6 +85,9 @@ double TankFlow::applyInflow(double q_m2_s, double lowest, double highest, doubl
 
 void TankFlow::accountInflow(double dt_s) { impl_->pumped_volume_m2 += impl_->inflow_m2_s * dt_s; }
 double TankFlow::pumpedVolume() const { return impl_->pumped_volume_m2; }
+double TankFlow::liquidVolume() const {
+  return impl_->initial_volume + impl_->pumped_volume_m2;
+}
 Eigen::Vector3d TankFlow::loadsAt(const TankFrame& frame) { return impl_->loadsAt(frame); }
 void TankFlow::commitAcceleration(const TankFrame& frame, const Eigen::Vector3d& a) {
   impl_->commitAcceleration(frame, a);
@@ -461,15 +475,6 @@ double calibratePorousCoefficient(const TankConfig& config, double g, double mu0
   return mu0 * config.damping_ratio / zeta_trial;
 }
 
-// ---------------------------------------------------------------------------------------------
-// Prescribed-motion driver
-// ---------------------------------------------------------------------------------------------
-
-PrescribedTankSimulation::PrescribedTankSimulation(const TankConfig& config, double gravity,
-                                                   const PrescribedMotion& motion)
-    : flow_(config, gravity), motion_(motion) {
-  setState(flow_.calmState(), 0.0);
-}
 
 TankFlow::AttemptState TankFlow::attemptState() const {
   return {impl_->p_d, impl_->absorber_nu, impl_->absorbed_energy_J_m};
@@ -484,10 +489,13 @@ void TankFlow::restoreAttemptState(const AttemptState& a) {
   m.absorbed_energy_J_m = a.absorbed_energy_J_m;
 }
 
+void TankFlow::resetWallDynamicPressure() { impl_->p_d.setZero(); }
+
 TankFlow::Checkpoint TankFlow::checkpoint() const {
   const TankFlowImpl& m = *impl_;
   Checkpoint c;
   c.events = m.events;
+  c.switches = m.switches;
   c.initial_volume = m.initial_volume;
   c.pumped_volume_m2 = m.pumped_volume_m2;
   c.inflow_m2_s = m.inflow_m2_s;
@@ -501,6 +509,7 @@ void TankFlow::restore(const Checkpoint& c) {
   TankFlowImpl& m = *impl_;
   restoreAttemptState(c.attempt);
   m.events = c.events;
+  m.switches = c.switches;
   m.initial_volume = c.initial_volume;
   m.pumped_volume_m2 = c.pumped_volume_m2;
   m.inflow_m2_s = c.inflow_m2_s;
@@ -554,24 +563,6 @@ int TankFlow::setBreakingAbsorber(const TankState& s, double t, double dt) {
   return static_cast<int>((m.absorber_nu.array() > 0.0).count());
 }
 
-void PrescribedTankSimulation::setState(const TankState& state, double t) {
-  state_ = state;
-  t_ = t;
-  steps_ = 0;
-  flow_.setReferenceVolume(state_);
-}
-
-void PrescribedTankSimulation::restore(const Checkpoint& c) {
-  state_ = c.state;
-  t_ = c.t;
-  steps_ = c.steps;
-  flow_.restore(c.flow);
-}
-
-TankFrame PrescribedTankSimulation::frameAt(double t) const {
-  return TankFrame(motion_.at(t), flow_.config().position_B);
-}
-
 void TankFlow::recover(TankState* s, double t, bool dissipate) {
   const int n = impl_->n_fs;
   if (dissipate) {
@@ -597,11 +588,13 @@ void TankFlow::recover(TankState* s, double t, bool dissipate) {
   regridPolyline(s);
 }
 
-void stepWithRecovery(const std::function<void(int)>& attempt, const std::function<void()>& restore,
+void stepWithRecovery(double dt, int base, const std::function<void(double)>& sub_step,
+                      const std::function<void()>& restore,
                       const std::function<void(bool)>& recover, const std::string& what, double t) {
   for (int k = 0;; ++k) {
     try {
-      attempt(1 << std::min(k, 3));
+      const int n = base * (1 << std::min(k, 3));
+      for (int i = 0; i < n; ++i) sub_step(dt / n);
       return;
     } catch (const NonRecoverableStepError&) {
       restore();
@@ -615,74 +608,6 @@ void stepWithRecovery(const std::function<void(int)>& attempt, const std::functi
       recover(/*dissipate=*/k == 3);
     }
   }
-}
-
-void PrescribedTankSimulation::step(double dt) {
-  // A failed step (violent flow beyond potential theory) is redone from its start after a
-  // recovery smoothing, with sub-steps: fast wall jets need a smaller step.
-  const TankState start = state_;
-  const TankFlow::AttemptState attempt0 = flow_.attemptState();
-  const double t0 = t_;
-  const long steps0 = steps_;
-  // Within the tank's explicit stability limit: split into equal sub-steps (and those again
-  // on a recovery).
-  const int base = flow_.stabilitySubsteps(dt, state_);
-  stepWithRecovery(
-      [&](int sub) {
-        const int n = sub * base;
-        for (int i = 0; i < n; ++i) tryStep(dt / n);
-      },
-      [&] {
-        state_ = start;
-        flow_.restoreAttemptState(attempt0);
-        t_ = t0;
-        steps_ = steps0;
-      },
-      [&](bool dissipate) { flow_.recover(&state_, t_, dissipate); },
-      "tank '" + flow_.config().name + "'", t0);
-  steps_ = steps0 + 1;
-  flow_.accountInflow(dt);  // once per accepted step (a failed attempt delivers nothing)
-}
-
-void PrescribedTankSimulation::tryStep(double dt) {
-  const bool porous = flow_.dissipationMu() > 0.0;
-  const double c[4] = {0.0, 0.5, 0.5, 1.0};
-  flow_.setBreakingAbsorber(state_, t_, dt);
-  for (int k = 0; k < 4; ++k) {
-    const TankState* s = &state_;
-    if (k > 0) {
-      stage_.markers = state_.markers + c[k] * dt * k_[k - 1].markers;
-      stage_.phi = state_.phi + c[k] * dt * k_[k - 1].phi;
-      s = &stage_;
-    }
-    const TankFrame frame = frameAt(t_ + c[k] * dt);
-    flow_.evaluate(*s, frame, &k_[k]);
-    if (porous) flow_.loads(frame);  // wall p_d for the next stage's leakage
-  }
-  state_.markers +=
-      dt / 6.0 * (k_[0].markers + 2 * k_[1].markers + 2 * k_[2].markers + k_[3].markers);
-  state_.phi += dt / 6.0 * (k_[0].phi + 2 * k_[1].phi + 2 * k_[2].phi + k_[3].phi);
-  flow_.addAbsorbedEnergy(dt / 6.0 *
-                          (k_[0].absorbed_power + 2 * k_[1].absorbed_power +
-                           2 * k_[2].absorbed_power + k_[3].absorbed_power));
-  t_ += dt;
-  ++steps_;
-  flow_.enforceConstraints(&state_, t_);
-  if (steps_ % flow_.config().numerics.regrid_interval == 0) flow_.regrid(&state_);
-}
-
-TankLoads PrescribedTankSimulation::loads() {
-  const TankFrame frame = frameAt(t_);
-  TankStateRate r;
-  flow_.evaluate(state_, frame, &r);
-  return flow_.loads(frame);
-}
-
-TankDiagnostics PrescribedTankSimulation::diagnostics() {
-  const TankFrame frame = frameAt(t_);
-  TankStateRate r;
-  flow_.evaluate(state_, frame, &r);
-  return flow_.diagnostics(state_, frame);
 }
 
 }  // namespace svs

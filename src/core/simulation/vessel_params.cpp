@@ -79,6 +79,9 @@ TankConfig loadTank(ParamSource& p, const std::string& k, int index, ConfigError
     t.damping_ratio = p.getDouble(k + ".dissipation.damping_ratio", 0.0);
   }
   if (p.has(k + ".probes_y")) t.probes_y_m = p.getList(k + ".probes_y");
+  readChoice(p, k + ".fallback",
+             {{"reduced", TankFallbackMode::kReduced}, {"stop", TankFallbackMode::kStop}},
+             &t.fallback, errors);
   TankNumerics& n = t.numerics;
   n.free_surface_nodes =
       static_cast<int>(p.getInt(k + ".numerics.free_surface_nodes", n.free_surface_nodes));

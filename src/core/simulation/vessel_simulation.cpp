@@ -225,7 +225,15 @@ TankFlow& VesselSimulation::tank(int k) {
   return coupled_ ? coupled_->tank(k) : prescribed_[static_cast<std::size_t>(k)]->flow();
 }
 
+bool VesselSimulation::onReducedModel(int k) const {
+  tankConfig(k);
+  return coupled_ ? coupled_->onReducedModel(k)
+                  : prescribed_[static_cast<std::size_t>(k)]->onReducedModel();
+}
+
 TankDiagnostics VesselSimulation::tankDiagnostics(int k) {
+  if (coupled_ && coupled_->onReducedModel(k))
+    return coupled_->fallback(k).diagnostics(coupled_->tank(k));
   if (coupled_) {
     PlanarMotion m;
     m.q = coupled_->pose();
@@ -248,6 +256,7 @@ std::vector<std::pair<std::string, Eigen::Vector3d>> VesselSimulation::loads() {
 TankDiagnostics VesselSimulation::tankDiagnosticsAfterLoads(int k) {
   if (coupled_) return tankDiagnostics(k);
   auto& p = prescribed_[static_cast<std::size_t>(k)];
+  if (p->onReducedModel()) return p->diagnostics();
   return p->flow().diagnostics(p->state(), TankFrame(motion_.at(time()), tankConfig(k).position_B));
 }
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "sloshing_vessel_sim/core/body/rigid_body.hpp"
+#include "sloshing_vessel_sim/core/flows/tank_fallback.hpp"
 #include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
 
 namespace svs {
@@ -88,9 +89,17 @@ class CoupledSimulation {
   /// Body pose and velocity; the tanks restart calm (liquid at rest relative to the tank).
   void setState(const Eigen::Vector3d& q, const Eigen::Vector3d& v, double t_s);
 
-  /// One RK4 step of dt [s]. A step whose tank BEM fails is redone after recovery (as in
-  /// PrescribedTankSimulation); a non-converged ISITIMFB stage throws std::runtime_error.
+  /// One RK4 step of dt [s]. A step whose tank BEM fails, or whose liquid load at the accepted
+  /// body accelerations exceeds m·min(g + |a_T| + |α̈| R, 2g) (docs/tank_flow.md §Reduced
+  /// model), is redone after recovery (as in PrescribedTankSimulation); if that fails too, the
+  /// tank continues on its reduced model (TankFallback, which also decides the return to the
+  /// BEM) and the step is redone, unless the tank's `fallback` is `stop`. So no tank stops the
+  /// run by default; a non-converged ISITIMFB stage (CouplingError) and failures elsewhere
+  /// throw.
   void step(double dt_s);
+  /// True while tank k runs on its reduced model; its fallback (model, state, diagnostics).
+  bool onReducedModel(int k) const { return fallback_[static_cast<std::size_t>(k)].active(); }
+  const TankFallback& fallback(int k) const { return fallback_[static_cast<std::size_t>(k)]; }
 
   double time() const { return t_; }
   const Eigen::Vector3d& pose() const { return q_; }      ///< (y_o, z_o, α)
@@ -114,6 +123,7 @@ class CoupledSimulation {
     CouplingStatistics stats;
     std::vector<TankState> tank_states;
     std::vector<TankFlow::Checkpoint> tanks;
+    std::vector<TankFallback> fallback;
   };
   Checkpoint checkpoint() const;
   void restore(const Checkpoint& c);
@@ -126,11 +136,15 @@ class CoupledSimulation {
   struct Derivative {
     Eigen::Vector3d dq, dv;
     std::vector<TankStateRate> tanks;
+    std::vector<ReducedTankModel::State> reduced;
   };
-  // Evaluates every tank at (q, v, states), solves for a; fills d (tank rates, v, a).
+  using ReducedStates = std::vector<ReducedTankModel::State>;
+  // Evaluates every tank at (q, v, states; reduced tanks at their x), solves for a; fills d
+  // (tank rates, v, a).
   void evaluate(double t, const Eigen::Vector3d& q, const Eigen::Vector3d& v,
-                const std::vector<TankState>& states, Derivative* d,
-                std::vector<Eigen::Vector3d>* tank_loads = nullptr);
+                const std::vector<TankState>& states, const ReducedStates& reduced_x,
+                Derivative* d, std::vector<Eigen::Vector3d>* tank_loads = nullptr);
+  ReducedStates reducedStates() const;
   Eigen::Vector3d solveModeDecomposition(const PlanarMotion& m, const Eigen::Vector3d& rhs,
                                          std::vector<TankLoads>* affine);
   Eigen::Vector3d solveIsitimfb(double t, const PlanarMotion& m, const Eigen::Vector3d& rhs,
@@ -146,6 +160,9 @@ class CoupledSimulation {
   Eigen::Vector3d q_ = Eigen::Vector3d::Zero(), v_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d a_ = Eigen::Vector3d::Zero();
   std::vector<TankState> tank_states_;
+  std::vector<TankFallback> fallback_;
+  int failed_tank_ = -1;  // the tank whose BEM failed in the last attempt, −1 if none
+  std::vector<TankLoads> reduced_affine_;  // the reduced tanks' loads at the current stage
   double t_ = 0.0;
   double time_base_ = 0.0, dt_base_ = 0.0;  // t_ after a step = time_base_ + n · dt_base_
   long steps_since_base_ = 0;

@@ -28,6 +28,13 @@ enum class DissipationMode {
   kDampingRatio,
 };
 
+/// What a driver does with a tank whose BEM still fails after its recoveries
+/// (docs/tank_flow.md §Reduced model).
+enum class TankFallbackMode {
+  kReduced,  ///< the tank continues on its reduced model and returns when the flow allows
+  kStop,     ///< the step fails (the run stops with its data and the reason)
+};
+
 /// Numerical resolution of a tank's BEM.
 struct TankNumerics {
   int free_surface_nodes = 33;       ///< markers on the free surface, [9, 401]
@@ -60,6 +67,7 @@ struct TankConfig {
   double damping_ratio = 0.0;      ///< target ζ₁ [-] (kDampingRatio), [0, 0.2]
   std::vector<double> probes_y_m;  ///< wave gauges, tank-frame y [m], inside the tank
   TankNumerics numerics;
+  TankFallbackMode fallback = TankFallbackMode::kReduced;
 
   /// Appends one message per bad field (keys `prefix`.name).
   void validate(const std::string& prefix, ConfigErrors& errors) const;

@@ -37,13 +37,15 @@ class NonRecoverableStepError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The recovery policy of every tank driver. `attempt(n)` advances the whole step in n equal
-/// sub-steps; on a failure (BEM geometry or solve, divergence) `restore()` puts the state back
-/// to the step's start and `recover(dissipate)` smooths the free surfaces, and the step is
-/// redone with 2, 4, 8, 8 sub-steps, the last after a dissipating recovery. After 4 recoveries
-/// it throws std::runtime_error naming `what` (e.g. "tank 'a'") and the time t [s]. With no
-/// `recover` (nothing to smooth) a failure is rethrown after restore().
-void stepWithRecovery(const std::function<void(int)>& attempt, const std::function<void()>& restore,
+/// The recovery policy of every tank driver. `sub_step(h)` advances by h [s]; the step of
+/// dt [s] is first taken as `base` equal sub-steps (the stability limit's split); on a failure
+/// (BEM geometry or solve, divergence) `restore()` puts the state back to the step's start and
+/// `recover(dissipate)` smooths the free surfaces, and the step is redone with 2, 4, 8, 8 times
+/// as many sub-steps, the last after a dissipating recovery. After 4 recoveries it throws
+/// std::runtime_error naming `what` (e.g. "tank 'a'") and the time t [s]. With no `recover`
+/// (nothing to smooth) a failure is rethrown after restore().
+void stepWithRecovery(double dt_s, int base, const std::function<void(double)>& sub_step,
+                      const std::function<void()>& restore,
                       const std::function<void(bool)>& recover, const std::string& what,
                       double t_s);
 
@@ -102,10 +104,22 @@ struct TankEvents {
   /// Steps split into sub-steps because they exceeded stableTimeStep() (numerics, not an
   /// event of the flow: not in total()).
   long stability_substeps = 0;
+  /// Switches to the reduced model (ReducedTankModel) after the BEM could not continue, and
+  /// back; time spent on it; energy its impacts (and the switches' projection) removed [J/m].
+  int model_switches = 0;
+  double reduced_model_time_s = 0;
+  double impact_energy_J_m = 0;
   int total() const {
     return roof_contact + wall_crossing + steep_crest + overturning + stage_clip + recoveries +
-           ballast_limit + breaking_absorber;
+           ballast_limit + breaking_absorber + model_switches;
   }
+};
+
+/// A change of a tank between its BEM and its reduced model, with its time and reason.
+struct TankModelSwitch {
+  double time_s = 0;
+  bool to_reduced = true;  ///< true: BEM → reduced; false: back to the BEM
+  std::string reason;
 };
 
 class TankFlow {
@@ -185,6 +199,8 @@ class TankFlow {
   void accountInflow(double dt_s);
   /// Volume delivered by the pump since the reference volume was set [m²].
   double pumpedVolume() const;
+  /// The liquid area the tank holds: the reference volume plus the pumped one [m²].
+  double liquidVolume() const;
 
   /// Sets the reference for TankDiagnostics::volume_error to the volume of `state`.
   void setReferenceVolume(const TankState& state);
@@ -208,6 +224,11 @@ class TankFlow {
   /// at time t [s]. Returns true if anything was repaired.
   bool enforceConstraints(TankState* state, double t_s);
   const TankEvents& events() const;
+  /// Records a model switch (counted in TankEvents::model_switches) and the reduced model's
+  /// time and impact energy (the drivers own the reduced model; the log lives here).
+  void recordModelSwitch(const TankModelSwitch& s);
+  void accountReducedModel(double dt_s, double impact_energy_J_m);
+  const std::vector<TankModelSwitch>& modelSwitches() const;
 
   /// Last resort after a failed step: smooths the whole free surface (one 1-2-1 pass on z and
   /// Φ, volume kept), regrids, and counts a recovery at time t [s]. With `dissipate` it first
@@ -231,8 +252,12 @@ class TankFlow {
   };
   AttemptState attemptState() const;
   void restoreAttemptState(const AttemptState& a);
+  /// Zero wall dynamic pressure (no porous leakage in the next stage): for a surface without
+  /// a history, e.g. one the reduced model hands back (CoupledSimulation).
+  void resetWallDynamicPressure();
   struct Checkpoint {
     TankEvents events;
+    std::vector<TankModelSwitch> switches;
     double initial_volume = 0, pumped_volume_m2 = 0, inflow_m2_s = 0, reference_fs_area = 0;
     bool ballast_limited = false;
     AttemptState attempt;
@@ -244,46 +269,6 @@ class TankFlow {
   double applyInflow(double q_m2_s, double lowest_m, double highest_m, double dt_s);
   void regridSpline(TankState* state) const;
   std::unique_ptr<TankFlowImpl> impl_;
-};
-
-/// Steps a tank under prescribed body motion with classical RK4 (method.md §7), with regridding
-/// every `numerics.regrid_interval` steps and constraint repair after every step.
-class PrescribedTankSimulation {
- public:
-  PrescribedTankSimulation(const TankConfig& config, double gravity_m_s2,
-                           const PrescribedMotion& motion);
-  void setState(const TankState& state, double t_s);
-  /// Advances by dt [s]. A step whose BEM fails (violent flow beyond potential theory) is
-  /// redone from its start after TankFlow::recover(), up to 3 times; then it throws
-  /// std::runtime_error naming the tank and the time.
-  void step(double dt_s);
-  double time() const { return t_; }
-  const TankState& state() const { return state_; }
-  TankFlow& flow() { return flow_; }
-  const TankFlow& flow() const { return flow_; }
-  /// Loads and diagnostics at the current state and time (one extra BEM stage).
-  TankLoads loads();
-  TankDiagnostics diagnostics();
-
-  struct Checkpoint {
-    TankState state;
-    double t = 0;
-    long steps = 0;
-    TankFlow::Checkpoint flow;
-  };
-  Checkpoint checkpoint() const { return {state_, t_, steps_, flow_.checkpoint()}; }
-  void restore(const Checkpoint& c);
-
- private:
-  TankFrame frameAt(double t) const;
-  void tryStep(double dt_s);
-  TankFlow flow_;
-  PrescribedMotion motion_;
-  TankState state_;
-  double t_ = 0;
-  long steps_ = 0;
-  TankStateRate k_[4];
-  TankState stage_;
 };
 
 }  // namespace svs

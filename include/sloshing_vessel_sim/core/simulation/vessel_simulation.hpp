@@ -21,6 +21,7 @@
 
 #include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
 #include "sloshing_vessel_sim/core/coupling/hull_hydrodynamics.hpp"
+#include "sloshing_vessel_sim/core/flows/prescribed_tank_simulation.hpp"
 #include "sloshing_vessel_sim/core/simulation/ballast_control.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
 #include "sloshing_vessel_sim/core/waves/incident_wave_field.hpp"
@@ -99,6 +100,8 @@ class VesselSimulation {
   /// Free-surface markers (tank frame, 2 × n [m]) and Φ of tank k.
   const TankState& tankState(int k) const;
   TankFlow& tank(int k);
+  /// True while tank k runs on its reduced model (docs/tank_flow.md §Reduced model).
+  bool onReducedModel(int k) const;
   /// Diagnostics of tank k at the current state.
   TankDiagnostics tankDiagnostics(int k);
 
