@@ -185,7 +185,8 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
       csv << ",tank." << t.name << ".probe" << i << ".eta";
     csv << ",tank." << t.name << ".volume_error,tank." << t.name << ".kinetic_energy,tank."
         << t.name << ".spacing_ratio,tank." << t.name << ".pumped_volume,tank." << t.name
-        << ".absorbed_energy,tank." << t.name << ".model";
+        << ".absorbed_energy,tank." << t.name << ".model,tank." << t.name << ".energy,tank."
+        << t.name << ".wall_work,tank." << t.name << ".energy_residual";
   }
   csv << "\n" << std::setprecision(10);
 
@@ -197,6 +198,15 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
   std::vector<double> record, sway, heave, roll;
   std::vector<double> max_wall(tanks.size(), 0.0);
   std::vector<double> volume_error(tanks.size(), 0.0);  // of the last row written
+  // Each tank's energy budget on its BEM (docs/tank_flow.md §Energy budget): the liquid's
+  // energy change since the budget's start against the walls' work and the absorber's loss,
+  // row by row; it starts again when the tank returns from its reduced model.
+  struct Budget {
+    bool started = false;
+    double e0 = 0, w0 = 0, d0 = 0, max_abs = 0, last = 0;
+    long rows = 0;
+  };
+  std::vector<Budget> budget(tanks.size());
   long steps_done = 0;
   long unsolved_rows = 0;  // rows whose loads could not be solved (nan)
   std::string failure;  // the failed step's message, empty if the run completed
@@ -250,8 +260,22 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
           volume_error[static_cast<std::size_t>(k)] = d.volume_error;
           csv << "," << d.volume_error << "," << d.kinetic_energy_J_m << "," << d.spacing_ratio;
         }
-        csv << "," << vessel.tank(k).pumpedVolume() << "," << vessel.tank(k).absorbedEnergy() << ","
+        const TankFlow& tk = vessel.tank(k);
+        csv << "," << tk.pumpedVolume() << "," << tk.absorbedEnergy() << ","
             << (vessel.onReducedModel(k) ? 1 : 0);
+        Budget& b = budget[static_cast<std::size_t>(k)];
+        if (diagnostics.empty() || vessel.onReducedModel(k)) {
+          if (vessel.onReducedModel(k)) b.started = false;
+          csv << "," << nan << "," << tk.wallWork() << "," << nan;
+        } else {
+          const TankDiagnostics& d = diagnostics[static_cast<std::size_t>(k)];
+          const double e = d.kinetic_energy_J_m + d.potential_energy_J_m;
+          if (!b.started) b = Budget{true, e, tk.wallWork(), tk.absorbedEnergy(), b.max_abs, 0, b.rows};
+          b.last = (e - b.e0) - (tk.wallWork() - b.w0) + (tk.absorbedEnergy() - b.d0);
+          b.max_abs = std::max(b.max_abs, std::abs(b.last));
+          ++b.rows;
+          csv << "," << e << "," << tk.wallWork() << "," << b.last;
+        }
       }
       csv << "\n";
       if (eta.size() > 0 && t >= sc.waves.ramp_time_s) record.push_back(eta[0]);
@@ -355,6 +379,14 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
       out << "tank " << tanks[static_cast<std::size_t>(k)].name << ": t = " << sw.time_s << " s "
           << (sw.to_reduced ? "BEM -> reduced model: " : "reduced model -> BEM: ") << sw.reason
           << "\n";
+    const Budget& b = budget[static_cast<std::size_t>(k)];
+    const TankConfig& tc = tanks[static_cast<std::size_t>(k)];
+    // The scale: the liquid falling the whole tank height, m g H.
+    const double mgh = tc.liquid_density * vessel.tank(k).liquidVolume() *
+                       vessel.tank(k).gravity() * tc.height_m;
+    out << "tank " << tc.name << ": energy budget on the BEM over " << b.rows
+        << " rows: max |residual| " << b.max_abs << " J/m (" << b.max_abs / mgh
+        << " m g H), wall work " << vessel.tank(k).wallWork() << " J/m\n";
     if (ev.model_switches > 0)
       out << "tank " << tanks[static_cast<std::size_t>(k)].name << ": " << ev.model_switches
           << " model switch(es), " << ev.reduced_model_time_s
@@ -369,6 +401,9 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
          << ", \"model_switches\": " << ev.model_switches
          << ", \"reduced_model_time_s\": " << ev.reduced_model_time_s
          << ", \"impact_energy_J_m\": " << ev.impact_energy_J_m
+         << ", \"energy_budget\": {\"wall_work_J_m\": " << vessel.tank(k).wallWork()
+         << ", \"max_residual_J_m\": " << b.max_abs << ", \"final_residual_J_m\": " << b.last
+         << ", \"max_residual_per_mgH\": " << b.max_abs / mgh << ", \"rows\": " << b.rows << "}"
          << ", \"on_reduced_model\": " << (vessel.onReducedModel(k) ? "true" : "false")
          << ", \"switch_log\": " << switchLogJson(vessel.tank(k).modelSwitches())
          << ", \"first_event_time_s\": " << ev.first_event_time_s

@@ -452,6 +452,48 @@ TEST(TankFlow, TheBreakingAbsorberRemovesTheEnergyItAccountsFor) {
   EXPECT_NEAR(strong.lost, strong.absorbed, 0.02 * strong.absorbed);
 }
 
+// The energy budget (docs/tank_flow.md §Energy budget): the liquid's energy E = ½ρ∮ΦΦ_n +
+// ρg∫Z dA changes by the walls' work, ∫∫ −p ∂Φ/∂n dS dt with the stages' RK4 weights. The
+// tank of config/prescribed_tank.yaml (l 1.73 m, h 0.6 m) swayed A = 1 cm at T = 1.3 s, no
+// porous walls, 10 s at T/26: the largest |ΔE − W| over the run against the largest |ΔE|.
+double energyBudgetResidual(int markers, double zeta, double* swing) {
+  TankConfig c = rectangularTank(1.73, 0.6, markers);
+  c.dissipation = DissipationMode::kDampingRatio;
+  c.damping_ratio = zeta;
+  PrescribedMotionConfig pm;
+  pm.sway.push_back({-0.01, 1.3, 0.0});
+  PrescribedTankSimulation sim(c, kG, PrescribedMotion(pm));
+  const TankDiagnostics d0 = sim.diagnostics();
+  const double e0 = d0.kinetic_energy_J_m + d0.potential_energy_J_m;
+  double worst = 0;
+  *swing = 0;
+  for (int i = 0; i < 200; ++i) {
+    sim.step(0.05);
+    const TankDiagnostics d = sim.diagnostics();
+    const double de = d.kinetic_energy_J_m + d.potential_energy_J_m - e0;
+    *swing = std::max(*swing, std::abs(de));
+    worst = std::max(worst, std::abs(de - sim.flow().wallWork()));
+  }
+  return worst;
+}
+
+TEST(TankFlow, TheLiquidsEnergyChangesByTheWallsWork) {
+  double swing25 = 0, swing49 = 0, swing_porous = 0;
+  const double r25 = energyBudgetResidual(25, 0.0, &swing25);
+  const double r49 = energyBudgetResidual(49, 0.0, &swing49);
+  const double r_porous = energyBudgetResidual(25, 0.01, &swing_porous);
+  std::printf("[ MEASURED ] energy budget, forced sway A 1 cm T 1.3 s, 10 s: max |dE - W| = "
+              "%.3e J/m (25 markers), %.3e J/m (49) of a swing of %.3f J/m; porous walls "
+              "zeta 1 %%: %.3e J/m (the pressure neglects dq_d/dt)\n",
+              r25, r49, swing25, r_porous);
+  EXPECT_GT(swing25, 1.0);
+  EXPECT_LT(r25, 1e-2 * swing25);
+  EXPECT_LT(r49, 1e-2 * swing49);
+  // It is discretisation error: it falls with the marker spacing like Δs² (the lumped wall
+  // quadrature of the power; 0.5 would be first order).
+  EXPECT_LT(r49, 0.35 * r25);
+}
+
 TEST(TankFlow, AFailedAttemptsNonFiniteWallPressureDoesNotFailTheRedoneStep) {
   // The porous-wall leakage of a stage uses the previous stage's wall pressure. A failed
   // attempt can leave it non-finite; the redone step (after restore and smoothing) must not

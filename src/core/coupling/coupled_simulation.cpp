@@ -213,6 +213,7 @@ void CoupledSimulation::evaluate(double t, const Eigen::Vector3d& q, const Eigen
     if (coupling_.method == CouplingMethod::kModeDecomposition)
       tanks_[k].commitAcceleration(frame, a);  // wall pressure at the accepted a
     const Eigen::Vector3d f = md ? affine[k].at(a) : tanks_[k].loadsAt(frame);
+    d->tanks[k].wall_power = tanks_[k].wallPower();  // at the accepted a
     try {
       checkLiquidLoad(tanks_[k], frame, a, f, g_);
     } catch (...) {
@@ -266,9 +267,8 @@ void CoupledSimulation::tryStep(double dt) {
     s.phi +=
         dt / 6.0 *
         (k_[0].tanks[k].phi + 2 * k_[1].tanks[k].phi + 2 * k_[2].tanks[k].phi + k_[3].tanks[k].phi);
-    tanks_[k].addAbsorbedEnergy(dt / 6.0 *
-                                (k_[0].tanks[k].absorbed_power + 2 * k_[1].tanks[k].absorbed_power +
-                                 2 * k_[2].tanks[k].absorbed_power + k_[3].tanks[k].absorbed_power));
+    tanks_[k].accountStageEnergies(dt, k_[0].tanks[k], k_[1].tanks[k], k_[2].tanks[k],
+                                   k_[3].tanks[k]);
   }
   t_ += dt;
   ++steps_;

@@ -85,7 +85,6 @@ void PrescribedTankSimulation::stepReduced(double dt) {
 }
 
 void PrescribedTankSimulation::tryStep(double dt) {
-  const bool porous = flow_.dissipationMu() > 0.0;
   const double c[4] = {0.0, 0.5, 0.5, 1.0};
   flow_.setBreakingAbsorber(state_, t_, dt);
   for (int k = 0; k < 4; ++k) {
@@ -97,14 +96,15 @@ void PrescribedTankSimulation::tryStep(double dt) {
     }
     const TankFrame frame = frameAt(t_ + c[k] * dt);
     flow_.evaluate(*s, frame, &k_[k]);
-    if (porous) flow_.loads(frame);  // wall p_d for the next stage's leakage
+    // The wall pressure: the next stage's porous leakage and the stage's wall power (a few
+    // back-substitutions with the stage's factorisation).
+    flow_.loads(frame);
+    k_[k].wall_power = flow_.wallPower();
   }
   state_.markers +=
       dt / 6.0 * (k_[0].markers + 2 * k_[1].markers + 2 * k_[2].markers + k_[3].markers);
   state_.phi += dt / 6.0 * (k_[0].phi + 2 * k_[1].phi + 2 * k_[2].phi + k_[3].phi);
-  flow_.addAbsorbedEnergy(dt / 6.0 *
-                          (k_[0].absorbed_power + 2 * k_[1].absorbed_power +
-                           2 * k_[2].absorbed_power + k_[3].absorbed_power));
+  flow_.accountStageEnergies(dt, k_[0], k_[1], k_[2], k_[3]);
   t_ += dt;
   ++steps_;
   flow_.enforceConstraints(&state_, t_);

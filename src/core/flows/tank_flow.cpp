@@ -404,10 +404,21 @@ Eigen::Vector3d TankFlowImpl::integrateWallPressure(const TankFrame& frame,
 
 void TankFlowImpl::storePressure(const TankFrame& frame, const Eigen::VectorXd& p_nodes) {
   const double rho = cfg.liquid_density;
+  // The power of the walls on the liquid (docs/tank_flow.md §Energy budget), with the nodes'
+  // area weights: the pressure's work −∫ p ∂Φ/∂n dS (n out of the liquid) and, where liquid
+  // crosses the wall (porous leakage q_d, pump inflow: ∂Φ/∂n − V_e·n), the energy it carries,
+  // −ρ∫ (½|∇Φ|² + g Z)(∂Φ/∂n − V_e·n) dS.
+  wall_power_W_m = 0.0;
   for (int s : seg.walls)
     for (int k = 0; k < model.numNodes(s); ++k) {
       const int i = model.qIndex(s, k);
+      const Eigen::Vector2d x = x_wall.col(i);
       pressure[i] = p_nodes[i];
+      const double crossing = q[i] - frame.velocity(x).dot(n_wall.col(i));
+      wall_power_W_m -=
+          (p_nodes[i] * q[i] +
+           rho * (0.5 * grad_wall.col(i).squaredNorm() + g * frame.earthHeight(x)) * crossing) *
+          w_area[i];
       // Hydrodynamic part, for the next stage's porous leakage.
       p_d[i] = p_nodes[i] + rho * g * (frame.earthHeight(x_wall.col(i)) - z_ref);
     }

@@ -78,6 +78,9 @@ struct TankFlowImpl {
   // Φ rate −ν φ_n per marker of the last evaluate(), and the energy it removed.
   Eigen::VectorXd absorber_nu, absorber_phit;
   double absorbed_energy_J_m = 0.0;
+  // Energy account: the work of the walls on the liquid in accepted steps, and the power of the
+  // wall pressure last stored (storePressure).
+  double wall_work_J_m = 0.0, wall_power_W_m = 0.0;
 
   TankEvents events;
   std::vector<TankModelSwitch> switches;

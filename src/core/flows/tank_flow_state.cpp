@@ -477,7 +477,7 @@ double calibratePorousCoefficient(const TankConfig& config, double g, double mu0
 
 
 TankFlow::AttemptState TankFlow::attemptState() const {
-  return {impl_->p_d, impl_->absorber_nu, impl_->absorbed_energy_J_m};
+  return {impl_->p_d, impl_->absorber_nu, impl_->absorbed_energy_J_m, impl_->wall_work_J_m};
 }
 
 void TankFlow::restoreAttemptState(const AttemptState& a) {
@@ -487,6 +487,7 @@ void TankFlow::restoreAttemptState(const AttemptState& a) {
   m.p_d = a.wall_dynamic_pressure;
   m.absorber_nu = a.absorber_nu;
   m.absorbed_energy_J_m = a.absorbed_energy_J_m;
+  m.wall_work_J_m = a.wall_work_J_m;
 }
 
 void TankFlow::resetWallDynamicPressure() { impl_->p_d.setZero(); }
@@ -519,7 +520,16 @@ void TankFlow::restore(const Checkpoint& c) {
 }
 
 double TankFlow::absorbedEnergy() const { return impl_->absorbed_energy_J_m; }
-void TankFlow::addAbsorbedEnergy(double e) { impl_->absorbed_energy_J_m += e; }
+double TankFlow::wallWork() const { return impl_->wall_work_J_m; }
+double TankFlow::wallPower() const { return impl_->wall_power_W_m; }
+void TankFlow::accountStageEnergies(double dt, const TankStateRate& k1, const TankStateRate& k2,
+                                    const TankStateRate& k3, const TankStateRate& k4) {
+  impl_->absorbed_energy_J_m +=
+      dt / 6.0 * (k1.absorbed_power + 2 * k2.absorbed_power + 2 * k3.absorbed_power +
+                  k4.absorbed_power);
+  impl_->wall_work_J_m +=
+      dt / 6.0 * (k1.wall_power + 2 * k2.wall_power + 2 * k3.wall_power + k4.wall_power);
+}
 
 bool TankFlowImpl::absorberFor(const TankState& s, Eigen::VectorXd* nu_out) const {
   // Under-resolved breaking (docs/tank_flow.md §Breaking absorber): the turning angle θ_i of the

@@ -61,6 +61,9 @@ struct TankStateRate {
   Eigen::Matrix2Xd markers;
   Eigen::VectorXd phi;
   double absorbed_power = 0;  ///< rate of energy removal by the breaking absorber, ≥ 0 [W/m]
+  /// Power of the wall pressure on the liquid, −∫_walls p ∂Φ/∂n dS [W/m], at the stage's
+  /// accepted body accelerations: set by the driver from TankFlow::wallPower() after the loads.
+  double wall_power = 0;
 };
 
 /// Liquid load on the tank, earth frame, about the body origin, affine in the body
@@ -215,10 +218,16 @@ class TankFlow {
   /// when any marker is flagged. ν is capped so that a (sub-)step of dt [s] stays stable
   /// (0: no cap). Returns the number of markers the absorber acts on.
   int setBreakingAbsorber(const TankState& state, double t_s, double dt_s);
-  /// Energy the absorber removed in accepted steps [J/m] (a driver adds each step's
-  /// ∫ absorbed_power dt with addAbsorbedEnergy).
+  /// The energy account of the accepted steps (docs/tank_flow.md §Energy budget): the energy
+  /// the absorber removed and the work the walls did on the liquid [J/m]. A driver adds each
+  /// step's ∫ absorbed_power dt and ∫ wall_power dt with the RK4 weights of its stages.
   double absorbedEnergy() const;
-  void addAbsorbedEnergy(double e_J_m);
+  double wallWork() const;
+  void accountStageEnergies(double dt_s, const TankStateRate& k1, const TankStateRate& k2,
+                            const TankStateRate& k3, const TankStateRate& k4);
+  /// −∫_walls p ∂Φ/∂n dS [W/m] for the wall pressure last stored (loads(), commitAcceleration(),
+  /// loadsAt()): the power of the walls on the liquid.
+  double wallPower() const;
 
   /// Checks and repairs `state` after a step (walls, roof, order, steepness), counting events
   /// at time t [s]. Returns true if anything was repaired.
@@ -249,6 +258,7 @@ class TankFlow {
     Eigen::VectorXd wall_dynamic_pressure;  ///< p_d at the wall nodes of the last loads() [Pa]
     Eigen::VectorXd absorber_nu;            ///< absorber ν per marker [m/s]
     double absorbed_energy_J_m = 0;
+    double wall_work_J_m = 0;
   };
   AttemptState attemptState() const;
   void restoreAttemptState(const AttemptState& a);
