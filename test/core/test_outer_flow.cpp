@@ -1255,5 +1255,44 @@ TEST_F(BoxRadiationIrregularRemoval, CostWithAndWithoutRemoval) {
 // END irregular-frequency removal tests
 // =============================================================================================
 
+TEST(UniformTailSum, EqualsTheDirectSumOverEveryLagInConstantWorkPerStep) {
+  // The recursion of exponentials against c_n = Σ_{m ≤ n−K} w(n+1−m) Q_m summed directly, for
+  // a zero-mean, a biased and a slowly varying flux, memories of 1, 50 and 200 steps, 6000 steps.
+  for (const int K : {1, 50, 200}) {
+    UniformTailSum tail(K);
+    std::vector<double> q;
+    double worst = 0, scale = 0;
+    for (int n = 1; n <= 6000; ++n) {
+      q.push_back(std::sin(0.37 * n) + 0.3 + 0.5 * std::cos(0.003 * n) +
+                  ((n * 7919) % 13) / 13.0);
+      tail.push(q.back());
+      double direct = 0, size = 0;
+      for (int m = 1; m <= n - K; ++m) {
+        direct += uniformTailWeight(n + 1 - m) * q[static_cast<std::size_t>(m - 1)];
+        size += std::abs(uniformTailWeight(n + 1 - m) * q[static_cast<std::size_t>(m - 1)]);
+      }
+      worst = std::max(worst, std::abs(tail.value() - direct));
+      scale = std::max(scale, size);
+    }
+    std::printf("[ MEASURED ] uniform tail, K = %d: %d exponentials, max |recursion - direct| = "
+                "%.2e of a sum of |terms| up to %.3f\n",
+                K, tail.terms(), worst, scale);
+    EXPECT_LT(worst, 1e-10 * scale);
+  }
+  // The weights themselves, out to 10⁸ steps (58 days at 0.05 s), against
+  // w(k) = (1/k)(1 + 1/(6k²) + 1/(15k⁴) + …) from k = 10³ (the closed form loses digits to
+  // cancellation there: 6e-9 at 10⁸).
+  const UniformTailSum tail(200);
+  double worst = 0;
+  for (const double k : {201.0, 202.0, 250.0, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8}) {
+    const double ref = k < 1e3 ? uniformTailWeight(static_cast<int>(k))
+                               : (1.0 + 1.0 / (6 * k * k) + 1.0 / (15 * k * k * k * k)) / k;
+    worst = std::max(worst, std::abs(tail.weight(k) / ref - 1));
+  }
+  std::printf("[ MEASURED ] uniform tail weights, lags 201 to 1e8: max relative error %.2e\n",
+              worst);
+  EXPECT_LT(worst, 1e-10);
+}
+
 }  // namespace
 }  // namespace svs

@@ -76,7 +76,7 @@ void ExactOuterFlow::reset() {
   steps_ = 0;
   head_ = 0;
   ring_.assign(static_cast<std::size_t>(std::max(memory_steps_, 4)), Record{});
-  net_flux_.clear();
+  tail_ = UniformTailSum(memory_steps_);
   phi_.setZero(u_);
   phi_t_.setZero(u_);
   lid_.setZero(m_);
@@ -345,10 +345,7 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
   }
   if (config_.uniform_tail) {
     // Lags beyond K: the uniform −4/t part of F on the net flux (as in the mean mode).
-    double tail = 0.0;
-    const int last = steps_ - K;
-    for (int m = 1; m <= last; ++m) tail += uniformTailWeight(steps_ + 1 - m) * net_flux_[m - 1];
-    rhs.array() += 4.0 * tail;
+    rhs.array() += 4.0 * tail_.value();
   }
   rhs.noalias() -= src * beta;
   const Eigen::VectorXd z = lhs.partialPivLu().solve(rhs);
@@ -437,7 +434,7 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
   // Net flux ∫ b dS (the elements' flux weights) and the lid layer's α F part, as the mean
   // stepper.
   if (config_.uniform_tail)
-    net_flux_.push_back(el.flux_weights.dot(b) - lid_alpha_ * lid.length_m.dot(lid_));
+    tail_.push(el.flux_weights.dot(b) - lid_alpha_ * lid.length_m.dot(lid_));
   const int r = static_cast<int>(ring_.size());
   head_ = (head_ + r - 1) % r;
   ring_[static_cast<std::size_t>(head_)] = std::move(rec);

@@ -302,6 +302,62 @@ double uniformTailWeight(int k) {
   return (kd + 1.0) * std::log1p(1.0 / kd) + (kd - 1.0) * std::log1p(-1.0 / kd);
 }
 
+UniformTailSum::UniformTailSum(int memory_steps) : k_(memory_steps) {
+  // w(k) = ∫ e^{−k e^x} g(e^x) e^x dx, g(s) = (2 sinh(s/2)/s)². The trapezoid rule in x converges
+  // like e^{−π²/h} for this integrand (analytic in a strip of half-width < π/2): h = 0.35 gives
+  // ~1e-12. Above x_max the integrand is below e^{−45} for every k > K; below x_min it is ≈ e^x,
+  // whose tail e^{x_min} is 1e-10 of w(10⁸) ≈ 1e-8.
+  const double h = 0.35;
+  const double x_max = std::log(45.0 / (k_ + 1.0)), x_min = std::log(1e-18);
+  for (double x = x_max; x >= x_min; x -= h) {
+    const double s = std::exp(x), sh = 2.0 * std::sinh(0.5 * s) / s;
+    s_.push_back(s);
+    a_.push_back(h * s * sh * sh);
+    decay_.push_back(std::exp(-s));
+    entry_.push_back(std::exp(-s * (k_ + 1.0)));
+  }
+  sums_.assign(s_.size(), 0.0);
+  pending_.assign(static_cast<std::size_t>(std::max(k_, 1)), 0.0);
+}
+
+void UniformTailSum::clear() {
+  std::fill(sums_.begin(), sums_.end(), 0.0);
+  head_ = count_ = 0;
+}
+
+void UniformTailSum::push(double q) {
+  // With n + 1 fluxes, Q_{n+1−K} becomes a lag-(K+1) term: S_j ← e^{−s_j} S_j + e^{−s_j(K+1)} Q.
+  double entering = 0.0;
+  bool enters = false;
+  if (k_ == 0) {
+    entering = q;
+    enters = true;
+  } else {
+    if (count_ == pending_.size()) {
+      entering = pending_[head_];
+      enters = true;
+    } else {
+      ++count_;
+    }
+    pending_[head_] = q;
+    head_ = (head_ + 1) % pending_.size();
+  }
+  for (std::size_t j = 0; j < sums_.size(); ++j)
+    sums_[j] = decay_[j] * sums_[j] + (enters ? entry_[j] * entering : 0.0);
+}
+
+double UniformTailSum::weight(double k) const {
+  double w = 0.0;
+  for (std::size_t j = 0; j < s_.size(); ++j) w += a_[j] * std::exp(-s_[j] * k);
+  return w;
+}
+
+double UniformTailSum::value() const {
+  double c = 0.0;
+  for (std::size_t j = 0; j < sums_.size(); ++j) c += a_[j] * sums_[j];
+  return c;
+}
+
 std::vector<LagSample> lagSamples(const OuterFlowConfig& config, int k) {
   const double dt = config.time_step_s;
   std::vector<LagSample> samples;
@@ -698,7 +754,7 @@ void OuterFlowStepper::reset() {
     b_hist_f_.setZero(b_hist_.size());
     memory_f_.setZero(nz);
   }
-  net_flux_.clear();
+  tail_ = UniformTailSum(model_->memorySteps());
   memory_rhs_.setZero(nz);
   memory_now_.setZero(nz);
   stage_rhs_.setZero(nz);
@@ -730,10 +786,7 @@ void OuterFlowStepper::updateMemoryRhs() {
     // c = Σ_{m=1}^{n−K} 4 h_{n+1−m} Q_m (lags beyond K, uniform part −4/t of F; the same for
     // every collocation point, interior ones included; the lid layer's α F part adds −α Σ L x'
     // to Q, its ∂F/∂η and ∂F/∂t parts decay like t⁻³ and t⁻²).
-    double c = 0.0;
-    const int last = steps_ - K;
-    for (int m = 1; m <= last; ++m) c += uniformTailWeight(steps_ + 1 - m) * net_flux_[m - 1];
-    memory_rhs_.array() += 4.0 * c;
+    memory_rhs_.array() += 4.0 * tail_.value();
   }
 }
 
@@ -776,7 +829,7 @@ Eigen::Vector3d OuterFlowStepper::advance(const Eigen::Vector3d& accel,
   if (model_->config_.uniform_tail) {
     double q = model_->elements_.flux_weights.dot(b_now_);
     if (nz > n) q -= model_->lid_alpha_ * model_->lid_.length_m.dot(z_now_.tail(nz - n));
-    net_flux_.push_back(q);
+    tail_.push(q);
   }
   ++steps_;
   memory_now_ = memory_rhs_;

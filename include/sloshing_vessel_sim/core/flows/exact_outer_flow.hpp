@@ -153,7 +153,7 @@ class ExactOuterFlow {
   std::vector<double> gx_, gw_;                     ///< space Gauss rule on [−1, 1]
   std::vector<std::vector<LagSample>> lag_rules_;  ///< k = 0 … K
   std::vector<Record> ring_;                        ///< K + 1 slots (enough for BDF4)
-  std::vector<double> net_flux_;                    ///< Σ L b per step (uniform tail)
+  UniformTailSum tail_;                             ///< Σ L b per step (uniform tail)
   Eigen::VectorXd phi_, phi_t_, lid_;
 };
 

@@ -180,6 +180,35 @@ std::vector<LagSample> lagSamples(const OuterFlowConfig& config, int k);
 /// weight of the spatially uniform −4/t part of F beyond T_mem (times −4 × the net flux).
 double uniformTailWeight(int k);
 
+/// The uniform tail c_n = Σ_{m=1}^{n−K} w(n+1−m) Q_m (w = uniformTailWeight, n fluxes
+/// pushed) in O(J) per step and O(K + J) memory, where the direct sum costs O(n) and keeps every
+/// flux: a long run would slow down quadratically (issue 13's soak: 20× real time at the start,
+/// 1.5× after 23 000 s). For lags k > K, w(k) = ∫₀^∞ e^{−sk} (2 sinh(s/2)/s)² ds (1/t as a
+/// Laplace integral, against the hat) is summed by the trapezoid rule in ln s: J exponentials
+/// e^{−s_j k}, each a one-term recursion (docs/outer_flow.md §Uniform tail). Relative error
+/// below 1e-10 for every lag K < k ≤ 10⁸ steps.
+class UniformTailSum {
+ public:
+  UniformTailSum() = default;
+  explicit UniformTailSum(int memory_steps);
+  /// Back to no flux.
+  void clear();
+  /// Appends the next step's net flux Q.
+  void push(double q);
+  /// c for the fluxes pushed so far.
+  double value() const;
+  int terms() const { return static_cast<int>(s_.size()); }
+  /// The exponential sum's w(k) for a lag k > K (steps) [-]: what value() weights Q by.
+  double weight(double k) const;
+
+ private:
+  int k_ = 0;
+  std::vector<double> s_, a_, decay_, entry_;  // s_j; a_j; e^{−s_j}; e^{−s_j (K+1)}
+  std::vector<double> sums_;                   // S_j = Σ_{m ≤ n−K} e^{−s_j (n+1−m)} Q_m
+  std::vector<double> pending_;                // the last K fluxes, not yet in the sums (ring)
+  std::size_t head_ = 0, count_ = 0;
+};
+
 /// Infinite-frequency added mass A∞ = −ρ Nᵀ W (πI − D0)⁻¹ S0 N of a panel set (the Rankine
 /// problem φ = 0 on z = 0, constant panels, collocation at the midpoints), about the point
 /// the panels' modes were built for [kg/m, kg, kg m²/m]. OuterFlowModel's plain A∞ is this
@@ -422,8 +451,8 @@ class OuterFlowStepper {
   Eigen::VectorXd b_hist_;  ///< doubled ring of b
   Eigen::VectorXf x_hist_f_, b_hist_f_;  ///< kSingle: the same rings in single precision
   Eigen::VectorXf memory_f_;             ///< kSingle: work space of the memory sum
-  /// Q_m = Σ_j L_j b_{m,j} − α Σ_lid L_j x'_{m,j}, all steps (uniform tail)
-  std::vector<double> net_flux_;
+  /// Q_m = Σ_j L_j b_{m,j} − α Σ_lid L_j x'_{m,j} per step, summed into the uniform tail
+  UniformTailSum tail_;
   Eigen::VectorXd memory_rhs_;  ///< Σ_{k≥1} (W^D_k z_{n+1−k} − W^S_k b_{n+1−k}) + tail
   Eigen::VectorXd memory_now_;  ///< the memory right-hand side the step to time() used
   Eigen::VectorXd stage_rhs_, stage_x_, stage_b_;  ///< stageForce() work space
