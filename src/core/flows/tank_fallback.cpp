@@ -1,6 +1,7 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 #include "sloshing_vessel_sim/core/flows/tank_fallback.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -8,8 +9,10 @@
 namespace svs {
 
 void TankFallback::acceptedStep(const TankState& start, double dt) {
-  previous2_ = std::move(previous_);
-  previous_ = std::make_shared<const TankState>(start);
+  std::swap(previous2_, previous_);
+  previous_.markers = start.markers;
+  previous_.phi = start.phi;
+  history_ = std::min(history_ + 1, 2);
   previous_dt_ = dt;
 }
 
@@ -23,10 +26,10 @@ void TankFallback::switchToReduced(TankFlow* flow, const TankState& current, con
   auto model = std::make_shared<const ReducedTankModel>(flow, flow->liquidVolume());
   // Rates from a difference of elevations, bounded by the tank, not from Φ: a violent surface's
   // noise in Φ becomes huge short-mode velocities (ReducedTankModel::project).
-  if (previous_ && previous2_)
-    x_ = model->project(*previous_, *previous2_, previous_dt_);
-  else if (previous_)
-    x_ = model->project(current, *previous_, previous_dt_);
+  if (history_ == 2)
+    x_ = model->project(previous_, previous2_, previous_dt_);
+  else if (history_ == 1)
+    x_ = model->project(current, previous_, previous_dt_);
   else
     x_ = model->project(current, m);
   const double removed = model->limitAmplitude(&x_);

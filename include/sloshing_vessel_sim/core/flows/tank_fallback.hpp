@@ -53,8 +53,10 @@ class TankFallback {
   State x_ = State::Zero();
   double mild_s_ = 0;  // time the flow has stayed mild on the reduced model [s]
   int returns_ = 0;    // switches back to the BEM so far
-  // The start states of the last two accepted steps and the last step.
-  std::shared_ptr<const TankState> previous_, previous2_;
+  // The start states of the last two accepted steps (`history_` of them known, at most 2; the
+  // buffers are reused, no allocation per step) and the last step.
+  TankState previous_, previous2_;
+  int history_ = 0;
   double previous_dt_ = 0;
 };
 
