@@ -25,9 +25,6 @@ class FallbackNodeTest(TopicTestCase):
         cls.diags = cls.record("/diagnostics", DiagnosticArray)
         cls.surfaces = cls.record("/vessel_sim/tank/tank1/free_surface", TankFreeSurface)
 
-    def simulation_status(self, msg):
-        return next((s for s in msg.status if "simulation" in s.name), None)
-
     def test_the_tank_goes_on_on_its_reduced_model(self):
         early = self.wait_for(self.surfaces, lambda m: m.sim_time > 5.0, timeout=60,
                               what="the free surface at t > 5 s")

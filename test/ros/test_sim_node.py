@@ -61,9 +61,9 @@ class SimNodeTest(TopicTestCase):
         return msg.mx[list(msg.names).index("control")]
 
     def status(self):
-        msg = self.wait_for(self.diags, lambda m: any("simulation" in s.name for s in m.status),
+        msg = self.wait_for(self.diags, lambda m: self.simulation_status(m) is not None,
                             what="/diagnostics")
-        return next(s for s in msg.status if "simulation" in s.name)
+        return self.simulation_status(msg)
 
     def test_sim_time_waves_wrench_pause(self):
         # Stamps are simulation time: poses come 1/20 simulated s apart whatever the speed.

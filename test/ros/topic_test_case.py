@@ -24,6 +24,11 @@ class TopicTestCase(unittest.TestCase):
         cls._subscribers.append(rospy.Subscriber(topic, msg_class, append, queue_size=100))
         return store
 
+    @staticmethod
+    def simulation_status(msg):
+        """The node's `vessel_sim: simulation` status of a /diagnostics message, or None."""
+        return next((s for s in msg.status if "simulation" in s.name), None)
+
     def wait_for(self, store, predicate, timeout=30.0, what="message"):
         """The newest message of `store` once `predicate` holds for it; fails after `timeout`
         wall seconds."""

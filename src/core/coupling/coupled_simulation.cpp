@@ -52,6 +52,18 @@ void checkLiquidLoad(const TankFlow& tk, const TankFrame& frame, const Eigen::Ve
   throw std::runtime_error(msg.str());
 }
 
+// Runs f for tank k; a failure is recorded as tank k's (*failed = k) and rethrown, so that
+// step() knows which tank to put on its reduced model.
+template <typename F>
+void attributeTo(int* failed, std::size_t k, F&& f) {
+  try {
+    f();
+  } catch (...) {
+    *failed = static_cast<int>(k);
+    throw;
+  }
+}
+
 const RigidBodyConfig& checked(const RigidBodyConfig& b, const CouplingConfig& c) {
   ConfigErrors e;
   c.validate("coupling", e);
@@ -165,18 +177,16 @@ void CoupledSimulation::evaluate(double t, const Eigen::Vector3d& q, const Eigen
     if (fallback_[k].active()) {
       // On the reduced model: the surface markers stand still within the step (they are
       // rebuilt from the modes after it); the load is the model's.
-      d->tanks[k] = TankStateRate();
-      d->tanks[k].markers.setZero(2, states[k].markers.cols());
-      d->tanks[k].phi.setZero(states[k].phi.size());
+      TankStateRate& r = d->tanks[k];  // zeroed in place (no allocation per stage)
+      r.markers.setZero(2, states[k].markers.cols());
+      r.phi.setZero(states[k].phi.size());
+      r.absorbed_power = r.wall_power = 0.0;
       reduced_affine_[k] = fallback_[k].model().loads(reduced_x[k], m);
       continue;
     }
-    try {
+    attributeTo(&failed_tank_, k, [&] {
       tanks_[k].evaluate(states[k], TankFrame(m, tanks_[k].config().position_B), &d->tanks[k]);
-    } catch (...) {
-      failed_tank_ = static_cast<int>(k);
-      throw;
-    }
+    });
   }
   Eigen::Vector3d rhs = body_.inertialAndWeightLoad(q[2], v[2]);
   for (const auto& l : loads_) rhs += l.second(t, m);
@@ -214,12 +224,7 @@ void CoupledSimulation::evaluate(double t, const Eigen::Vector3d& q, const Eigen
       tanks_[k].commitAcceleration(frame, a);  // wall pressure at the accepted a
     const Eigen::Vector3d f = md ? affine[k].at(a) : tanks_[k].loadsAt(frame);
     d->tanks[k].wall_power = tanks_[k].wallPower();  // at the accepted a
-    try {
-      checkLiquidLoad(tanks_[k], frame, a, f, g_);
-    } catch (...) {
-      failed_tank_ = static_cast<int>(k);
-      throw;
-    }
+    attributeTo(&failed_tank_, k, [&] { checkLiquidLoad(tanks_[k], frame, a, f, g_); });
     if (tank_loads) tank_loads->push_back(f);
   }
   if (tank_loads)
@@ -274,15 +279,18 @@ void CoupledSimulation::tryStep(double dt) {
   ++steps_;
   for (std::size_t k = 0; k < tank_states_.size(); ++k) {
     if (fallback_[k].active()) continue;
-    try {
-      tanks_[k].enforceConstraints(&tank_states_[k], t_);
-    } catch (...) {
-      failed_tank_ = static_cast<int>(k);
-      throw;
-    }
+    attributeTo(&failed_tank_, k, [&] { tanks_[k].enforceConstraints(&tank_states_[k], t_); });
     if (steps_ % tanks_[k].config().numerics.regrid_interval == 0)
       tanks_[k].regrid(&tank_states_[k]);
   }
+}
+
+PlanarMotion CoupledSimulation::motion() const {
+  PlanarMotion m;
+  m.q = q_;
+  m.v = v_;
+  m.a = a_;
+  return m;
 }
 
 CoupledSimulation::ReducedStates CoupledSimulation::reducedStates() const {
@@ -320,7 +328,9 @@ void CoupledSimulation::step(double dt) {
   // reduced model (TankFallback: from the start of the last accepted step), and the step is
   // redone (each tank switches at most once per step).
   for (;;) {
-    const std::vector<TankFallback> r0 = fallback_;
+    // An attempt changes only the reduced tanks' modal states (switches and returns happen
+    // between attempts and after the step).
+    const ReducedStates x0 = reducedStates();
     failed_tank_ = -1;
     try {
       stepWithRecovery(
@@ -332,7 +342,7 @@ void CoupledSimulation::step(double dt) {
             tank_states_ = s0;
             for (std::size_t k = 0; k < tanks_.size(); ++k)
               tanks_[k].restoreAttemptState(attempt0[k]);
-            fallback_ = r0;
+            for (std::size_t k = 0; k < fallback_.size(); ++k) fallback_[k].state() = x0[k];
             t_ = t0;
             steps_ = n0;
           },
@@ -345,11 +355,7 @@ void CoupledSimulation::step(double dt) {
       if (k < 0) throw;
       const auto kk = static_cast<std::size_t>(k);
       if (fallback_[kk].active() || tanks_[kk].config().fallback == TankFallbackMode::kStop) throw;
-      PlanarMotion m;
-      m.q = q_;
-      m.v = v_;
-      m.a = a_;
-      fallback_[kk].switchToReduced(&tanks_[kk], tank_states_[kk], m, t_, e.what());
+      fallback_[kk].switchToReduced(&tanks_[kk], tank_states_[kk], motion(), t_, e.what());
     }
   }
   steps_ = n0 + 1;
@@ -364,23 +370,12 @@ void CoupledSimulation::step(double dt) {
   }
   t_ = time_base_ + static_cast<double>(++steps_since_base_) * dt_base_;
   for (TankFlow& tk : tanks_) tk.accountInflow(dt);  // once per accepted step
-  if (!tanks_.empty()) {
-    PlanarMotion m;
-    m.q = q_;
-    m.v = v_;
-    m.a = a_;
-    for (std::size_t k = 0; k < fallback_.size(); ++k)
-      fallback_[k].afterStep(&tanks_[k], m, dt, t_, &tank_states_[k]);
-  }
-  if (!flows_.empty()) {
-    // The flows' memory advances with the acceleration of the last stage (at t0 + dt, from the
-    // RK4 stage state, O(dt³) from the final one).
-    PlanarMotion m;
-    m.q = q_;
-    m.v = v_;
-    m.a = a_;
-    for (auto& f : flows_) f.second->endStep(t_, m);
-  }
+  // The reduced tanks' surfaces and returns, and the flows' memory, with the acceleration of
+  // the last stage (at t0 + dt, from the RK4 stage state, O(dt³) from the final one).
+  const PlanarMotion m = motion();
+  for (std::size_t k = 0; k < fallback_.size(); ++k)
+    fallback_[k].afterStep(&tanks_[k], m, dt, t_, &tank_states_[k]);
+  for (auto& f : flows_) f.second->endStep(t_, m);
 }
 
 CoupledSimulation::Checkpoint CoupledSimulation::checkpoint() const {

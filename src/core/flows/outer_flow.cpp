@@ -327,23 +327,20 @@ void UniformTailSum::clear() {
 
 void UniformTailSum::push(double q) {
   // With n + 1 fluxes, Q_{n+1−K} becomes a lag-(K+1) term: S_j ← e^{−s_j} S_j + e^{−s_j(K+1)} Q.
+  // While fewer than K fluxes are held, nothing enters (entering = 0).
   double entering = 0.0;
-  bool enters = false;
   if (k_ == 0) {
     entering = q;
-    enters = true;
   } else {
-    if (count_ == pending_.size()) {
+    if (count_ == pending_.size())
       entering = pending_[head_];
-      enters = true;
-    } else {
+    else
       ++count_;
-    }
     pending_[head_] = q;
     head_ = (head_ + 1) % pending_.size();
   }
   for (std::size_t j = 0; j < sums_.size(); ++j)
-    sums_[j] = decay_[j] * sums_[j] + (enters ? entry_[j] * entering : 0.0);
+    sums_[j] = decay_[j] * sums_[j] + entry_[j] * entering;
 }
 
 double UniformTailSum::weight(double k) const {

@@ -347,7 +347,7 @@ void TankFlowImpl::checkStageEnergy(const TankFrame& frame) const {
              phi[model.phiIndex(s, k + 1)] * q[model.qIndex(s, k + 1)]);
     }
   }
-  const double mass = cfg.liquid_density * (initial_volume + pumped_volume_m2);
+  const double mass = cfg.liquid_density * liquidVolume();
   const double relative =
       cfg.liquid_density * ke - 0.5 * mass * frame.velocity(Eigen::Vector2d::Zero()).squaredNorm();
   const double limit = 2.0 * mass * g * cfg.height_m;

@@ -38,6 +38,8 @@ struct TankFlowImpl {
   /// The breaking absorber's ν per marker for `state` (TankFlow::setBreakingAbsorber); false
   /// if it acts nowhere. Defined in tank_flow_state.cpp.
   bool absorberFor(const TankState& state, Eigen::VectorXd* nu) const;
+  /// The liquid area the tank holds: the reference volume plus the pumped one [m²].
+  double liquidVolume() const { return initial_volume + pumped_volume_m2; }
   TankLoads loads(const TankFrame& frame);
   Eigen::Vector3d loadsAt(const TankFrame& frame);
   void commitAcceleration(const TankFrame& frame, const Eigen::Vector3d& a);

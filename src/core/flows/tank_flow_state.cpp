@@ -52,12 +52,12 @@ void TankFlow::evaluate(const TankState& state, const TankFrame& frame, TankStat
 TankLoads TankFlow::loads(const TankFrame& frame) { return impl_->loads(frame); }
 
 double TankFlow::setInflow(double q_m2_s, double dt) {
-  const double depth = (impl_->initial_volume + impl_->pumped_volume_m2) / impl_->cfg.breadth_m;
+  const double depth = impl_->liquidVolume() / impl_->cfg.breadth_m;
   return applyInflow(q_m2_s, depth, depth, dt);
 }
 
 double TankFlow::setInflow(double q_m2_s, const TankState& state, double dt) {
-  const double depth = (impl_->initial_volume + impl_->pumped_volume_m2) / impl_->cfg.breadth_m;
+  const double depth = impl_->liquidVolume() / impl_->cfg.breadth_m;
   const Eigen::Index n = state.markers.cols();
   const double za = state.markers(1, 0), zb = state.markers(1, n - 1);
   return applyInflow(q_m2_s, std::min({depth, za, zb}), std::max({depth, za, zb}), dt);
@@ -86,7 +86,7 @@ double TankFlow::applyInflow(double q_m2_s, double lowest, double highest, doubl
 void TankFlow::accountInflow(double dt_s) { impl_->pumped_volume_m2 += impl_->inflow_m2_s * dt_s; }
 double TankFlow::pumpedVolume() const { return impl_->pumped_volume_m2; }
 double TankFlow::liquidVolume() const {
-  return impl_->initial_volume + impl_->pumped_volume_m2;
+  return impl_->liquidVolume();
 }
 Eigen::Vector3d TankFlow::loadsAt(const TankFrame& frame) { return impl_->loadsAt(frame); }
 void TankFlow::commitAcceleration(const TankFrame& frame, const Eigen::Vector3d& a) {
@@ -189,7 +189,7 @@ TankDiagnostics TankFlow::diagnostics(const TankState& s, const TankFrame& frame
   }
   // Against the reference plus what the pump delivered (ballast), so the error stays the
   // discretisation's own.
-  const double expected = m.initial_volume + m.pumped_volume_m2;
+  const double expected = m.liquidVolume();
   d.volume_error = expected > 0 ? d.volume_m2 / expected - 1.0 : 0.0;
   const int n = m.n_fs;
   d.eta_wall_neg_m = s.markers(1, 0) - m.cfg.fill_depth_m;

@@ -145,6 +145,7 @@ class CoupledSimulation {
                 const std::vector<TankState>& states, const ReducedStates& reduced_x,
                 Derivative* d, std::vector<Eigen::Vector3d>* tank_loads = nullptr);
   ReducedStates reducedStates() const;
+  PlanarMotion motion() const;  // pose, velocity and the last stage's acceleration
   Eigen::Vector3d solveModeDecomposition(const PlanarMotion& m, const Eigen::Vector3d& rhs,
                                          std::vector<TankLoads>* affine);
   Eigen::Vector3d solveIsitimfb(double t, const PlanarMotion& m, const Eigen::Vector3d& rhs,
