@@ -236,8 +236,10 @@ class TransferPump:
             state = _TankState(geometry)
             self._tanks[geometry.name] = state
             base = "%s/tank/%s/" % (self.sim_ns, geometry.name)
+            # A dropped command would leave one pump on the old flow (the pair's volume no
+            # longer conserved): a queue that rides out a busy machine's latency spikes.
             self._pubs[geometry.name] = rospy.Publisher(base + "pump_flow", Float64,
-                                                        queue_size=2)
+                                                        queue_size=20)
             self._subs.append(rospy.Subscriber(base + "free_surface", TankFreeSurface,
                                                self._on_surface(state), queue_size=5,
                                                tcp_nodelay=True))

@@ -8,6 +8,24 @@ import sys
 import xml.etree.ElementTree as ET
 
 
+def print_reason(case, max_lines=25):
+    """The failure's message and the last lines of its text (a traceback, the assertion with
+    its numbers), and the test's captured output, indented under its FAILED line: a CI log
+    that shows only this summary still says why."""
+    for tag in ("failure", "error"):
+        node = case.find(tag)
+        if node is None:
+            continue
+        lines = [f"{tag}: {node.get('message') or ''}".rstrip()]
+        lines += (node.text or "").strip().splitlines()[-max_lines:]
+        out = case.find("system-out")
+        if out is not None and (out.text or "").strip():
+            lines.append("captured output:")
+            lines += out.text.strip().splitlines()[-max_lines:]
+        for line in lines:
+            print("    " + line)
+
+
 def main(root: str) -> int:
     passed = failed = skipped = 0
     files = sorted(pathlib.Path(root).rglob("*.xml"))
@@ -22,6 +40,7 @@ def main(root: str) -> int:
             if case.find("failure") is not None or case.find("error") is not None:
                 failed += 1
                 print(f"FAILED: {f.parent.name}/{f.name}: {case.get('classname')}.{case.get('name')}")
+                print_reason(case)
             elif case.find("skipped") is not None:
                 skipped += 1
             else:

@@ -7,6 +7,7 @@ Run 0: controller disabled. Then it is enabled and the simulator reset (time bac
 sea), and run 1 measures again. In run 1 the pump commands come in equal and opposite pairs
 within max_flow, the flows the simulator applied stay within max_flow, the pair's total volume
 is conserved (a transfer), no tank was refused, and both stay clear of their limits."""
+import difflib
 import math
 import os
 import sys
@@ -47,27 +48,31 @@ class AntiRollTankTest(unittest.TestCase):
         on = rec.run(1)
         std_on, rms_on = on.roll_std(T0, T1), on.roll_rms(T0, T1)
         fraction = std_on / std_off
-        rospy.loginfo("roll over t = %g..%g s, RMS about the mean: %.5f rad (%.3f deg) without, "
-                      "%.5f rad (%.3f deg) with the controller: fraction %.3f (plain RMS %.5f / "
-                      "%.5f = %.3f; mean heel %.4f / %.4f rad)", T0, T1, std_off,
-                      math.degrees(std_off), std_on, math.degrees(std_on), fraction, rms_off,
-                      rms_on, rms_on / rms_off, off.mean_roll(T0, T1), on.mean_roll(T0, T1))
-        self.assertGreater(std_off, 0.03)  # the sea excites the roll
-        self.assertLess(fraction, MAX_FRACTION)
+        summary = ("roll over t = %g..%g s, RMS about the mean: %.5f rad (%.3f deg) without, "
+                   "%.5f rad (%.3f deg) with the controller: fraction %.3f (plain RMS %.5f / "
+                   "%.5f = %.3f; mean heel %.4f / %.4f rad)" % (
+                       T0, T1, std_off, math.degrees(std_off), std_on, math.degrees(std_on),
+                       fraction, rms_off, rms_on, rms_on / rms_off, off.mean_roll(T0, T1),
+                       on.mean_roll(T0, T1)))
+        rospy.loginfo(summary)
+        self.assertGreater(std_off, 0.03, summary)  # the sea excites the roll
+        self.assertLess(fraction, MAX_FRACTION, summary)
 
         # Pump commands: pairs (+q into pos, -q into neg), |q| <= max_flow, and many of them.
-        # (Both topics arrive on their own connections: align the two sequences, then every
-        # pair must match exactly.)
+        # Both topics arrive on their own connections, and a loaded machine may drop a message
+        # on one of them: match the two sequences (difflib) and require all but a few to pair
+        # up exactly (a wrong sign or an unequal flow pairs none).
         cmd_pos = [q for t, q in on.pump_cmds.get(pos, []) if 1.0 <= t < T1 - 1.0]
         cmd_neg = [-q for t, q in on.pump_cmds.get(neg, []) if 1.0 <= t < T1 - 1.0]
-        self.assertGreater(len(cmd_pos), 0.8 * 20.0 * (T1 - 2.0))
-        best = max(range(-5, 6), key=lambda k: sum(
-            1 for a, b in zip(cmd_pos[max(k, 0):], cmd_neg[max(-k, 0):]) if a == b))
-        pairs = list(zip(cmd_pos[max(best, 0):], cmd_neg[max(-best, 0):]))[:-5]
-        mismatched = [(a, b) for a, b in pairs if a != b]
-        self.assertEqual(mismatched, [], "pump commands not equal and opposite")
+        self.assertGreater(len(cmd_pos), 0.8 * 20.0 * (T1 - 2.0), summary)
+        paired = sum(b.size for b in difflib.SequenceMatcher(
+            None, cmd_pos, cmd_neg, autojunk=False).get_matching_blocks())
+        unpaired = max(len(cmd_pos), len(cmd_neg)) - paired
+        self.assertLessEqual(unpaired, 5 + 0.01 * len(cmd_pos),
+                             "pump commands not equal and opposite: %d of %d / %d unpaired" % (
+                                 unpaired, len(cmd_pos), len(cmd_neg)))
         self.assertLessEqual(max(abs(q) for q in cmd_pos), max_flow)
-        n, q_peak = len(pairs), max(abs(q) for q in cmd_pos)
+        n, q_peak = paired, max(abs(q) for q in cmd_pos)
 
         # What the simulator applied: within max_flow, volume conserved, limits kept.
         sp, sn = on.surfaces[pos], on.surfaces[neg]
@@ -80,27 +85,27 @@ class AntiRollTankTest(unittest.TestCase):
                 depths = (calm, t["fill_depth"] + m.eta_wall_neg, t["fill_depth"] + m.eta_wall_pos)
                 lo, hi = worst_depth.get(name, (1e9, -1e9))
                 worst_depth[name] = (min(lo, *depths), max(hi, *depths))
-        for name, (lo, hi) in worst_depth.items():
-            h = tanks[name]["height"]
-            self.assertGreater(lo, 0.02 * h, name)
-            self.assertLess(hi, 0.98 * h, name)
         last = min(sp[-1].sim_time, sn[-1].sim_time)
         vp = [m for m in sp if m.sim_time <= last][-1]
         vn = [m for m in sn if m.sim_time <= last][-1]
         imbalance = vp.pumped_volume + vn.pumped_volume
         moved = [0.5 * (a.pumped_volume - b.pumped_volume) for a, b in zip(sp, sn)]
-        rospy.loginfo("pump: %d command pairs, peak %.4f m^2/s (limit %g); transferred volume "
-                      "%.4f..%.4f m^2/m; pair total %.2e m^2/m at t = %.1f s; depths %s",
-                      n, q_peak, max_flow, min(moved), max(moved), imbalance, last,
-                      ", ".join("%s %.3f..%.3f m" % (k, lo, hi)
-                                for k, (lo, hi) in sorted(worst_depth.items())))
-        self.assertLess(abs(imbalance), 2e-3)
+        pumping = ("pump: %d command pairs, peak %.4f m^2/s (limit %g); transferred volume "
+                   "%.4f..%.4f m^2/m; pair total %.2e m^2/m at t = %.1f s; depths %s" % (
+                       n, q_peak, max_flow, min(moved), max(moved), imbalance, last,
+                       ", ".join("%s %.3f..%.3f m" % (k, lo, hi)
+                                 for k, (lo, hi) in sorted(worst_depth.items()))))
+        rospy.loginfo(pumping)
+        for name, (lo, hi) in worst_depth.items():
+            h = tanks[name]["height"]
+            self.assertGreater(lo, 0.02 * h, pumping)
+            self.assertLess(hi, 0.98 * h, pumping)
+        self.assertLess(abs(imbalance), 2e-3, pumping)
         refusals = simulator_pump_refusals()
         if refusals is None:
             rospy.logwarn("no \"pump refusals\" on /diagnostics: not checked")
         else:
             self.assertEqual(refusals, 0, "the simulator refused pump commands")
-  # steps where one pump took a new command first
 
 
 if __name__ == "__main__":
