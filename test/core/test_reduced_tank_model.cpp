@@ -209,68 +209,115 @@ TEST(ReducedTankModel, TheSurfaceItHandsBackCarriesItsEnergyToTheBem) {
               0.01 * std::abs(x[ReducedTankModel::kModes]));
 }
 
-}  // namespace
-TEST(TankFallback, AForcedTankWhoseBemCannotGoOnContinuesOnItsReducedModel) {
-  // docs/openfoam_comparison.md's resonant case: l 1.73 m, H 1 m, h 0.6 m, 33 markers, no
-  // damping, sway A = 3 cm at T = 1.668 s (T1), ramp 2T, Δt = 0.025 s, 20 s. The BEM cannot
-  // continue at t = 9.125 s (after 35 roof contacts). With `fallback: stop` that is an
-  // error naming the tank; by default the tank goes on on its reduced model, the switch in its
-  // log with the time and the reason, and the force stays that of a liquid in this tank:
-  // below interFoam's largest |F_y| of the case (6592 N/m, slams included) at every step.
+// docs/openfoam_comparison.md's resonant cases: l 1.73 m, H 1 m, h 0.6 m, 33 markers, no
+// damping, sway of amplitude A at T = 1.668 s (T1), ramp 2T, Δt = 0.025 s. A run gives the
+// largest |F_y| of the rows (a row whose loads fail the physical-state checks counts as
+// unsolved) and the time on the reduced model.
+struct ForcedRun {
+  double max_fy = 0, max_fy_reduced = 0, reduced_time = 0;
+  int unsolved = 0;  // a step can end in a state only the next step finds unsolvable
+};
+
+TankConfig resonantForcedTank() {
   TankConfig c;
   c.name = "tank1";
   c.breadth_m = 1.73;
   c.height_m = 1.0;
   c.fill_depth_m = 0.6;
   c.numerics.free_surface_nodes = 33;
+  return c;
+}
+
+PrescribedMotion resonantForcedSway(double amplitude) {
   PrescribedMotionConfig pm;
-  pm.sway.push_back({0.03, 1.668, -0.5 * kPi});
+  pm.sway.push_back({amplitude, 1.668, -0.5 * kPi});
   pm.ramp_time_s = 3.336;
-  const PrescribedMotion motion(pm);
+  return PrescribedMotion(pm);
+}
+
+ForcedRun runForced(PrescribedTankSimulation* sim, const PrescribedMotion& motion, int steps) {
+  ForcedRun r;
+  for (int i = 0; i < steps; ++i) {
+    sim->step(0.025);
+    double fy = 0;
+    try {
+      fy = sim->loads().at(motion.at(sim->time()).a).x();
+    } catch (const std::runtime_error&) {
+      ++r.unsolved;
+      continue;
+    }
+    EXPECT_TRUE(std::isfinite(fy)) << "t = " << sim->time();
+    r.max_fy = std::max(r.max_fy, std::abs(fy));
+    if (sim->onReducedModel()) {
+      r.max_fy_reduced = std::max(r.max_fy_reduced, std::abs(fy));
+      r.reduced_time += 0.025;
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(TankFallback, TheVolumeCheckCarriesTheResonantForcedTankOnItsBem) {
+  // The resonant forced case with the defaults: the stages whose folding surface enclosed more
+  // or less liquid than the tank holds are refused and recovered (numerics.volume_tolerance),
+  // so the BEM carries all 20 s (before the check it could not continue at 9.125 s), and its
+  // force stays below interFoam's largest |F_y| of the case (6592 N/m, slams included).
+  const PrescribedMotion motion = resonantForcedSway(0.03);
+  PrescribedTankSimulation sim(resonantForcedTank(), kG, motion);
+  const ForcedRun r = runForced(&sim, motion, 800);
+  std::printf("[ MEASURED ] forced resonant sway A 3 cm, defaults: %zu model switch(es), %d "
+              "recoveries, %d roof contacts, max |F_y| %.0f N/m (interFoam 6592), volume error "
+              "%.2e\n",
+              sim.flow().modelSwitches().size(), sim.flow().events().recoveries,
+              sim.flow().events().roof_contact, r.max_fy, sim.diagnostics().volume_error);
+  EXPECT_TRUE(sim.flow().modelSwitches().empty());
+  EXPECT_GT(sim.flow().events().recoveries, 0);  // the check acted
+  EXPECT_LT(r.max_fy, 6592.0);
+  EXPECT_GT(r.max_fy, 1500.0);  // a resonant slosh (interFoam's first harmonic: 4040 N/m)
+  EXPECT_EQ(r.unsolved, 0);
+}
+
+TEST(TankFallback, AForcedTankWhoseBemCannotGoOnContinuesOnItsReducedModel) {
+  // The resonant forced case at A = 4 cm, 24 s: the BEM cannot continue at about 17 s even with
+  // the physical-state checks' recoveries. With `fallback: stop` that is an error naming the
+  // tank; by default the tank goes on on its reduced model, the switch in its log with the time
+  // and the reason, and the force stays that of a liquid in this tank: on the reduced model below
+  // interFoam's largest |F_y| of the same case, 6787 N/m (docs/openfoam_comparison.md,
+  // resonant_sway_a4), and on the BEM within the liquid-load bound m (g + |a|) (its one spike
+  // above interFoam, −9573 N/m at 11.65 s, is a roof-clip artefact, reported there).
+  const TankConfig c = resonantForcedTank();
+  const PrescribedMotion motion = resonantForcedSway(0.04);
   TankConfig stop = c;
   stop.fallback = TankFallbackMode::kStop;
   PrescribedTankSimulation stopping(stop, kG, motion);
   double stopped_at = -1;
   try {
-    for (int i = 0; i < 800; ++i) stopping.step(0.025);
+    for (int i = 0; i < 960; ++i) stopping.step(0.025);
   } catch (const std::runtime_error& e) {
     stopped_at = stopping.time();
     EXPECT_NE(std::string(e.what()).find("tank 'tank1'"), std::string::npos) << e.what();
   }
   ASSERT_GT(stopped_at, 5.0);
   PrescribedTankSimulation sim(c, kG, motion);
-  double max_fy = 0, max_fy_reduced = 0, reduced_time = 0;
-  int unsolved = 0;  // a step can end in a state only the next step finds unsolvable
-  for (int i = 0; i < 800; ++i) {
-    sim.step(0.025);
-    double fy = 0;
-    try {
-      fy = sim.loads().at(motion.at(sim.time()).a).x();
-    } catch (const std::runtime_error&) {
-      ++unsolved;
-      continue;
-    }
-    ASSERT_TRUE(std::isfinite(fy)) << "t = " << sim.time();
-    max_fy = std::max(max_fy, std::abs(fy));
-    if (sim.onReducedModel()) {
-      max_fy_reduced = std::max(max_fy_reduced, std::abs(fy));
-      reduced_time += 0.025;
-    }
-  }
+  const ForcedRun r = runForced(&sim, motion, 960);
   const std::vector<TankModelSwitch>& log = sim.flow().modelSwitches();
   ASSERT_FALSE(log.empty());
-  std::printf("[ MEASURED ] fallback, forced resonant sway A 3 cm: BEM stops at %.3f s; switched "
+  std::printf("[ MEASURED ] fallback, forced resonant sway A 4 cm: BEM stops at %.3f s; switched "
               "at %.3f s, %zu switch(es), %.2f s on the reduced model; max |F_y| %.0f N/m (on the "
-              "reduced model %.0f; interFoam 6592), %d unsolvable row(s)\n",
-              stopped_at, log.front().time_s, log.size(), reduced_time, max_fy, max_fy_reduced,
-              unsolved);
+              "reduced model %.0f; interFoam 6787), %d unsolvable row(s)\n",
+              stopped_at, log.front().time_s, log.size(), r.reduced_time, r.max_fy,
+              r.max_fy_reduced, r.unsolved);
   EXPECT_TRUE(log.front().to_reduced);
   EXPECT_NEAR(log.front().time_s, stopped_at, 0.05);
   EXPECT_NE(log.front().reason.find("tank 'tank1'"), std::string::npos) << log.front().reason;
-  EXPECT_GT(reduced_time, 5.0);
-  EXPECT_GT(max_fy_reduced, 1000.0);  // the liquid still sloshes (BEM before: 2435 N/m)
-  EXPECT_LT(max_fy, 6592.0);
-  EXPECT_LE(unsolved, 1);  // the state the switch replaced
+  EXPECT_GT(r.reduced_time, 5.0);
+  EXPECT_GT(r.max_fy_reduced, 1000.0);  // the liquid still sloshes
+  EXPECT_LT(r.max_fy_reduced, 6787.0);
+  const double mass = 1000.0 * c.breadth_m * c.fill_depth_m;
+  const double a_max = 0.04 * std::pow(2 * kPi / 1.668, 2);  // the sway's peak acceleration
+  EXPECT_LT(r.max_fy, mass * (kG + a_max));
+  EXPECT_LE(r.unsolved, 1);  // the state the switch replaced
 }
 
 }  // namespace svs

@@ -547,6 +547,39 @@ TEST(TankFlow, ASolutionBeyondThePhysicalKineticEnergyIsRefused) {
   }
 }
 
+TEST(TankFlow, ASolutionThatLostOrGainedLiquidIsRefused) {
+  // The flat surface raised by δ holds l(h + δ) against the reference l h: a relative volume
+  // error δ/h, exact on the node polygon. Within numerics.volume_tolerance (1 %) it solves, at
+  // ±2 % it throws naming the tank and the volume; a steep resolved standing wave (ka = 0.3)
+  // whose volume is right passes (its polygon area is within 1e-3 of the spline's).
+  const double l = 1.73, h = 0.6, k = kPi / l;
+  TankConfig c = rectangularTank(l, h, 33);
+  c.height_m = 1.0;
+  PrescribedTankSimulation sim(c, kG, PrescribedMotion());
+  const TankFrame frame(PlanarMotion(), c.position_B);
+  const auto zero = [](double) { return 0.0; };
+  for (const double error : {0.005, -0.005, 0.02, -0.02}) {
+    const TankState s = sim.flow().initialState([=](double) { return error * h; }, zero);
+    TankStateRate r;
+    if (std::abs(error) < c.numerics.volume_tolerance) {
+      EXPECT_NO_THROW(sim.flow().evaluate(s, frame, &r)) << error;
+      continue;
+    }
+    try {
+      sim.flow().evaluate(s, frame, &r);
+      ADD_FAILURE() << "expected the stage with volume error " << error << " to be refused";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("tank 'tank': the stage's liquid volume"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  const TankState steep = sim.flow().initialState(
+      [=](double y) { return 0.3 / k * std::cos(k * (y + 0.5 * l)); }, zero);
+  TankStateRate r;
+  EXPECT_NO_THROW(sim.flow().evaluate(steep, frame, &r));
+}
+
 TEST(TankFlow, ViolentResonantSloshingIsReportedNotFatal) {
   // Sway at the first natural period with 3 cm amplitude: the potential-flow model reaches
   // its limits (steep crests, roof contact). The run must continue, count the events, and

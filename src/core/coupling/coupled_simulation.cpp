@@ -26,32 +26,6 @@ void CouplingConfig::validate(const std::string& p, ConfigErrors& e) const {
 }
 
 namespace {
-// A stage can solve, pass the tank's own kinetic-energy check and still hand the body an
-// unphysical load: in the violent runs of issue 13 a step whose stages stayed below 2 m g H
-// gave the hull 14 rad/s. The liquid's load beyond its weight, at the accepted body
-// accelerations, is bounded by its mass times the largest acceleration a tank point has with
-// gravity, g + |a_T| + |α̈| R (R the farthest tank corner from the body origin); the moment by
-// the same times R. The violent forced cases of docs/openfoam_comparison.md peak at 0.62 of
-// this bound in interFoam (slams included) and 0.2 in the BEM; the garbage states of issue 13
-// carried 3 to 30 times it.
-void checkLiquidLoad(const TankFlow& tk, const TankFrame& frame, const Eigen::Vector3d& a,
-                     const Eigen::Vector3d& f, double g) {
-  const TankConfig& c = tk.config();
-  const double m = c.liquid_density * tk.liquidVolume();
-  const double radius = c.position_B.norm() + std::hypot(0.5 * c.breadth_m, c.height_m);
-  const double acc =
-      g + frame.acceleration(Eigen::Vector2d::Zero()).norm() + std::abs(a[2]) * radius;
-  const double force = std::hypot(f[0], f[1] + m * g), force_limit = m * std::min(acc, 2.0 * g);
-  const double moment_limit = force_limit * radius;
-  if (force <= force_limit && std::abs(f[2]) <= moment_limit) return;
-  std::ostringstream msg;
-  msg << std::setprecision(4) << "tank '" << c.name << "': the liquid's load beyond its weight, "
-      << force << " N/m and " << std::abs(f[2]) << " N m/m, is above its mass times g + the "
-      << "tank's acceleration (" << force_limit << " N/m, " << moment_limit
-      << " N m/m): not a physical solution";
-  throw std::runtime_error(msg.str());
-}
-
 // Runs f for tank k; a failure is recorded as tank k's (*failed = k) and rethrown, so that
 // step() knows which tank to put on its reduced model.
 template <typename F>
@@ -224,7 +198,7 @@ void CoupledSimulation::evaluate(double t, const Eigen::Vector3d& q, const Eigen
       tanks_[k].commitAcceleration(frame, a);  // wall pressure at the accepted a
     const Eigen::Vector3d f = md ? affine[k].at(a) : tanks_[k].loadsAt(frame);
     d->tanks[k].wall_power = tanks_[k].wallPower();  // at the accepted a
-    attributeTo(&failed_tank_, k, [&] { checkLiquidLoad(tanks_[k], frame, a, f, g_); });
+    attributeTo(&failed_tank_, k, [&] { tanks_[k].checkLiquidLoad(frame, a, f); });
     if (tank_loads) tank_loads->push_back(f);
   }
   if (tank_loads)

@@ -94,11 +94,13 @@ void PrescribedTankSimulation::tryStep(double dt) {
       stage_.phi = state_.phi + c[k] * dt * k_[k - 1].phi;
       s = &stage_;
     }
-    const TankFrame frame = frameAt(t_ + c[k] * dt);
+    const PlanarMotion m = motion_.at(t_ + c[k] * dt);
+    const TankFrame frame(m, flow_.config().position_B);
     flow_.evaluate(*s, frame, &k_[k]);
     // The wall pressure: the next stage's porous leakage and the stage's wall power (a few
-    // back-substitutions with the stage's factorisation).
-    flow_.loads(frame);
+    // back-substitutions with the stage's factorisation); the load checked as the coupled
+    // driver checks it.
+    flow_.checkLiquidLoad(frame, m.a, flow_.loads(frame).at(m.a));
     k_[k].wall_power = flow_.wallPower();
   }
   state_.markers +=
@@ -113,10 +115,13 @@ void PrescribedTankSimulation::tryStep(double dt) {
 
 TankLoads PrescribedTankSimulation::loads() {
   if (fallback_.active()) return fallback_.model().loads(fallback_.state(), motion_.at(t_));
-  const TankFrame frame = frameAt(t_);
+  const PlanarMotion m = motion_.at(t_);
+  const TankFrame frame(m, flow_.config().position_B);
   TankStateRate r;
   flow_.evaluate(state_, frame, &r);
-  return flow_.loads(frame);
+  const TankLoads loads = flow_.loads(frame);
+  flow_.checkLiquidLoad(frame, m.a, loads.at(m.a));  // as every stage: the row shows no garbage
+  return loads;
 }
 
 TankDiagnostics PrescribedTankSimulation::diagnostics() {

@@ -51,6 +51,7 @@ void TankConfig::validate(const std::string& p, ConfigErrors& e) const {
   e.requireIntInRange(n + ".bspline_order", numerics.bspline_order, 2, 8);
   e.requireAboveAtMost(n + ".breaking_angle", numerics.breaking_angle, 0.0, 1.5, "rad");
   e.requireInRange(n + ".breaking_absorber", numerics.breaking_absorber, 0.0, 100.0, "");
+  e.requireAboveAtMost(n + ".volume_tolerance", numerics.volume_tolerance, 0.0, 0.5, "");
 }
 
 }  // namespace svs

@@ -329,6 +329,7 @@ void TankFlowImpl::evaluate(const TankState& st, const TankFrame& frame, TankSta
     }
   }
   checkStageEnergy(frame);
+  checkStageVolume();
   evaluated = true;
 }
 
@@ -359,6 +360,60 @@ void TankFlowImpl::checkStageEnergy(const TankFrame& frame) const {
         << " J/m): not a physical solution";
     throw std::runtime_error(msg.str());
   }
+}
+
+void TankFlowImpl::checkStageVolume() const {
+  // The kinematic condition keeps the volume to the discretisation's error (below 1e-3 of the
+  // liquid in every run that needs no repair, docs/robustness.md); a stage that solves on a
+  // folding surface can still enclose a few per cent more or less liquid (3.8 % one stage before
+  // a failure in the issue-13 fill runs), and its pressure then loads the hull with liquid that
+  // is not there. The area of the node polygon (exact for the straight walls, within ~1e-3 of
+  // the B-spline area for the steepest resolved wave) against initial + pumped, which a stage of
+  // a pumped step may exceed by what the pump delivers within the step (up to Q·dt).
+  const double expected = liquidVolume();
+  if (!(expected > 0.0)) return;
+  double twice_area = 0.0;
+  for (int s = 0; s < model.numSegments(); ++s) {
+    const Eigen::Matrix2Xd& x = mesh.curve(s).nodes();
+    for (int k = 0; k + 1 < x.cols(); ++k)
+      twice_area += x(0, k) * x(1, k + 1) - x(0, k + 1) * x(1, k);
+  }
+  const double in_step = inflow_m2_s * inflow_dt_s;
+  const double area = 0.5 * std::abs(twice_area);
+  const double nearest = std::clamp(area, expected + std::min(0.0, in_step),
+                                    expected + std::max(0.0, in_step));
+  const double error = (area - nearest) / expected;
+  if (std::abs(error) <= cfg.numerics.volume_tolerance) return;
+  std::ostringstream msg;
+  msg << std::setprecision(4) << "tank '" << cfg.name << "': the stage's liquid volume, "
+      << area << " m^2/m, is " << 100.0 * error << " % off the liquid's " << nearest
+      << " m^2/m (numerics.volume_tolerance "
+      << 100.0 * cfg.numerics.volume_tolerance << " %): not a physical solution";
+  throw std::runtime_error(msg.str());
+}
+
+void TankFlow::checkLiquidLoad(const TankFrame& frame, const Eigen::Vector3d& a,
+                               const Eigen::Vector3d& f) const {
+  // A stage can pass the kinetic-energy and volume checks and still hand the body an
+  // unphysical load: in the violent runs of issue 13 a step whose stages stayed below 2 m g H
+  // gave the hull 14 rad/s, and a forced tank recovered past its volume check gave 2.4e6 N/m
+  // (interFoam's largest, slams included: 6592). The bound g + |a_T| + |α̈| R (R the farthest
+  // tank corner from the body origin): the violent forced cases of docs/openfoam_comparison.md
+  // peak at 0.62 of it in interFoam and 0.2 in the BEM; the garbage states carried 3 to 30 times.
+  const TankConfig& c = impl_->cfg;
+  const double g = impl_->g, m = c.liquid_density * liquidVolume();
+  const double radius = c.position_B.norm() + std::hypot(0.5 * c.breadth_m, c.height_m);
+  const double acc =
+      g + frame.acceleration(Eigen::Vector2d::Zero()).norm() + std::abs(a[2]) * radius;
+  const double force = std::hypot(f[0], f[1] + m * g), force_limit = m * std::min(acc, 2.0 * g);
+  const double moment_limit = force_limit * radius;
+  if (force <= force_limit && std::abs(f[2]) <= moment_limit) return;
+  std::ostringstream msg;
+  msg << std::setprecision(4) << "tank '" << c.name << "': the liquid's load beyond its weight, "
+      << force << " N/m and " << std::abs(f[2]) << " N m/m, is above its mass times g + the "
+      << "tank's acceleration (" << force_limit << " N/m, " << moment_limit
+      << " N m/m): not a physical solution";
+  throw std::runtime_error(msg.str());
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -33,6 +33,7 @@ struct TankFlowImpl {
   void wallWeights(const TankFrame& frame);
   void evaluate(const TankState& state, const TankFrame& frame, TankStateRate* rate);
   void checkStageEnergy(const TankFrame& frame) const;  // throws: TankFlow::evaluate
+  void checkStageVolume() const;                        // throws: TankFlow::evaluate
   /// π / (smallest marker spacing, at least a quarter of the even one): the shortest wave.
   double shortestWavenumber(const TankState& state) const;
   /// The breaking absorber's ν per marker for `state` (TankFlow::setBreakingAbsorber); false
@@ -89,6 +90,7 @@ struct TankFlowImpl {
   double initial_volume = 0.0;
   double pumped_volume_m2 = 0.0;  ///< ∫ Q dt since the reference volume was set [m²]
   double inflow_m2_s = 0.0;       ///< ballast pump flow into the tank, per unit length [m²/s]
+  double inflow_dt_s = 0.0;       ///< the step the flow was set for (its stages hold up to Q·dt)
   double bottom_length_m = 0.0;
   bool ballast_limited = false;
   double reference_fs_area = 0.0;  ///< ∫ z dy under the reference state's markers [m²]

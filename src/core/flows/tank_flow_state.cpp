@@ -80,6 +80,7 @@ double TankFlow::applyInflow(double q_m2_s, double lowest, double highest, doubl
     m.ballast_limited = false;
   }
   m.inflow_m2_s = q;
+  m.inflow_dt_s = std::max(dt, 0.0);
   return q;
 }
 

@@ -91,6 +91,7 @@ TankConfig loadTank(ParamSource& p, const std::string& k, int index, ConfigError
   n.bspline_order = static_cast<int>(p.getInt(k + ".numerics.bspline_order", n.bspline_order));
   n.breaking_angle = p.getDouble(k + ".numerics.breaking_angle", n.breaking_angle);
   n.breaking_absorber = p.getDouble(k + ".numerics.breaking_absorber", n.breaking_absorber);
+  n.volume_tolerance = p.getDouble(k + ".numerics.volume_tolerance", n.volume_tolerance);
   t.validate(k, errors);
   return t;
 }

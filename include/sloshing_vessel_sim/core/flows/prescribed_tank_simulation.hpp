@@ -26,7 +26,8 @@ class PrescribedTankSimulation {
   const TankState& state() const { return state_; }
   TankFlow& flow() { return flow_; }
   const TankFlow& flow() const { return flow_; }
-  /// Loads and diagnostics at the current state and time (one extra BEM stage).
+  /// Loads and diagnostics at the current state and time (one extra BEM stage). loads() throws
+  /// like a stage when the load at the prescribed accelerations fails the liquid-load check.
   TankLoads loads();
   TankDiagnostics diagnostics();
 

@@ -51,6 +51,10 @@ struct TankNumerics {
   /// flagged markers and their neighbours, which damps a wave of the marker scale (k = π/Δs)
   /// at a damping ratio of about c_b/2.
   double breaking_absorber = 0.0;
+  /// Largest |volume / (initial + pumped) − 1| a BEM stage may have [-], (0, 0.5]: beyond it
+  /// the stage fails like a BEM failure (recovery, then the fallback), so a surface that lost
+  /// or gained liquid never loads the hull (docs/tank_flow.md §Physical-state checks).
+  double volume_tolerance = 0.01;
 };
 
 struct TankConfig {

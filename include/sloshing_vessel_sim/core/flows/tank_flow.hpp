@@ -162,7 +162,8 @@ class TankFlow {
   /// One BEM stage at `state` with the tank frame `frame` (its accelerations are not used).
   /// Fills `rate`. @throws std::runtime_error (with the time) if the BEM fails, or if its
   /// solution is unphysical: the liquid's kinetic energy relative to the tank above 2 m g H
-  /// (no sloshing holds that much; docs/tank_flow.md "Beyond potential flow").
+  /// (no sloshing holds that much), or its volume off initial + pumped by more than
+  /// `numerics.volume_tolerance` (docs/tank_flow.md §Physical-state checks).
   void evaluate(const TankState& state, const TankFrame& frame, TankStateRate* rate);
 
   /// Liquid loads for the last evaluate() (same state and frame): the Φ_t problems with the
@@ -173,6 +174,15 @@ class TankFlow {
   /// The coupler's choice of body accelerations for the last loads(): stores the wall
   /// pressure at `a` (porous leakage of the next stage, output).
   void commitAcceleration(const TankFrame& frame, const Eigen::Vector3d& a);
+
+  /// The liquid-load check of a stage (docs/tank_flow.md §Physical-state checks): the load `f`
+  /// (y, z, x-moment about the body origin, earth frame) of the last evaluate() at the body
+  /// accelerations `a` (ÿ, z̈, α̈) of `frame`, beyond the liquid's weight, must stay within its
+  /// mass times the largest acceleration a tank point has with gravity (at most 2 g), the
+  /// moment within that times the farthest tank corner's distance R from the body origin.
+  /// @throws std::runtime_error naming the tank and both values otherwise.
+  void checkLiquidLoad(const TankFrame& frame, const Eigen::Vector3d& a,
+                       const Eigen::Vector3d& f) const;
 
   /// ISITIMFB's solve: the liquid load for the body accelerations of `frame` from ONE Φ_t
   /// problem (same factorisation as the last evaluate()); also stores the wall pressure.
