@@ -55,6 +55,7 @@ add_library(svs_core
   src/core/coupling/coupled_simulation.cpp
   src/core/coupling/hull_hydrodynamics.cpp
   src/core/coupling/hydrodynamic_coefficients.cpp
+  src/core/coupling/slow_position.cpp
   src/core/diagnostics/record_statistics.cpp
   src/core/flows/bspline_hull_rankine.cpp
   src/core/flows/exact_outer_flow.cpp

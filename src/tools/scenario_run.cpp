@@ -188,6 +188,8 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
         << ".absorbed_energy,tank." << t.name << ".model,tank." << t.name << ".energy,tank."
         << t.name << ".wall_work,tank." << t.name << ".energy_residual";
   }
+  // The slow position the outer flow's calm surface follows (docs/outer_flow.md §11).
+  if (vessel.hull()) csv << ",outer.slow_sway";
   csv << "\n" << std::setprecision(10);
 
   Eigen::VectorXd probes_y = Eigen::Map<const Eigen::VectorXd>(
@@ -277,6 +279,8 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
           csv << "," << e << "," << tk.wallWork() << "," << b.last;
         }
       }
+      if (const HullHydrodynamics* h = vessel.hull())
+        csv << "," << (h->slowPosition().started() ? h->slowPosition().position() : q[0]);
       csv << "\n";
       if (eta.size() > 0 && t >= sc.waves.ramp_time_s) record.push_back(eta[0]);
       sway.push_back(q[0]);
@@ -427,10 +431,15 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
     const OuterMemoryStability& st = vessel.outerStability();
     json << "  \"outer_flow\": {\"body_exact_fallbacks\": " << h->bodyExactFallbacks()
          << ", \"stability_ratio\": " << st.ratio
-         << ", \"stability_duration\": " << st.duration_s << "},\n";
+         << ", \"stability_duration\": " << st.duration_s
+         << ", \"slow_position_period\": " << h->slowPosition().period()
+         << ", \"slow_position_final\": " << h->slowPosition().position() << "},\n";
     if (st.duration_s > 0)
       out << "outer flow: free response over " << st.duration_s << " s decays (ratio "
           << st.ratio << ", stability check)\n";
+    out << "outer flow: the calm surface follows the slow sway (filter period "
+        << h->slowPosition().period() << " s; " << h->slowPosition().position()
+        << " m at the end)\n";
     if (h->bodyExactFallbacks() > 0)
       out << "outer flow: " << h->bodyExactFallbacks()
           << " stages used the calm wetted surface for the instantaneous part (the pose changed "

@@ -850,6 +850,132 @@ TEST(HullHydrodynamics, BsplineHullElementsInACoupledHeaveDecay) {
   // (With the exact memory: ExactMemoryModeInAFreeHeaveDecay.)
 }
 
+// The box in regular beam waves (A 5 mm, T 2.6 s), roll held by a stiff spring, sway by a soft
+// mooring about y_moor, started at rest at sway y0 (the wave's phase θ at y = 0). Returns
+// (t, sway, heave, roll) rows.
+struct MotionRecord {
+  std::vector<double> t, y, z, r;
+};
+
+MotionRecord boxInWaves(double y0, double phase, double push_N_m, double duration_s,
+                        double slow_period_s = -1.0) {
+  SeaStateConfig sea = regularSea(0.005, 2.6);
+  sea.phase_rad = phase;
+  const IncidentWaveField waves(sea, 0.0);
+  HullHydrodynamicsConfig hc = boxHydro();
+  if (slow_period_s >= 0.0) hc.slow_position_period_s = slow_period_s;
+  HullHydrodynamics hydro(hc, &waves);
+  CoupledSimulation sim(boxBody(), {}, kG, CouplingConfig());
+  attachSea(&sim, &hydro, true);
+  sim.addLoad("springs", [=](double, const PlanarMotion& mo) {
+    const double fy = push_N_m > 0.0 ? push_N_m - 400.0 * mo.v[0]  // a tow: F − c v
+                                     : -2e3 * (mo.q[0] - y0) - 2e3 * mo.v[0];
+    return Eigen::Vector3d(fy, 0.0, -2e5 * mo.q[2] - 2e4 * mo.v[2]);
+  });
+  sim.setState(Eigen::Vector3d(y0, 0.0, 0.0), Eigen::Vector3d::Zero(), 0.0);
+  MotionRecord rec;
+  const int steps = static_cast<int>(std::lround(duration_s / kDt));
+  for (int n = 0; n < steps; ++n) {
+    sim.step(kDt);
+    rec.t.push_back(sim.time());
+    rec.y.push_back(sim.pose()[0]);
+    rec.z.push_back(sim.pose()[1]);
+    rec.r.push_back(sim.pose()[2]);
+  }
+  return rec;
+}
+
+TEST(HullHydrodynamics, TheOuterFlowIsTranslationInvariant) {
+  // Airy waves are invariant under y → y + Y with θ → θ + kY (S = ωt − ky + θ): the same box
+  // moored at Y = 2.5 m in that sea must move exactly as the one at 0, its sway shifted by Y.
+  // That needs S_0's diffraction data to be taken where the body is (docs/outer_flow.md §11);
+  // taken at y = 0, the second box met them kY = 1.49 rad out of phase with its Froude–Krylov
+  // pressure: heave differences of 1.05e-2 m on a 9.1e-3 m heave (measured with ξ ≡ 0).
+  const double period = 2.6, omega = 2 * kPi / period, k = omega * omega / kG, shift = 2.5;
+  const MotionRecord a = boxInWaves(0.0, 0.0, 0.0, 15.0);
+  const MotionRecord b = boxInWaves(shift, k * shift, 0.0, 15.0);
+  double dz = 0, dy = 0, zmax = 0;
+  for (std::size_t i = 0; i < a.t.size(); ++i) {
+    dz = std::max(dz, std::abs(b.z[i] - a.z[i]));
+    dy = std::max(dy, std::abs(b.y[i] - shift - a.y[i]));
+    zmax = std::max(zmax, std::abs(a.z[i]));
+  }
+  std::printf("[ MEASURED ] box moored at y = 0 and at y = %.1f m (wave phase + k Y): max "
+              "|heave difference| %.2e m (of %.2e), max |sway - Y difference| %.2e m\n",
+              shift, dz, zmax, dy);
+  EXPECT_LT(dz, 1e-9);
+  EXPECT_LT(dy, 1e-9);
+}
+
+// Complex amplitude Z of x ≈ p0 + p1 t + Re(Z e^{iφ}), φ = ωt − k y(t): the response relative to
+// the incident wave's phase at the body's position (a moving body meets it at the encounter
+// frequency ω − kU).
+std::complex<double> amplitudeAtTheBody(const MotionRecord& r, const std::vector<double>& x,
+                                        double omega, double t0) {
+  const double k = omega * omega / kG;
+  std::vector<std::size_t> rows;
+  for (std::size_t i = 0; i < r.t.size(); ++i)
+    if (r.t[i] >= t0) rows.push_back(i);
+  Eigen::MatrixXd a(rows.size(), 4);
+  Eigen::VectorXd b(rows.size());
+  for (std::size_t n = 0; n < rows.size(); ++n) {
+    const std::size_t i = rows[n];
+    const double phi = omega * r.t[i] - k * r.y[i];
+    a.row(static_cast<Eigen::Index>(n)) << 1.0, r.t[i] - t0, std::cos(phi), std::sin(phi);
+    b[static_cast<Eigen::Index>(n)] = x[i];
+  }
+  const Eigen::Vector4d p = a.colPivHouseholderQr().solve(b);
+  return {p[2], -p[3]};  // a cos φ + b sin φ = Re((a − i b) e^{iφ})
+}
+
+TEST(HullHydrodynamics, ADriftingBoxHeavesAsTheLinearPredictionAtItsEncounterFrequency) {
+  // The issue-14 failure: a free-floating section that drifts loses its heave response while the
+  // moored one keeps it, because the diffraction data stayed at the start position. A tow of
+  // 20 N/m against 400 N s/m (U ≈ 0.05 m/s, 1.2 % of the wave's phase speed) carries the box
+  // about 2.5 m (0.23 wavelengths) in 60 s. Its heave over the last three periods, relative to
+  // the incident wave at its position, against the classical low-speed prediction: the fixed-
+  // body excitation at ω over C − ω_e²(m + a(ω_e)) + iω_e b(ω_e), the zero-speed added mass and
+  // damping at the encounter frequency ω_e = ω − kU (T = 2.6 s is near the heave resonance,
+  // where ω_e moves the response by several per cent). Within 2 % and 0.03 rad, as the moored
+  // box against its own prediction at ω; what is left out are the moving-frame terms of order
+  // U/c (docs/outer_flow.md §11). With the data at the start position (ξ ≡ 0) the towed box
+  // heaved 34 % less than its prediction, 1.12 rad out of phase.
+  const double period = 2.6, omega = 2 * kPi / period, k = omega * omega / kG;
+  const double t0 = 60.0 - 3 * period, amp = 0.005;
+  const MotionRecord moored = boxInWaves(0.0, 0.0, 0.0, 60.0);
+  const MotionRecord towed = boxInWaves(0.0, 0.0, 20.0, 60.0);
+  double u = 0;  // the mean tow speed over the window
+  for (std::size_t i = 0; i < towed.t.size(); ++i)
+    if (towed.t[i] >= t0) {
+      u = (towed.y.back() - towed.y[i]) / (towed.t.back() - towed.t[i]);
+      break;
+    }
+  const IncidentWaveField waves(regularSea(amp, period), 0.0);
+  HullHydrodynamics hydro(boxHydro(), &waves);
+  const std::complex<double> f = waveExcitation(hydro, boxHydro(), waves, omega)[1];
+  const double m = boxBody().mass_kg_m, c33 = kRho * kG * kB;
+  const auto predicted = [&](double w) {
+    const std::pair<double, double> ab = radiationCoefficients(hydro, 1, w);
+    return f / std::complex<double>(c33 - w * w * (m + ab.first), w * ab.second);
+  };
+  const double omega_e = omega - k * u;
+  const std::complex<double> pm = predicted(omega), pt = predicted(omega_e);
+  const std::complex<double> hm = amplitudeAtTheBody(moored, moored.z, omega, t0);
+  const std::complex<double> ht = amplitudeAtTheBody(towed, towed.z, omega, t0);
+  std::printf("[ MEASURED ] box towed %.2f m at %.4f m/s in regular waves T = %.1f s (w_e/w = "
+              "%.4f): heave |Z|/A %.4f vs prediction at w_e %.4f (%+.2f%%, phase %+.4f rad); "
+              "moored %.4f vs %.4f at w (%+.2f%%, %+.4f rad)\n",
+              towed.y.back(), u, period, omega_e / omega, std::abs(ht) / amp,
+              std::abs(pt) / amp, 100 * (std::abs(ht / pt) - 1), std::arg(ht / pt),
+              std::abs(hm) / amp, std::abs(pm) / amp, 100 * (std::abs(hm / pm) - 1),
+              std::arg(hm / pm));
+  EXPECT_GT(towed.y.back(), 2.0);
+  EXPECT_NEAR(std::abs(ht / pt), 1.0, 0.02);
+  EXPECT_LT(std::abs(std::arg(ht / pt)), 0.03);
+  EXPECT_NEAR(std::abs(hm / pm), 1.0, 0.02);
+  EXPECT_LT(std::abs(std::arg(hm / pm)), 0.03);
+}
+
 TEST(HullHydrodynamics, StepMustMatchTheOuterFlowTimeStep) {
   HullHydrodynamics hydro(boxHydro(), nullptr);
   EXPECT_THROW(hydro.beginStep(0.0, 0.5 * kDt), std::invalid_argument);

@@ -56,7 +56,7 @@ TEST(ScenarioYaml, ShippedDefaultLoads) {
 
 TEST(ScenarioYaml, EveryShippedScenarioIsValid) {
   for (const char* f : {"default", "prescribed_tank", "two_side_tanks", "lng_full_scale",
-                        "validation_box", "validation_lng_hull"}) {
+                        "validation_box", "validation_lng_hull", "drifting_box"}) {
     auto p = YamlParamSource::fromFile(std::string(SVS_SOURCE_DIR "/config/") + f + ".yaml");
     EXPECT_NO_THROW(loadScenarioConfig(p)) << f;
   }
@@ -68,7 +68,7 @@ simulation: {time_step: 0.05}
 body: {motion: free, mass: 900, hull: {type: box, breadth: 2.0, draught: 1.0, depth: 2.0}}
 outer_flow: {enabled: true, memory: exact, memory_length: 0.01, density: 0, max_panel_length: -1,
              irregular_frequency_removal: chief, lid_fraction: 1.5, memory_precision: half,
-             instantaneous_surface: exactly, hull_elements: cubic}
+             instantaneous_surface: exactly, hull_elements: cubic, slow_position_period: -2}
 )");
   try {
     loadScenarioConfig(p);
@@ -83,7 +83,8 @@ outer_flow: {enabled: true, memory: exact, memory_length: 0.01, density: 0, max_
           "outer_flow.lid_fraction: value 1.5 is outside the allowed range (0, 1]",
           "outer_flow.memory_precision: value 'half' is not one of double | single",
           "outer_flow.instantaneous_surface: value 'exactly' is not one of mean | body_exact",
-          "outer_flow.hull_elements: value 'cubic' is not one of constant | quadratic_bspline"})
+          "outer_flow.hull_elements: value 'cubic' is not one of constant | quadratic_bspline",
+          "outer_flow.slow_position_period: value -2 is outside the allowed range [0, 100000] s"})
       EXPECT_NE(all.find(msg), std::string::npos) << msg << "\n" << all;
   }
   // A section that would not float at its draught: the mass error gives the value to use.
@@ -224,14 +225,15 @@ double summaryNumber(const std::string& json, const std::string& key) {
 
 TEST(RunnerCli, ATankWhoseBemCannotGoOnContinuesOnItsReducedModel) {
   // The default barge at its roll-sloshing peak, H 0.2 m, T 2.4 s: the tank's BEM cannot
-  // continue at t = 27.5 s (a contact point drains down the heeled wall, docs/tank_flow.md).
+  // continue at t = 35.1 s (27.5 s before the outer flow's surface followed the slow sway; a
+  // contact point drains down the heeled wall, docs/tank_flow.md).
   // With `fallback: stop` that ends the run (exit 1, the reason in the summary); by default the
   // tank goes on on its reduced model, the switch logged with its time and reason, and the
   // vessel stays physical: before the liquid-load check, the state the BEM left at the switch
   // threw the barge to a sway of 7.6 m and a roll of 1.2 rad.
   const std::string dir = tempDir("fallback");
   const std::string base = std::string(SVS_VESSEL_SIM) + " run " SVS_SOURCE_DIR
-                           "/config/default.yaml --duration 40 --set waves.height=0.2 "
+                           "/config/default.yaml --duration 50 --set waves.height=0.2 "
                            "--set waves.period=2.4 ";
   const int rc_stop = std::system((base + "--set tanks.0.fallback=stop --out " + dir +
                                    "/stop >/dev/null 2>&1")
@@ -242,7 +244,7 @@ TEST(RunnerCli, ATankWhoseBemCannotGoOnContinuesOnItsReducedModel) {
   EXPECT_NE(stop.find("\"status\": \"failed\""), std::string::npos) << stop;
   const double failed_at = summaryNumber(stop, "simulated_time_s");
   EXPECT_GT(failed_at, 20.0);
-  EXPECT_LT(failed_at, 35.0);
+  EXPECT_LT(failed_at, 45.0);
 
   ASSERT_EQ(std::system((base + "--out " + dir + "/reduced >/dev/null 2>&1").c_str()), 0);
   const std::string json = readFile(dir + "/reduced/summary.json");
@@ -257,7 +259,7 @@ TEST(RunnerCli, ATankWhoseBemCannotGoOnContinuesOnItsReducedModel) {
   EXPECT_NE(json.find("\"to\": \"reduced\", \"reason\": \"vessel: step at t = "),
             std::string::npos)
       << json;
-  std::printf("[ MEASURED ] fallback, default barge H 0.2 m T 2.4 s, 40 s: BEM stops at %.2f s; "
+  std::printf("[ MEASURED ] fallback, default barge H 0.2 m T 2.4 s, 50 s: BEM stops at %.2f s; "
               "on the reduced model from %.2f s: sway half range %.3f m, roll %.3f rad\n",
               failed_at, switched_at, summaryNumber(json, "sway_amplitude"),
               summaryNumber(json, "roll_amplitude"));

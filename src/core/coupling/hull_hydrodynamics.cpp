@@ -181,6 +181,8 @@ void HullHydrodynamicsConfig::validate(const std::string& p, ConfigErrors& e) co
   hull.validate("body.hull", e);
   outer.validate(p, e);
   e.requireIntInRange(p + ".froude_krylov_gauss_points", froude_krylov_gauss_points, 1, 16);
+  if (slow_position_period_s)
+    e.requireInRange(p + ".slow_position_period", *slow_position_period_s, 0.0, 1e5, "s");
 }
 
 HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
@@ -197,7 +199,10 @@ HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
       model_(model ? std::move(model)
                    : std::make_shared<OuterFlowModel>(config_.outer,
                                                       meanContour(hull_, config_.outer))),
-      stepper_(model_) {
+      stepper_(model_),
+      slow_(config_.slow_position_period_s
+                ? *config_.slow_position_period_s
+                : 40.0 * std::sqrt(upright_.waterplane_breadth_m / config_.outer.gravity_mps2)) {
   const OuterFlowConfig& mc = model_->config();
   if (mc.time_step_s != config_.outer.time_step_s ||
       mc.memory_length_s != config_.outer.memory_length_s ||
@@ -233,14 +238,21 @@ const Eigen::VectorXd& HullHydrodynamics::diffractionData(double t) {
     d_.setZero();
     return d_;
   }
-  if (t != cached_d_t_) {
-    // ∂φ_S,t/∂n = a·n_k − ∂φ_I,t/∂n on S_0, n out of the fluid.
-    waves_->kinematics(centre_y_, centre_z_, t, &kin_);
+  const double xi = slowAt(t);
+  if (t != cached_d_t_ || xi != cached_d_xi_) {
+    // ∂φ_S,t/∂n = a·n_k − ∂φ_I,t/∂n on S_0 at the slow position, n out of the fluid.
+    shifted_y_ = centre_y_.array() + xi;
+    waves_->kinematics(shifted_y_, centre_z_, t, &kin_);
     const OuterHullElements& p = model_->elements();
     d_ = -normalComponent(p.normal_E, kin_.phi_yt, kin_.phi_zt);
     cached_d_t_ = t;
+    cached_d_xi_ = xi;
   }
   return d_;
+}
+
+void HullHydrodynamics::startSlowPosition(const PlanarMotion& m) {
+  if (!slow_.started()) slow_.start(t_start_, m.q[0], m.v[0]);
 }
 
 double HullHydrodynamics::fraction(double t) const {
@@ -298,12 +310,14 @@ const Eigen::VectorXd* HullHydrodynamics::normalData(double t, const OuterStepSy
 
 Eigen::Vector3d HullHydrodynamics::loadAt(double t, const PlanarMotion& m) {
   const double theta = fraction(t);
+  startSlowPosition(m);
   const OuterStepSystem* system = systemAt(m.q);
   return stepper_.stageForce(theta, m.a, normalData(t, system), system) + exact_correction_;
 }
 
 TankLoads HullHydrodynamics::affineLoad(double t, const PlanarMotion& m) {
   const double theta = fraction(t);
+  startSlowPosition(m);
   const OuterStepSystem* system = systemAt(m.q);
   const OuterForceSplit s = stepper_.stageSplit(theta, normalData(t, system), system);
   TankLoads l;
@@ -313,8 +327,10 @@ TankLoads HullHydrodynamics::affineLoad(double t, const PlanarMotion& m) {
 }
 
 void HullHydrodynamics::endStep(double t1, const PlanarMotion& m) {
+  startSlowPosition(m);
   const OuterStepSystem* system = systemAt(m.q);
   stepper_.advance(m.a, normalData(t1, system), system);
+  const double xi = slow_.at(t1);  // what the step's data used
   if (exact_) {
     // The body-exact flow at the completed step: ∂φ_S/∂n = V·n − ∂φ_I/∂n on S(t1); and the
     // same on S_0 by the shadow stepper.
@@ -336,7 +352,8 @@ void HullHydrodynamics::endStep(double t1, const PlanarMotion& m) {
       const Eigen::VectorXd z = at.point_E.row(1).transpose().cwiseMin(0.0);
       waves_->kinematics(y, z, t1, &kin_);
       b -= normalComponent(at.normal_E, kin_.phi_y, kin_.phi_z);
-      waves_->kinematics(centre_y_, centre_z_, t1, &kin_);
+      shifted_y_ = centre_y_.array() + xi;  // as the mean stepper's data
+      waves_->kinematics(shifted_y_, centre_z_, t1, &kin_);
       b0 = -normalComponent(mean.normal_E, kin_.phi_y, kin_.phi_z);
     }
     const Eigen::Vector3d f_exact = exact_->advance(surface, b).total;
@@ -354,6 +371,7 @@ void HullHydrodynamics::endStep(double t1, const PlanarMotion& m) {
         -config_.outer.density_kgpm3 * (mean.weighted_modes.transpose() * phi_t);
     exact_correction_ = f_exact - f_shadow;
   }
+  slow_.advance(t1, m.q[0], m.v[0]);
   t_start_ = t1;
 }
 
@@ -367,6 +385,7 @@ void HullHydrodynamics::restore(const Checkpoint& c) {
   shadow_ = c.shadow;
   shadow_phi_ = c.shadow_phi;
   exact_correction_ = c.exact_correction;
+  slow_ = c.slow;
   cached_pressure_t_ = cached_d_t_ = cached_pose_d_t_ = -1e300;
 }
 
@@ -376,6 +395,7 @@ void HullHydrodynamics::reset(double t) {
   if (shadow_) shadow_->reset();
   shadow_phi_.clear();
   exact_correction_.setZero();
+  slow_.clear();
   t_origin_ = t;
   t_start_ = t;
   cached_pressure_t_ = cached_d_t_ = cached_pose_d_t_ = -1e300;

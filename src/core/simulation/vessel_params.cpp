@@ -324,6 +324,8 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
              &of.memory_precision, errors);
   of.density_kgpm3 = p.getDouble("outer_flow.density", of.density_kgpm3);
   of.gravity_mps2 = g;
+  if (p.has("outer_flow.slow_position_period"))
+    s.sea.slow_position_period_s = p.getDouble("outer_flow.slow_position_period", 0.0);
   const bool has_hull = p.has("body.hull.type");
   if (has_hull) s.sea.hull = loadHull(p, errors);
   if (s.outer_flow_enabled) {
@@ -341,6 +343,9 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
     errors.requireInRange("outer_flow.density", of.density_kgpm3, 1.0, 20000.0, "kg/m^3");
     errors.requireInRange("outer_flow.fine_kernel_time", of.fine_kernel_time_s, 0.0, 1e5, "s");
     errors.requireAboveAtMost("outer_flow.lid_fraction", of.lid_fraction, 0.0, 1.0, "");
+    if (s.sea.slow_position_period_s)
+      errors.requireInRange("outer_flow.slow_position_period", *s.sea.slow_position_period_s, 0.0,
+                            1e5, "s");
   }
   if (b.motion == BodyMotionMode::kFree && !s.outer_flow_enabled && s.mooring.heave_stiffness <= 0)
     errors.add("body.motion",

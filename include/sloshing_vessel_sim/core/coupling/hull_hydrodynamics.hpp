@@ -39,6 +39,7 @@
 #include <optional>
 #include <string>
 
+#include "sloshing_vessel_sim/core/coupling/slow_position.hpp"
 #include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
 #include "sloshing_vessel_sim/core/flows/exact_outer_flow.hpp"
 #include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
@@ -84,6 +85,10 @@ struct HullHydrodynamicsConfig {
   /// Gauss points per Froude–Krylov sub-panel [-], [1, 16]; 4 integrate e^{kz}cos(ky) over a
   /// sub-panel of k L <= 0.8 to ~1e-8 (the automatic sub-panel is 1/32 of the contour).
   int froude_krylov_gauss_points = 4;
+  /// `outer_flow.slow_position_period`: T_c [s] of the slow position ξ(t) that S_0, its memory
+  /// and the diffraction data follow (SlowPosition, docs/outer_flow.md §11), [0, 1e5]; 0 keeps
+  /// them at the start position; unset: 40 √(B_wp/g) (B_wp the upright waterplane breadth).
+  std::optional<double> slow_position_period_s;
   void validate(const std::string& prefix, ConfigErrors& errors) const;
 };
 
@@ -147,17 +152,22 @@ class HullHydrodynamics : public AcceleratedLoad {
     std::optional<OuterFlowStepper> shadow;
     std::vector<Eigen::VectorXd> shadow_phi;
     Eigen::Vector3d exact_correction = Eigen::Vector3d::Zero();
+    SlowPosition slow;
   };
   Checkpoint checkpoint() const {
     return {model_, stepper_, t_origin_, t_start_, exact_, shadow_, shadow_phi_,
-            exact_correction_};
+            exact_correction_, slow_};
   }
   /// kExact: the correction Δf_n = f_exact − f_mean added during the current step.
   const Eigen::Vector3d& exactCorrection() const { return exact_correction_; }
   void restore(const Checkpoint& c);
 
-  /// −∂²φ_I/∂n∂t on the mean panels at t (the diffraction data), [m/s²].
+  /// −∂²φ_I/∂n∂t on the mean panels at t (the diffraction data), [m/s²], with S_0 at the slow
+  /// position ξ(t) (at the start position until the first step).
   const Eigen::VectorXd& diffractionData(double t_s);
+
+  /// The slow position ξ(t) S_0 follows (docs/outer_flow.md §11) and its filter period T_c [s].
+  const SlowPosition& slowPosition() const { return slow_; }
 
   /// kBodyExact: stages at which the wetted surface could not be carried to the pose (a corner
   /// entering or leaving it, several pieces) and the mean surface was used instead; 0 with
@@ -184,9 +194,15 @@ class HullHydrodynamics : public AcceleratedLoad {
   double cached_pressure_t_ = -1e300;
   Eigen::Vector3d cached_pressure_q_ = Eigen::Vector3d::Constant(1e300);
   HullPressureLoads cached_pressure_;
-  double cached_d_t_ = -1e300;
+  double cached_d_t_ = -1e300, cached_d_xi_ = -1e300;
   Eigen::VectorXd d_;
+  SlowPosition slow_;
+  /// Starts slow_ at the first pose a step shows (after construction or a reset).
+  void startSlowPosition(const PlanarMotion& m);
+  /// ξ at t (0 before the first step).
+  double slowAt(double t_s) const { return slow_.started() ? slow_.at(t_s) : 0.0; }
   Eigen::VectorXd centre_y_, centre_z_;
+  Eigen::VectorXd shifted_y_;  ///< centre_y_ + ξ
   WaveKinematics kin_;
   // kBodyExact caches: the posed panels and step system at cached_pose_q_, the diffraction
   // data on them at cached_pose_d_t_.
