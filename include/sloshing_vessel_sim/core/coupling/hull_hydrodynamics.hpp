@@ -9,7 +9,9 @@
 ///   (hullPressureLoads);
 /// - the scattered + radiated part f_S = −ρ ∫ φ_S,t n_k dS from the time-domain outer flow in
 ///   `mean_position` memory mode (OuterFlowStepper on the mean wetted contour S_0), with the
-///   body condition ∂φ_S,t/∂n = Σ a_k n_k − ∂φ_I,t/∂n on S_0 (radiation + diffraction).
+///   body condition ∂φ_S,t/∂n = Σ a_k n_k − ∂φ_I,t/∂n on S_0 (radiation + diffraction); S_0
+///   sits at the slow sway ξ(t) (SlowPosition, docs/outer_flow.md §11), where the incident wave
+///   is sampled for the diffraction data.
 ///
 /// With InstantaneousSurface::kBodyExact the instantaneous (lag-0, Rankine) part of f_S is
 /// solved on the body-exact wetted surface at the stage pose instead (panelsAtPose(), the
@@ -39,8 +41,8 @@
 #include <optional>
 #include <string>
 
-#include "sloshing_vessel_sim/core/coupling/slow_position.hpp"
 #include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
+#include "sloshing_vessel_sim/core/coupling/slow_position.hpp"
 #include "sloshing_vessel_sim/core/flows/exact_outer_flow.hpp"
 #include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
 #include "sloshing_vessel_sim/core/hull/hull_section.hpp"
@@ -163,7 +165,7 @@ class HullHydrodynamics : public AcceleratedLoad {
   void restore(const Checkpoint& c);
 
   /// −∂²φ_I/∂n∂t on the mean panels at t (the diffraction data), [m/s²], with S_0 at the slow
-  /// position ξ(t) (at the start position until the first step).
+  /// position ξ(t) (at y = 0 before the first step has started it).
   const Eigen::VectorXd& diffractionData(double t_s);
 
   /// The slow position ξ(t) S_0 follows (docs/outer_flow.md §11) and its filter period T_c [s].
@@ -199,7 +201,7 @@ class HullHydrodynamics : public AcceleratedLoad {
   SlowPosition slow_;
   /// Starts slow_ at the first pose a step shows (after construction or a reset).
   void startSlowPosition(const PlanarMotion& m);
-  /// ξ at t (0 before the first step).
+  /// ξ at t (0 before the first step has started it).
   double slowAt(double t_s) const { return slow_.started() ? slow_.at(t_s) : 0.0; }
   Eigen::VectorXd centre_y_, centre_z_;
   Eigen::VectorXd shifted_y_;  ///< centre_y_ + ξ
