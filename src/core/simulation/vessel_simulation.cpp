@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -112,6 +113,18 @@ void VesselSimulation::checkOuterStability() {
   stability_ = outerMemoryStability(sea_->sharedOuterModel(), duration);
   if (!stability_.grows()) return;
   const char* modes[3] = {"sway", "heave", "roll"};
+  std::string step_hint;
+  if (c.irregular_frequency_removal == IrregularFrequencyRemoval::kExtendedLid) {
+    // Measured (issue 14): the lid's interior modes need a time step small against √(B/g).
+    const double r =
+        c.time_step_s * std::sqrt(c.gravity_mps2 / sea_->upright().waterplane_breadth_m);
+    char ratio[32];
+    std::snprintf(ratio, sizeof ratio, "%.2g", r);
+    step_hint = "; with the extended lid the time step matters as much: simulation.time_step " +
+                formatValue(c.time_step_s) + " s is " + ratio +
+                " sqrt(B_wp/g) (the 0.3 m box of config/drifting_box.yaml passes at 0.17 or "
+                "less and fails at 0.29 for every memory length; the default barge runs at 0.09)";
+  }
   ConfigErrors e;
   e.add("outer_flow.memory_length",
         "value " + formatValue(c.memory_length_s) + " s makes the outer flow unstable on its own: "
@@ -119,7 +132,8 @@ void VesselSimulation::checkOuterStability() {
         " in " + modes[stability_.mode] + " over " + formatValue(stability_.duration_s) +
         " s (a truncated memory is not passive, docs/outer_flow.md §10). Choose another "
         "memory_length (10 s on the default barge, 50 s on the LNG section are stable), or "
-        "irregular_frequency_removal: none; outer_flow.stability_check: false skips this test");
+        "irregular_frequency_removal: none; outer_flow.stability_check: false skips this test" +
+        step_hint);
   e.throwIfAny();
 }
 
