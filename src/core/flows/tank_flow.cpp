@@ -399,7 +399,8 @@ void TankFlow::checkLiquidLoad(const TankFrame& frame, const Eigen::Vector3d& a,
   // gave the hull 14 rad/s, and a forced tank recovered past its volume check gave 2.4e6 N/m
   // (interFoam's largest, slams included: 6592). The bound g + |a_T| + |α̈| R (R the farthest
   // tank corner from the body origin): the violent forced cases of docs/openfoam_comparison.md
-  // peak at 0.62 of it in interFoam and 0.2 in the BEM; the garbage states carried 3 to 30 times.
+  // peak at 0.62 of it in interFoam and 0.2-0.3 in the BEM's smooth flow (one roof-clip spike at
+  // 0.92 in the 4 cm case); the garbage states carried 3 to 30 times it.
   const TankConfig& c = impl_->cfg;
   const double g = impl_->g, m = c.liquid_density * liquidVolume();
   const double radius = c.position_B.norm() + std::hypot(0.5 * c.breadth_m, c.height_m);
