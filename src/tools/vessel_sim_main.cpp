@@ -171,9 +171,12 @@ int main(int argc, char** argv) {
       if (sim.outerStability().duration_s > 0)
         std::cout << " (outer flow: free response decays, ratio " << sim.outerStability().ratio
                   << " over " << sim.outerStability().duration_s << " s)";
-      if (const svs::HullHydrodynamics* h = sim.hull())
+      if (const svs::HullHydrodynamics* h = sim.hull()) {
+        std::cout << "\n  outer_flow.max_panel_length: " << h->outerModel().config().max_panel_length_m
+                  << " m (" << h->outerModel().elements().size() << " hull panels)";
         std::cout << "\n  outer_flow.slow_position_period: " << h->slowPosition().period()
                   << " s (the calm surface follows the sway filtered over this period)";
+      }
       std::cout << "\n";
       return 0;
     } catch (const svs::ConfigError& e) {

@@ -62,6 +62,22 @@ TEST(ScenarioYaml, EveryShippedScenarioIsValid) {
   }
 }
 
+TEST(ScenarioYaml, ThePanelLengthDefaultsToTheHullsScale) {
+  // Without outer_flow.max_panel_length a box gets its upright wetted contour B + 2T over 40
+  // panels (a fixed 0.1 m gave the 0.3 m box of issue 14 five panels); a given value is kept.
+  const auto load = [](double b, double t, const std::string& extra) {
+    auto p = YamlParamSource::fromString(
+        "body: {motion: free, mass: " + std::to_string(1025.0 * b * t) +
+        ", hull: {type: box, breadth: " + std::to_string(b) + ", draught: " + std::to_string(t) +
+        ", depth: " + std::to_string(2 * t) + "}}\nouter_flow: {enabled: true" + extra + "}\n");
+    return loadScenarioConfig(p).vessel.sea.outer.max_panel_length_m;
+  };
+  EXPECT_NEAR(load(0.3, 0.1, ""), (0.3 + 2 * 0.1) / 40, 1e-12);
+  EXPECT_NEAR(load(3.0, 0.6, ""), (3.0 + 2 * 0.6) / 40, 1e-12);
+  EXPECT_NEAR(load(60.0, 12.0, ""), (60.0 + 2 * 12.0) / 40, 1e-9);
+  EXPECT_DOUBLE_EQ(load(0.3, 0.1, ", max_panel_length: 0.05"), 0.05);
+}
+
 TEST(ScenarioYaml, OuterFlowErrorsNameTheScenarioKeys) {
   auto p = YamlParamSource::fromString(R"(
 simulation: {time_step: 0.05}

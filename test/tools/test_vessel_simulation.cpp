@@ -84,7 +84,8 @@ TEST(VesselSimulation, AnUnstableOuterFlowMemoryIsRefusedAtConstruction) {
         << what;
     EXPECT_NE(what.find("outer_flow.stability_check: false"), std::string::npos) << what;
     // With the lid the message gives the time step in hull units: 0.05 √(9.80665/3) = 0.090.
-    EXPECT_NE(what.find("simulation.time_step 0.05 s is 0.09 sqrt(B_wp/g)"), std::string::npos)
+    EXPECT_NE(what.find("simulation.time_step 0.05 s is 0.09 sqrt(B_wp/g) with 42 hull panels"),
+              std::string::npos)
         << what;
   }
   // Switched off, the same scenario is built (and its memory is then the user's choice).

@@ -27,19 +27,35 @@ const HullHydrodynamicsConfig& validated(const HullHydrodynamicsConfig& c) {
 
 }  // namespace
 
-std::vector<Eigen::Vector2d> meanContour(const HullSection& hull, const OuterFlowConfig& cfg) {
+namespace {
+WettedSurface uprightWettedSurface(const HullSection& hull) {
   const WettedSurface w = computeWettedSurface(hull, Eigen::Vector3d::Zero());
   if (!w.ok())
     throw ConfigError({"body.hull: the upright section must cut the calm waterline exactly "
                        "twice (" + std::string(wettedStatusName(w.status)) + ": " + w.message +
                        ")"});
+  return w;
+}
+
+double polylineLength(const Eigen::Matrix2Xd& c) {
+  double length = 0.0;
+  for (Eigen::Index i = 0; i + 1 < c.cols(); ++i) length += (c.col(i + 1) - c.col(i)).norm();
+  return length;
+}
+}  // namespace
+
+double uprightWettedLength(const HullSection& hull) {
+  return polylineLength(uprightWettedSurface(hull).contour_E());
+}
+
+std::vector<Eigen::Vector2d> meanContour(const HullSection& hull, const OuterFlowConfig& cfg) {
+  const WettedSurface w = uprightWettedSurface(hull);
   Eigen::Matrix2Xd c = w.contour_E();
   // A finely sampled outline (bilge arcs, offsets) would give one panel per outline chord:
   // resample it to the panel length, keeping the corners (clustered towards them and the
   // waterline). An outline of corners only is split by makeOuterPanels as it is.
   WettedMeshOptions opt;
-  double length = 0.0;
-  for (Eigen::Index i = 0; i + 1 < c.cols(); ++i) length += (c.col(i + 1) - c.col(i)).norm();
+  const double length = polylineLength(c);
   opt.num_nodes = std::max(3, static_cast<int>(std::ceil(length / cfg.max_panel_length_m)) + 1);
   opt.clustering = cfg.panel_clustering > 0.0 ? NodeClustering::kCosine : NodeClustering::kUniform;
   WettedMesh mesh;

@@ -328,6 +328,14 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
     s.sea.slow_position_period_s = p.getDouble("outer_flow.slow_position_period", 0.0);
   const bool has_hull = p.has("body.hull.type");
   if (has_hull) s.sea.hull = loadHull(p, errors);
+  // Without a panel length, the hull's own scale: its upright wetted contour over 40 panels (a
+  // hull that cannot be built keeps the fixed default; its own error is reported below).
+  if (has_hull && !p.has("outer_flow.max_panel_length")) {
+    try {
+      of.max_panel_length_m = uprightWettedLength(HullSection(s.sea.hull)) / kDefaultHullPanels;
+    } catch (const std::exception&) {
+    }
+  }
   if (s.outer_flow_enabled) {
     if (!has_hull) errors.add("body.hull", "is required when outer_flow.enabled is true");
     if (b.motion == BodyMotionMode::kPrescribed)

@@ -115,15 +115,19 @@ void VesselSimulation::checkOuterStability() {
   const char* modes[3] = {"sway", "heave", "roll"};
   std::string step_hint;
   if (c.irregular_frequency_removal == IrregularFrequencyRemoval::kExtendedLid) {
-    // Measured (issue 14): the lid's interior modes need a time step small against √(B/g).
+    // Measured (issue 14, docs/outer_flow.md §10): with the lid the growth depends on the time
+    // step and the panel size together, hardly on the memory length.
     const double r =
         c.time_step_s * std::sqrt(c.gravity_mps2 / sea_->upright().waterplane_breadth_m);
     char ratio[32];
     std::snprintf(ratio, sizeof ratio, "%.2g", r);
-    step_hint = "; with the extended lid the time step matters as much: simulation.time_step " +
-                formatValue(c.time_step_s) + " s is " + ratio +
-                " sqrt(B_wp/g) (the 0.3 m box of config/drifting_box.yaml passes at 0.17 or "
-                "less and fails at 0.29 for every memory length; the default barge runs at 0.09)";
+    step_hint = "; with the extended lid the time step and the panel size matter more than the "
+                "memory: simulation.time_step " + formatValue(c.time_step_s) + " s is " + ratio +
+                " sqrt(B_wp/g) with " + std::to_string(sea_->outerModel().elements().size()) +
+                " hull panels (the 0.3 m box of config/drifting_box.yaml: 50 panels pass at "
+                "0.04 s and fail at 0.05 s, 100 panels pass at 0.025 s and fail at 0.03 s, for "
+                "every memory length; the default barge runs at 0.09 sqrt(B_wp/g) with 42): a "
+                "smaller time_step or a longer max_panel_length";
   }
   ConfigErrors e;
   e.add("outer_flow.memory_length",

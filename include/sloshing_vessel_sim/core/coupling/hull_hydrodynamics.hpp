@@ -100,6 +100,14 @@ struct HullHydrodynamicsConfig {
 /// @throws ConfigError if the upright section does not cut z = 0 exactly twice.
 std::vector<Eigen::Vector2d> meanContour(const HullSection& hull, const OuterFlowConfig& config);
 
+/// Length of the calm upright wetted contour of `hull` [m] (B + 2T for a box).
+/// @throws ConfigError as meanContour.
+double uprightWettedLength(const HullSection& hull);
+
+/// The default `outer_flow.max_panel_length` of a hull: its upright wetted contour over 40, the
+/// panel count that gives added mass and damping to about 1 % (docs/outer_flow.md §7).
+constexpr int kDefaultHullPanels = 40;
+
 /// The mean panels carried to the body-exact wetted surface at pose q (a building block of the
 /// body-exact instantaneous part and the `exact` memory mode, docs/outer_flow.md §8, §9): the same
 /// number of panels in the same order, each node moved along the hull outline. Arclength σ
