@@ -3,8 +3,6 @@
 
 #include <Eigen/LU>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 #include <stdexcept>
 
 namespace svs {
