@@ -189,7 +189,9 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
         << t.name << ".wall_work,tank." << t.name << ".energy_residual";
   }
   // The slow position the outer flow's calm surface follows (docs/outer_flow.md §11).
-  if (vessel.hull()) csv << ",outer.slow_sway";
+  // and its second-order load (part of force.radiation_diffraction; docs/outer_flow.md §12).
+  if (vessel.hull())
+    csv << ",outer.slow_sway,outer.second_order.fy,outer.second_order.fz,outer.second_order.mx";
   csv << "\n" << std::setprecision(10);
 
   Eigen::VectorXd probes_y = Eigen::Map<const Eigen::VectorXd>(
@@ -279,8 +281,11 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
           csv << "," << e << "," << tk.wallWork() << "," << b.last;
         }
       }
-      if (const HullHydrodynamics* h = vessel.hull())
-        csv << "," << (h->slowPosition().started() ? h->slowPosition().position() : q[0]);
+      if (const HullHydrodynamics* h = vessel.hull()) {
+        const Eigen::Vector3d& f2 = h->secondOrderLoad();
+        csv << "," << (h->slowPosition().started() ? h->slowPosition().position() : q[0]) << ","
+            << f2[0] << "," << f2[1] << "," << f2[2];
+      }
       csv << "\n";
       if (eta.size() > 0 && t >= sc.waves.ramp_time_s) record.push_back(eta[0]);
       sway.push_back(q[0]);
@@ -433,7 +438,8 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
          << ", \"stability_ratio\": " << st.ratio
          << ", \"stability_duration\": " << st.duration_s
          << ", \"slow_position_period\": " << h->slowPosition().period()
-         << ", \"slow_position_final\": " << h->slowPosition().position() << "},\n";
+         << ", \"slow_position_final\": " << h->slowPosition().position()
+         << ", \"second_order_loads\": " << (h->secondOrderLoadsOn() ? "true" : "false") << "},\n";
     if (st.duration_s > 0)
       out << "outer flow: free response over " << st.duration_s << " s decays (ratio "
           << st.ratio << ", stability check)\n";

@@ -176,6 +176,9 @@ int main(int argc, char** argv) {
                   << " m (" << h->outerModel().elements().size() << " hull panels)";
         std::cout << "\n  outer_flow.slow_position_period: " << h->slowPosition().period()
                   << " s (the calm surface follows the sway filtered over this period)";
+        std::cout << "\n  outer_flow.second_order_loads: "
+                  << (h->secondOrderLoadsOn() ? "true (mean drift and sum-frequency loads)"
+                                              : "false (linear scattered + radiated loads)");
       }
       std::cout << "\n";
       return 0;

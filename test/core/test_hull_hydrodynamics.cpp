@@ -976,6 +976,210 @@ TEST(HullHydrodynamics, ADriftingBoxHeavesAsTheLinearPredictionAtItsEncounterFre
   EXPECT_LT(std::abs(std::arg(hm / pm)), 0.03);
 }
 
+// The drifting section of issue 14 (config/drifting_box.yaml, coarser: 30 panels, T/32): the
+// 0.3 m box, T 0.1 m, KG 0.07 m, radius of gyration 0.10 m, in beam waves T 0.769 s
+// (ω√(B/2g) = 1.01), free (no mooring) or moored in sway (30 N/m per m, 20 N s/m per m).
+constexpr double kSmallBoxPeriod = 0.769, kSmallBoxAmplitude = 0.0004;
+
+HullHydrodynamicsConfig smallBox() {
+  HullHydrodynamicsConfig hc;
+  hc.hull.type = HullType::kBox;
+  hc.hull.breadth_m = 0.3;
+  hc.hull.draught_m = 0.1;
+  hc.hull.depth_m = 0.2;
+  hc.outer.time_step_s = kSmallBoxPeriod / 32;
+  hc.outer.memory_length_s = 10.0;
+  hc.outer.max_panel_length_m = 0.5 / 30;
+  hc.outer.irregular_frequency_removal = IrregularFrequencyRemoval::kNone;
+  hc.outer.density_kgpm3 = kRho;
+  hc.outer.gravity_mps2 = kG;
+  return hc;
+}
+
+MotionRecord smallBoxInWaves(bool moored, double duration_s,
+                             const std::shared_ptr<const OuterFlowModel>& model, double amp) {
+  SeaStateConfig sea = regularSea(amp, kSmallBoxPeriod);
+  sea.ramp_time_s = 3.0;
+  const IncidentWaveField waves(sea, 0.0);
+  const HullHydrodynamicsConfig hc = smallBox();
+  HullHydrodynamics hydro(hc, &waves, model);
+  RigidBodyConfig body;
+  body.mass_kg_m = hydro.displacedMass();
+  body.cog_B = Eigen::Vector2d(0.0, -0.03);
+  body.roll_inertia_kg_m = body.mass_kg_m * 0.01;
+  CoupledSimulation sim(body, {}, kG, CouplingConfig());
+  attachSea(&sim, &hydro, true);
+  if (moored)
+    sim.addLoad("mooring", [](double, const PlanarMotion& mo) {
+      return Eigen::Vector3d(-30.0 * mo.q[0] - 20.0 * mo.v[0], 0.0, 0.0);
+    });
+  MotionRecord rec;
+  const double dt = hc.outer.time_step_s;
+  const int steps = static_cast<int>(std::lround(duration_s / dt));
+  for (int n = 0; n < steps; ++n) {
+    sim.step(dt);
+    rec.t.push_back(sim.time());
+    rec.y.push_back(sim.pose()[0]);
+    rec.z.push_back(sim.pose()[1]);
+    rec.r.push_back(sim.pose()[2]);
+  }
+  return rec;
+}
+
+TEST(HullHydrodynamics, AFreeSectionDriftsFurtherThanItsBreadthAndHeavesAsItsMooredCopy) {
+  // Issue 14's first test: the free box drifts down-wave by more than its breadth under the
+  // wave drift force (docs/outer_flow.md §12) while its heave, relative to the incident wave at
+  // its position, stays that of the moored copy. A drifting body meets the waves at the
+  // encounter frequency ω_e = ω − kU, and above the heave resonance that moves the response by
+  // several per cent: the comparison is of the ratio free/moored against the linear
+  // prediction's ratio H(ω_e)/H(ω), H = F(ω)/(C − ω²(m + a) + iωb) (as the towed test above);
+  // the raw ratio is printed. What is left out are the moving-frame terms of order U/c
+  // (docs/outer_flow.md §11): measured, the residual is 2.1–2.8 U/c (A 2, 1, 0.7, 0.5 mm:
+  // U/c 1.42, 0.59, 0.41, 0.29 %, residual +3.0, +1.5, +1.1, +0.8 %), so A = 0.4 mm keeps U/c
+  // at ≈ 0.25 % over the 0.3 m of drift. With the calm surface held at the start position the
+  // free box's heave fell to 0.14 of the moored one's by 48 periods (scripts/drift_check).
+  const double period = kSmallBoxPeriod, omega = 2 * kPi / period, k = omega * omega / kG;
+  const double amp = kSmallBoxAmplitude, duration = 240.0, t0 = duration - 6 * period;
+  const HullHydrodynamicsConfig hc = smallBox();
+  const auto model = std::make_shared<const OuterFlowModel>(hc.outer, meanContour(HullSection(hc.hull), hc.outer));
+  const MotionRecord moored = smallBoxInWaves(true, duration, model, amp);
+  const MotionRecord free = smallBoxInWaves(false, duration, model, amp);
+  double u = 0;
+  for (std::size_t i = 0; i < free.t.size(); ++i)
+    if (free.t[i] >= t0) {
+      u = (free.y.back() - free.y[i]) / (free.t.back() - free.t[i]);
+      break;
+    }
+  const double omega_e = omega - k * u;
+  const std::complex<double> f = amp * svs::waveExcitation(hc, model, omega)[1];
+  const double m = kRho * 0.3 * 0.1, c33 = kRho * kG * 0.3;
+  const auto predicted = [&](double w) {
+    const std::complex<double> z = svs::radiationImpedance(model, 1, w)[1];
+    return f / std::complex<double>(c33 - w * w * m - z.real(), -z.imag());
+  };
+  const std::complex<double> hm = amplitudeAtTheBody(moored, moored.z, omega, t0);
+  const std::complex<double> hf = amplitudeAtTheBody(free, free.z, omega, t0);
+  const std::complex<double> expected = predicted(omega_e) / predicted(omega);
+  std::printf("[ MEASURED ] 0.3 m box free vs moored, A %.1f mm T 0.769 s: free drifted %.3f m "
+              "(%.2f B) in %.0f s, U %.4f m/s over the last 6 periods (U/c %.2f%%); heave/A free "
+              "%.4f moored %.4f (prediction %.4f at w), free/moored %.4f, predicted H(w_e)/H(w) "
+              "%.4f: %+.2f%%, phase %+.4f rad\n",
+              1e3 * amp, free.y.back(), free.y.back() / 0.3, duration, u, 100 * u * omega / kG,
+              std::abs(hf) / amp, std::abs(hm) / amp, std::abs(predicted(omega)) / amp,
+              std::abs(hf / hm), std::abs(expected), 100 * (std::abs(hf / hm / expected) - 1),
+              std::arg(hf / hm / expected));
+  EXPECT_GT(free.y.back(), 0.3);
+  EXPECT_NEAR(std::abs(hf / hm / expected), 1.0, 0.01);
+  EXPECT_LT(std::abs(std::arg(hf / hm / expected)), 0.03);
+}
+
+// The mean drift force of the box B/T = 2 in regular beam waves, near field against far field.
+// Near field: the time average of the whole sea load in sway (hydrostatics and Froude–Krylov on
+// the body-exact surface, f_S with its second-order part) over the last 4 periods. Far field:
+// the momentum balance (Longuet-Higgins; Maruo's relation for a body that absorbs no energy)
+//   F̄ = ¼ρgA²(1 + |R|² − |T|²)  (= ½ρgA²|R|² when |R|² + |T|² = 1),
+// R, T from the Kochin amplitudes of the same run's φ_S,t on S_0 (radiated + diffracted waves;
+// docs/outer_flow.md §5, §12). `free`: the box floats in heave and roll and in sway on a soft
+// mooring (natural period ≈ 10 wave periods, damping ratio 0.3) that holds its mean position;
+// the mooring's damper absorbs energy, so only the momentum form holds there.
+struct DriftMeasurement {
+  double near = 0, momentum = 0;
+};
+
+DriftMeasurement driftForce(int steps_per_period, bool free, double bilge_radius_m,
+                            bool second_order = true) {
+  const double period = steps_per_period * kDt, omega = 2 * kPi / period, amp = 0.01;
+  const IncidentWaveField waves(regularSea(amp, period), 0.0);
+  HullHydrodynamicsConfig hc = boxHydro();
+  hc.hull.bilge_radius_m = bilge_radius_m;
+  hc.second_order_loads = second_order;
+  HullHydrodynamics hydro(hc, &waves);
+  const int analysis = 4 * steps_per_period;
+  const int steps = free ? 60 * steps_per_period : 16 * steps_per_period;
+  std::vector<double> ts, fy;
+  std::vector<Eigen::VectorXd> xs, bs;
+  auto record = [&](double t, const PlanarMotion& m) {
+    const HullPressureLoads& pl = hydro.pressureLoads(t, m.q);
+    const Eigen::Vector3d f = pl.hydrostatic + pl.froude_krylov.linear +
+                              pl.froude_krylov.quadratic + hydro.loadAt(t, m);
+    ts.push_back(t);
+    fy.push_back(f[0]);
+    xs.push_back(hydro.stepper().phiT());
+    bs.push_back(hydro.stepper().normalPhiT());
+  };
+  if (!free) {
+    const PlanarMotion rest;
+    for (int n = 0; n < steps; ++n) {
+      hydro.beginStep(n * kDt, kDt);
+      hydro.endStep((n + 1) * kDt, rest);
+      if (n + 1 > steps - analysis) record((n + 1) * kDt, rest);
+    }
+  } else {
+    RigidBodyConfig body = boxBody();
+    body.mass_kg_m = hydro.displacedMass();
+    const double m_eff = 2.0 * body.mass_kg_m, w_s = omega / 10;  // sway added mass ≈ m
+    const double k_m = m_eff * w_s * w_s, c_m = 2 * 0.3 * m_eff * w_s;
+    CoupledSimulation sim(body, {}, kG, CouplingConfig());
+    attachSea(&sim, &hydro, true);
+    sim.addLoad("mooring", [=](double, const PlanarMotion& mo) {
+      return Eigen::Vector3d(-k_m * mo.q[0] - c_m * mo.v[0], 0.0, 0.0);
+    });
+    for (int n = 0; n < steps; ++n) {
+      sim.step(kDt);
+      if (n + 1 > steps - analysis) {
+        PlanarMotion mo;
+        mo.q = sim.pose();
+        mo.v = sim.velocity();
+        mo.a = sim.acceleration();
+        record(sim.time(), mo);
+      }
+    }
+  }
+  DriftMeasurement d;
+  for (double f : fy) d.near += f / static_cast<double>(fy.size());
+  // Complex amplitudes at ω over the window (whole periods: plain Fourier sums).
+  const int n = hydro.outerModel().panelCount();
+  Eigen::VectorXcd xh = Eigen::VectorXcd::Zero(n), bh = Eigen::VectorXcd::Zero(n);
+  for (std::size_t s = 0; s < ts.size(); ++s) {
+    const std::complex<double> e =
+        2.0 / static_cast<double>(ts.size()) * std::exp(std::complex<double>(0, -omega * ts[s]));
+    xh += xs[s].head(n).cast<std::complex<double>>() * e;
+    bh += bs[s].head(n).cast<std::complex<double>>() * e;
+  }
+  const double K = omega * omega / kG;
+  const OuterPanels& panels = hydro.outerModel().panels();
+  const std::complex<double> refl = kochinAmplitude(panels, xh, bh, K, -1) / (kG * amp);
+  const std::complex<double> trans =
+      1.0 - std::complex<double>(0, 1) * kochinAmplitude(panels, xh, bh, K, +1) / (kG * amp);
+  d.momentum = 0.25 * kRho * kG * amp * amp * (1 + std::norm(refl) - std::norm(trans));
+  std::printf(
+      "[ MEASURED ] drift force, box B/T=2 bilge r %.2f m %s%s, T %.2f s (w^2B/2g %.3f): near "
+      "field %.5f, momentum %.5f N/m (%+.2f%%), 1/2 rho g A^2 |R|^2 %.5f; |R| %.4f |T| %.4f "
+      "|R|^2+|T|^2-1 %+.1e\n",
+      bilge_radius_m, free ? "free" : "fixed", second_order ? "" : " (second-order loads off)",
+      period, omega * omega * kB / (2 * kG), d.near, d.momentum, 100 * (d.near / d.momentum - 1),
+      0.5 * kRho * kG * amp * amp * std::norm(refl), std::abs(refl), std::abs(trans),
+      std::norm(refl) + std::norm(trans) - 1);
+  return d;
+}
+
+TEST(HullHydrodynamics, TheFixedSectionsMeanDriftForceMatchesTheFarFieldMomentumBalance) {
+  // The sharp box (the near field's hardest case is a rolling sharp box, below).
+  for (int m : {56, 40, 32}) {
+    const DriftMeasurement d = driftForce(m, false, 0.0);
+    EXPECT_NEAR(d.near / d.momentum, 1.0, 0.03) << "T " << m * kDt;
+  }
+}
+
+TEST(HullHydrodynamics, TheFloatingSectionsMeanDriftForceMatchesTheFarFieldMomentumBalance) {
+  // With a bilge radius of 0.2 B. On the sharp box the pressure integration converges only
+  // like h^{1/3} where the corner flow of roll dominates (docs/outer_flow.md §12).
+  for (int m : {56, 40, 32}) {
+    const DriftMeasurement d = driftForce(m, true, 0.4);
+    EXPECT_NEAR(d.near / d.momentum, 1.0, 0.03) << "T " << m * kDt;
+  }
+}
+
 TEST(HullHydrodynamics, StepMustMatchTheOuterFlowTimeStep) {
   HullHydrodynamics hydro(boxHydro(), nullptr);
   EXPECT_THROW(hydro.beginStep(0.0, 0.5 * kDt), std::invalid_argument);

@@ -77,26 +77,10 @@ struct HarmonicResult {
   cd kochin_plus = 0.0, kochin_minus = 0.0;                  // H± of the radiated φ_t (§5)
 };
 
-/// Far-field (Kochin) amplitude H± = ∫ [x̂ ∂E±/∂n − E± b̂] dS, E± = e^{Kη ± iKξ}
-/// (docs/outer_flow.md §5): φ̂_t → i H± e^{Kz ∓ iKy}, so the wave amplitude is |H±|/g.
+// Far-field (Kochin) amplitude (core: kochinAmplitude, docs/outer_flow.md §5).
 cd kochin(const OuterPanels& p, const Eigen::VectorXcd& x, const Eigen::VectorXcd& b, double K,
           int side) {
-  static const double gx[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
-                               0.8611363115940526};
-  static const double gw[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
-                               0.3478548451374538};
-  cd h = 0.0;
-  for (int j = 0; j < p.size(); ++j) {
-    const Eigen::Vector2d a = p.start_E.col(j), d = p.end_E.col(j) - a;
-    const double ny = p.normal_E(0, j), nz = p.normal_E(1, j);
-    for (int g = 0; g < 4; ++g) {
-      const Eigen::Vector2d q = a + 0.5 * (1 + gx[g]) * d;
-      const cd e = std::exp(cd(K * q.y(), side * K * q.x()));
-      const cd dedn = cd(K * nz, side * K * ny) * e;
-      h += 0.5 * p.length_m(j) * gw[g] * (x(j) * dedn - e * b(j));
-    }
-  }
-  return h;
+  return kochinAmplitude(p, x, b, K, side);
 }
 
 /// Least-squares analysis weights over the samples t_s of a window: y ≈ c0 + c1 τ + c2 τ² +

@@ -84,7 +84,8 @@ simulation: {time_step: 0.05}
 body: {motion: free, mass: 900, hull: {type: box, breadth: 2.0, draught: 1.0, depth: 2.0}}
 outer_flow: {enabled: true, memory: exact, memory_length: 0.01, density: 0, max_panel_length: -1,
              irregular_frequency_removal: chief, lid_fraction: 1.5, memory_precision: half,
-             instantaneous_surface: exactly, hull_elements: cubic, slow_position_period: -2}
+             instantaneous_surface: exactly, hull_elements: cubic, slow_position_period: -2,
+             second_order_loads: true}
 )");
   try {
     loadScenarioConfig(p);
@@ -100,7 +101,8 @@ outer_flow: {enabled: true, memory: exact, memory_length: 0.01, density: 0, max_
           "outer_flow.memory_precision: value 'half' is not one of double | single",
           "outer_flow.instantaneous_surface: value 'exactly' is not one of mean | body_exact",
           "outer_flow.hull_elements: value 'cubic' is not one of constant | quadratic_bspline",
-          "outer_flow.slow_position_period: value -2 is outside the allowed range [0, 100000] s"})
+          "outer_flow.slow_position_period: value -2 is outside the allowed range [0, 100000] s",
+          "outer_flow.second_order_loads: true needs memory: mean_position"})
       EXPECT_NE(all.find(msg), std::string::npos) << msg << "\n" << all;
   }
   // A section that would not float at its draught: the mass error gives the value to use.

@@ -199,6 +199,32 @@ void HullHydrodynamicsConfig::validate(const std::string& p, ConfigErrors& e) co
   e.requireIntInRange(p + ".froude_krylov_gauss_points", froude_krylov_gauss_points, 1, 16);
   if (slow_position_period_s)
     e.requireInRange(p + ".slow_position_period", *slow_position_period_s, 0.0, 1e5, "s");
+  validateSecondOrderLoads(p, e);
+}
+
+void HullHydrodynamicsConfig::validateSecondOrderLoads(const std::string& p,
+                                                       ConfigErrors& e) const {
+  if (second_order_loads.value_or(false)) {
+    if (memory_mode == OuterMemoryMode::kExact)
+      e.add(p + ".second_order_loads",
+            "true needs memory: mean_position (the exact memory mode integrates its own "
+            "quadratic pressure on S(t))");
+    if (outer.hull_elements != HullElements::kConstant)
+      e.add(p + ".second_order_loads",
+            "true needs hull_elements: constant (the loads use panel values of phi_S)");
+    if (slow_position_period_s && *slow_position_period_s == 0.0)
+      e.add(p + ".second_order_loads",
+            "true needs slow_position_period > 0 (they expand the pressure about S_0 at the "
+            "slow position, valid for wave-frequency displacements from it; held at the start "
+            "a drifting body leaves that range)");
+  }
+}
+
+bool HullHydrodynamicsConfig::secondOrderLoadsOn() const {
+  return second_order_loads.value_or(
+      memory_mode == OuterMemoryMode::kMeanPosition &&
+      outer.hull_elements == HullElements::kConstant &&
+      !(slow_position_period_s && *slow_position_period_s == 0.0));
 }
 
 HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
@@ -234,6 +260,17 @@ HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
   centre_y_ = p.point_E.row(0).transpose();
   centre_z_ = p.point_E.row(1).transpose();
   d_.setZero(p.size());
+  second_order_on_ = config_.secondOrderLoadsOn() && model_->panels().size() >= 3;
+  if (second_order_on_) {
+    const OuterPanels& panels = model_->panels();
+    const int n = panels.size();
+    phi_s_.setZero(n);
+    arc_.resize(n);
+    for (int i = 0; i < n; ++i)
+      arc_(i) = (i == 0 ? 0.0 : arc_(i - 1) + 0.5 * panels.length_m(i - 1)) +
+                0.5 * panels.length_m(i);
+    arc_length_ = panels.length_m.sum();
+  }
   if (config_.memory_mode == OuterMemoryMode::kExact) {
     exact_.emplace(*model_);
     shadow_.emplace(model_);
@@ -328,7 +365,8 @@ Eigen::Vector3d HullHydrodynamics::loadAt(double t, const PlanarMotion& m) {
   const double theta = fraction(t);
   startSlowPosition(m);
   const OuterStepSystem* system = systemAt(m.q);
-  return stepper_.stageForce(theta, m.a, normalData(t, system), system) + exact_correction_;
+  return stepper_.stageForce(theta, m.a, normalData(t, system), system) + exact_correction_ +
+         second_order_;
 }
 
 TankLoads HullHydrodynamics::affineLoad(double t, const PlanarMotion& m) {
@@ -337,7 +375,7 @@ TankLoads HullHydrodynamics::affineLoad(double t, const PlanarMotion& m) {
   const OuterStepSystem* system = systemAt(m.q);
   const OuterForceSplit s = stepper_.stageSplit(theta, normalData(t, system), system);
   TankLoads l;
-  l.f0 = s.memory_force + exact_correction_;
+  l.f0 = s.memory_force + exact_correction_ + second_order_;
   l.df_da = -s.added_mass;
   return l;
 }
@@ -345,8 +383,13 @@ TankLoads HullHydrodynamics::affineLoad(double t, const PlanarMotion& m) {
 void HullHydrodynamics::endStep(double t1, const PlanarMotion& m) {
   startSlowPosition(m);
   const OuterStepSystem* system = systemAt(m.q);
+  const Eigen::VectorXd x_before = second_order_on_ ? stepper_.phiT() : Eigen::VectorXd();
   stepper_.advance(m.a, normalData(t1, system), system);
   const double xi = slow_.at(t1);  // what the step's data used
+  if (second_order_on_) {
+    phi_s_ += 0.5 * model_->config().time_step_s * (x_before + stepper_.phiT());
+    second_order_ = computeSecondOrderLoad(t1, m, xi);
+  }
   if (exact_) {
     // The body-exact flow at the completed step: ∂φ_S/∂n = V·n − ∂φ_I/∂n on S(t1); and the
     // same on S_0 by the shadow stepper.
@@ -391,6 +434,96 @@ void HullHydrodynamics::endStep(double t1, const PlanarMotion& m) {
   t_start_ = t1;
 }
 
+namespace {
+
+// The quadratic through (s_a, f_a), (s_b, f_b), (s_c, f_c) (distinct s): its slope and value
+// at s.
+double quadraticSlope(double s, double sa, double fa, double sb, double fb, double sc,
+                      double fc) {
+  return fa * ((s - sb) + (s - sc)) / ((sa - sb) * (sa - sc)) +
+         fb * ((s - sa) + (s - sc)) / ((sb - sa) * (sb - sc)) +
+         fc * ((s - sa) + (s - sb)) / ((sc - sa) * (sc - sb));
+}
+double quadraticValue(double s, double sa, double fa, double sb, double fb, double sc,
+                      double fc) {
+  return fa * (s - sb) * (s - sc) / ((sa - sb) * (sa - sc)) +
+         fb * (s - sa) * (s - sc) / ((sb - sa) * (sb - sc)) +
+         fc * (s - sa) * (s - sb) / ((sc - sa) * (sc - sb));
+}
+
+}  // namespace
+
+Eigen::Vector3d HullHydrodynamics::computeSecondOrderLoad(double t1, const PlanarMotion& m,
+                                                          double xi) {
+  const OuterPanels& P = model_->panels();
+  const int n = P.size();
+  const double rho = config_.outer.density_kgpm3, g = config_.outer.gravity_mps2;
+  const Eigen::VectorXd& x = stepper_.phiT();         // φ_S,t
+  const Eigen::VectorXd& xn = stepper_.normalPhiT();  // ∂φ_S,t/∂n
+  // Incident velocity on S_0 at ξ and φ_I,t at the two waterline points.
+  Eigen::VectorXd uy = Eigen::VectorXd::Zero(n), uz = Eigen::VectorXd::Zero(n);
+  Eigen::Vector2d wl_phit_i = Eigen::Vector2d::Zero();
+  const Eigen::Vector2d wl_y(P.start_E(0, 0), P.end_E(0, n - 1));
+  if (waves_ != nullptr) {
+    shifted_y_ = centre_y_.array() + xi;
+    waves_->kinematics(shifted_y_, centre_z_, t1, &kin_);
+    uy = kin_.phi_y;
+    uz = kin_.phi_z;
+    const Eigen::VectorXd wy = wl_y.array() + xi, wz = Eigen::VectorXd::Zero(2);
+    waves_->kinematics(wy, wz, t1, &wl_kin_);
+    wl_phit_i = wl_kin_.phi_t;
+  }
+  // ∂/∂s along S_0 (travel direction) from the panel values: the quadratic through the
+  // collocation point and its neighbours (one-sided at the waterline panels), in arclength.
+  // It differences across the corners of a sharp section as well: keeping to one face is
+  // worse there (measured, docs/outer_flow.md §12).
+  auto slope = [&](const Eigen::VectorXd& f, int i) {
+    const int c = std::min(std::max(i, 1), n - 2);
+    return quadraticSlope(arc_(i), arc_(c - 1), f(c - 1), arc_(c), f(c), arc_(c + 1), f(c + 1));
+  };
+  auto endValue = [&](const Eigen::VectorXd& f, int end) {
+    const int c = end == 0 ? 1 : n - 2;
+    return quadraticValue(end == 0 ? 0.0 : arc_length_, arc_(c - 1), f(c - 1), arc_(c), f(c),
+                          arc_(c + 1), f(c + 1));
+  };
+  const bool carried = config_.instantaneous_surface == InstantaneousSurface::kMean;
+  const Eigen::Vector3d q = m.q;
+  const double th = q[2];
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();
+  Eigen::Vector2d f_lin = Eigen::Vector2d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d nn = P.normal_E.col(i), tt(-nn.y(), nn.x());
+    const Eigen::Vector3d nk = P.modes.row(i).transpose();
+    // ∇φ_S: tangential from φ_S, normal from the body condition ∂φ_S/∂n = V·n − ∂φ_I/∂n.
+    const double un = nk.dot(m.v) - (uy(i) * nn.x() + uz(i) * nn.y());
+    const Eigen::Vector2d gs = slope(phi_s_, i) * tt + un * nn;
+    const Eigen::Vector2d gi(uy(i), uz(i));
+    double p2 = -rho * (gi.dot(gs) + 0.5 * gs.squaredNorm());
+    if (carried) {
+      // −ρ X·∇φ_S,t, X = (y − ξ − θ z, z + θ y) for the S_0 point (y, z) (body axes at rest).
+      const Eigen::Vector2d X(q[0] - xi - th * centre_z_(i), q[1] + th * centre_y_(i));
+      p2 += -rho * X.dot(slope(x, i) * tt + xn(i) * nn);
+      f_lin += -rho * x(i) * P.length_m(i) * nn;
+    }
+    f += p2 * P.length_m(i) * nk;
+  }
+  if (carried) f.head<2>() += th * Eigen::Vector2d(-f_lin.y(), f_lin.x());  // normals rotated
+  // The waterline points: the band between z = 0 and the surface, p = ρ g (ζ − z), and the
+  // strip by which the carried S_0 overshoots z = 0 (its top point at X_z = z + θ y).
+  for (int e = 0; e < 2; ++e) {
+    const int j = e == 0 ? 0 : n - 1;
+    const Eigen::Vector2d nn = P.normal_E.col(j);
+    const Eigen::Vector3d nk(nn.x(), nn.y(), wl_y(e) * nn.y());
+    const double stretch = 1.0 / std::max(std::abs(nn.x()), 0.1);  // ds per unit height
+    const double phit_wl = endValue(x, e);
+    const double zeta = -(wl_phit_i(e) + phit_wl) / g;
+    double band = 0.5 * rho * g * zeta * zeta;
+    if (carried) band -= -rho * phit_wl * (q[1] + th * wl_y(e));
+    f += band * stretch * nk;
+  }
+  return f;
+}
+
 void HullHydrodynamics::restore(const Checkpoint& c) {
   if (c.model != model_)
     throw std::invalid_argument("outer-flow checkpoint of a different model");
@@ -402,6 +535,8 @@ void HullHydrodynamics::restore(const Checkpoint& c) {
   shadow_phi_ = c.shadow_phi;
   exact_correction_ = c.exact_correction;
   slow_ = c.slow;
+  phi_s_ = c.phi_s;
+  second_order_ = c.second_order;
   cached_pressure_t_ = cached_d_t_ = cached_pose_d_t_ = -1e300;
 }
 
@@ -412,6 +547,8 @@ void HullHydrodynamics::reset(double t) {
   shadow_phi_.clear();
   exact_correction_.setZero();
   slow_.clear();
+  if (second_order_on_) phi_s_.setZero();
+  second_order_.setZero();
   t_origin_ = t;
   t_start_ = t;
   cached_pressure_t_ = cached_d_t_ = cached_pose_d_t_ = -1e300;

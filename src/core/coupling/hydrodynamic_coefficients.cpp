@@ -166,6 +166,7 @@ Eigen::Vector3cd waveExcitation(const HullHydrodynamicsConfig& config,
   // adds only the quadratic pressure (second order in the wave amplitude).
   HullHydrodynamicsConfig linear = config;
   linear.memory_mode = OuterMemoryMode::kMeanPosition;
+  linear.second_order_loads = false;
   HullHydrodynamics hydro(linear, &waves, model);
   const PlanarMotion rest;
   const double dt = model->config().time_step_s;

@@ -11,6 +11,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace svs {
@@ -391,6 +393,30 @@ Eigen::Matrix3d addedMassOf(const OuterPanels& panels, const Eigen::MatrixXd& lh
 }
 
 }  // namespace
+
+std::complex<double> kochinAmplitude(const OuterPanels& p, const Eigen::VectorXcd& x,
+                                     const Eigen::VectorXcd& b, double K, int side) {
+  if (x.size() != p.size() || b.size() != p.size() || (side != 1 && side != -1))
+    throw std::invalid_argument("kochinAmplitude: " + std::to_string(x.size()) + " and " +
+                                std::to_string(b.size()) + " values for " +
+                                std::to_string(p.size()) + " panels, side " +
+                                std::to_string(side) + " (need equal sizes and side +1 or -1)");
+  using cd = std::complex<double>;
+  std::vector<double> gx, gw;
+  gaussLegendreSymmetric(4, &gx, &gw);
+  cd h = 0.0;
+  for (int j = 0; j < p.size(); ++j) {
+    const Eigen::Vector2d a = p.start_E.col(j), d = p.end_E.col(j) - a;
+    const double ny = p.normal_E(0, j), nz = p.normal_E(1, j);
+    for (std::size_t g = 0; g < gx.size(); ++g) {
+      const Eigen::Vector2d q = a + 0.5 * (1 + gx[g]) * d;
+      const cd e = std::exp(cd(K * q.y(), side * K * q.x()));
+      const cd dedn = cd(K * nz, side * K * ny) * e;
+      h += 0.5 * p.length_m(j) * gw[g] * (x(j) * dedn - e * b(j));
+    }
+  }
+  return h;
+}
 
 Eigen::Matrix3d rankineAddedMass(const OuterPanels& panels, double density_kgpm3) {
   Eigen::MatrixXd lhs, source;

@@ -326,6 +326,8 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
   of.gravity_mps2 = g;
   if (p.has("outer_flow.slow_position_period"))
     s.sea.slow_position_period_s = p.getDouble("outer_flow.slow_position_period", 0.0);
+  if (p.has("outer_flow.second_order_loads"))
+    s.sea.second_order_loads = p.getBool("outer_flow.second_order_loads", true);
   const bool has_hull = p.has("body.hull.type");
   if (has_hull) s.sea.hull = loadHull(p, errors);
   // Without a panel length, the hull's own scale: its upright wetted contour over 40 panels (a
@@ -354,6 +356,7 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
     if (s.sea.slow_position_period_s)
       errors.requireInRange("outer_flow.slow_position_period", *s.sea.slow_position_period_s, 0.0,
                             1e5, "s");
+    s.sea.validateSecondOrderLoads("outer_flow", errors);
   }
   if (b.motion == BodyMotionMode::kFree && !s.outer_flow_enabled && s.mooring.heave_stiffness <= 0)
     errors.add("body.motion",

@@ -91,6 +91,17 @@ struct HullHydrodynamicsConfig {
   /// and the diffraction data follow (SlowPosition, docs/outer_flow.md §11), [0, 1e5]; 0 keeps
   /// them at the start position; unset: 40 √(B_wp/g) (B_wp the upright waterplane breadth).
   std::optional<double> slow_position_period_s;
+  /// `outer_flow.second_order_loads`: add the second-order (mean drift and sum-frequency) loads
+  /// of the scattered + radiated flow that the linear f_S on S_0 leaves out (secondOrderLoad(),
+  /// docs/outer_flow.md §12). Unset: on for `mean_position` memory with constant hull elements
+  /// and a slow position that moves (slow_position_period ≠ 0), off otherwise; true without
+  /// those is a ConfigError.
+  std::optional<bool> second_order_loads;
+  /// second_order_loads as resolved for this config.
+  bool secondOrderLoadsOn() const;
+  /// The second_order_loads combinations refused (part of validate(); the scenario loader
+  /// calls it with prefix "outer_flow").
+  void validateSecondOrderLoads(const std::string& prefix, ConfigErrors& errors) const;
   void validate(const std::string& prefix, ConfigErrors& errors) const;
 };
 
@@ -138,6 +149,8 @@ class HullHydrodynamics : public AcceleratedLoad {
   /// The model shared (e.g. with an independent OuterFlowStepper for forced-motion runs).
   std::shared_ptr<const OuterFlowModel> sharedOuterModel() const { return model_; }
   const UprightHydrostatics& upright() const { return upright_; }
+  /// The mean-position stepper (φ_S,t and its normal data on S_0 at the last completed step).
+  const OuterFlowStepper& stepper() const { return stepper_; }
   /// Mass of the displaced water at rest, ρ ∇ [kg/m].
   double displacedMass() const { return config_.outer.density_kgpm3 * upright_.displaced_area_m2; }
 
@@ -163,10 +176,12 @@ class HullHydrodynamics : public AcceleratedLoad {
     std::vector<Eigen::VectorXd> shadow_phi;
     Eigen::Vector3d exact_correction = Eigen::Vector3d::Zero();
     SlowPosition slow;
+    Eigen::VectorXd phi_s;  ///< φ_S on S_0 (second-order loads)
+    Eigen::Vector3d second_order = Eigen::Vector3d::Zero();
   };
   Checkpoint checkpoint() const {
-    return {model_, stepper_, t_origin_, t_start_, exact_, shadow_, shadow_phi_,
-            exact_correction_, slow_};
+    return {model_,           stepper_, t_origin_, t_start_, exact_, shadow_, shadow_phi_,
+            exact_correction_, slow_,   phi_s_,    second_order_};
   }
   /// kExact: the correction Δf_n = f_exact − f_mean added during the current step.
   const Eigen::Vector3d& exactCorrection() const { return exact_correction_; }
@@ -175,6 +190,21 @@ class HullHydrodynamics : public AcceleratedLoad {
   /// −∂²φ_I/∂n∂t on the mean panels at t (the diffraction data), [m/s²], with S_0 at the slow
   /// position ξ(t) (at y = 0 before the first step has started it).
   const Eigen::VectorXd& diffractionData(double t_s);
+
+  /// The second-order load of the scattered + radiated flow at the last completed step, added
+  /// to f_S during the next step (zero when secondOrderLoadsOn() is false) [N/m, N/m, N m/m],
+  /// lagged by that one step (the mean is not changed by it, the sum-frequency part shifts
+  /// by 2ωΔt),
+  /// about the body origin: with p_S = −ρ φ_S,t and φ = φ_I + φ_S on S_0 at ξ,
+  ///   −ρ ∫_{S0} (∇φ_I·∇φ_S + ½|∇φ_S|²) n dS                      (velocity-squared, cross)
+  ///   + Σ_wl ½ρg ζ² n/|n_y|,  ζ = −(φ_I,t + φ_S,t)/g              (the band up to the surface)
+  ///   + ∫_{S0} (X·∇p_S) n dS + θ ẑ×F_S − Σ_wl p_S X_z n/|n_y|    (S_0 carried to the pose)
+  /// (X the displacement of an S_0 point by the pose relative to ξ; the last group is left out
+  /// with the body-exact instantaneous surface, whose pressure is already on the posed panels).
+  /// Hydrostatics and Froude–Krylov need none: they are exact at the pose. docs/outer_flow.md
+  /// §12.
+  const Eigen::Vector3d& secondOrderLoad() const { return second_order_; }
+  bool secondOrderLoadsOn() const { return second_order_on_; }
 
   /// The slow position ξ(t) S_0 follows (docs/outer_flow.md §11) and its filter period T_c [s].
   const SlowPosition& slowPosition() const { return slow_; }
@@ -228,6 +258,18 @@ class HullHydrodynamics : public AcceleratedLoad {
   std::optional<OuterFlowStepper> shadow_;
   std::vector<Eigen::VectorXd> shadow_phi_;
   Eigen::Vector3d exact_correction_ = Eigen::Vector3d::Zero();
+  // Second-order loads: on/off, φ_S on S_0 (trapezoidal integral of φ_S,t), the load of the
+  // last completed step, the arclength of the collocation points along S_0 from the +y
+  // waterline and the contour's length.
+  bool second_order_on_ = false;
+  Eigen::VectorXd phi_s_;
+  Eigen::Vector3d second_order_ = Eigen::Vector3d::Zero();
+  Eigen::VectorXd arc_;
+  double arc_length_ = 0.0;
+  WaveKinematics wl_kin_;
+  /// The second-order load at the completed step t1 (pose m, S_0 at ξ), from φ_S,t, its
+  /// normal data and φ_S.
+  Eigen::Vector3d computeSecondOrderLoad(double t1, const PlanarMotion& m, double xi);
 };
 
 }  // namespace svs

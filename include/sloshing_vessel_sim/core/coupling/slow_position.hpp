@@ -7,14 +7,18 @@
 /// incident wave along its hull. The Green function depends on y − y′ only, so the memory of S_0
 /// is unchanged by the shift; what moves is where the incident wave is sampled.
 ///
-/// ξ is the sway y passed through a second-order tracking filter,
+/// ξ is the sway y passed through a fourth-order low-pass filter with zero velocity lag,
 ///
-///   ξ̈ + 2ζω_c ξ̇ + ω_c² ξ = 2ζω_c ẏ + ω_c² y,   ζ = 1/√2,  ω_c = 2π / T_c,
+///   ξ = (1 + 4τs) / (1 + τs)⁴ · y,   τ = T_c / 2π,
 ///
-/// whose error ξ − y vanishes in steady state for a constant drift velocity (a type-2 loop: no
-/// lag that would become a phase error k·lag), while wave-frequency sway (ω ≫ ω_c) leaks into ξ
-/// only with |H| ≈ 2ζω_c/ω. It is integrated by the trapezoidal rule (A-stable, second order) once
-/// per completed step; within a step ξ is extrapolated from the step's start with its rate.
+/// i.e. four cascaded first-order lags fed with u = y + 4τẏ. Its expansion 1 − 6τ²s² + … at
+/// s = 0 has no s term, so ξ − y → 0 for a constant drift velocity (no lag that would become a
+/// phase error k·lag; a constant drift acceleration ÿ leaves 6τ²ÿ), while wave-frequency sway
+/// leaks into ξ only with |H| ≈ 4/(ωτ)³ (1.4 % at ωτ = 6.5). The wave-frequency part must stay
+/// out of ξ: S_0 oscillating with ξ at the wave frequency would change the second-order (drift)
+/// loads, which the moving-frame terms left out (docs/outer_flow.md §11) do not correct.
+/// Each lag is integrated by the trapezoidal rule (A-stable, second order) once per completed
+/// step; within a step ξ is extrapolated from the step's start with its rate.
 #pragma once
 
 namespace svs {
@@ -26,8 +30,8 @@ class SlowPosition {
 
   double period() const { return period_s_; }
   bool started() const { return started_; }
-  /// Starts at time t [s] with ξ = y [m], ξ̇ = 0 (a body's slow drift starts from rest), the
-  /// filter input (y, ẏ = v).
+  /// Starts at time t [s] with ξ = y [m], ξ̇ = 0 (a body's slow drift starts from rest: every
+  /// lag at y), the filter input (y, ẏ = v).
   void start(double t_s, double y_m, double v_m_s);
   /// Back to not started (the next start() sets it).
   void clear() { started_ = false; }
@@ -37,14 +41,16 @@ class SlowPosition {
   /// kept by start() or the last advance()).
   void advance(double t1_s, double y1_m, double v1_m_s);
 
-  double position() const { return xi_; }
-  double velocity() const { return xi_dot_; }
+  double position() const { return z_[3]; }
+  /// ξ̇ = (z₃ − z₄)/τ, the last lag's rate [m/s].
+  double velocity() const { return tau_ > 0.0 ? (z_[2] - z_[3]) / tau_ : 0.0; }
 
  private:
-  double period_s_;
+  double period_s_, tau_;
   bool started_ = false;
-  double t_ = 0.0, xi_ = 0.0, xi_dot_ = 0.0;
-  double y_ = 0.0, v_ = 0.0;  // the input at t_
+  double t_ = 0.0;
+  double z_[4] = {0.0, 0.0, 0.0, 0.0};  // the four lags' outputs; ξ = z_[3]
+  double u_ = 0.0;                      // the input y + 4τẏ at t_
 };
 
 }  // namespace svs

@@ -28,6 +28,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <complex>
 #include <memory>
 #include <string>
 #include <vector>
@@ -214,6 +215,15 @@ class UniformTailSum {
 /// the panels' modes were built for [kg/m, kg, kg m²/m]. OuterFlowModel's plain A∞ is this
 /// for its mean panels; used for panels of the body-exact instantaneous surface.
 Eigen::Matrix3d rankineAddedMass(const OuterPanels& panels, double density_kgpm3);
+
+/// Far-field (Kochin) amplitude of a time-harmonic φ_t on constant panels (docs/outer_flow.md
+/// §5): with x̂, b̂ the complex amplitudes of φ_t and ∂φ_t/∂n at the panels (n out of the fluid)
+/// and K = ω²/g,
+///   H± = ∫ [x̂ ∂E±/∂n − E± b̂] dS,  E± = e^{Kz ± iKy}  (4 Gauss points per panel),
+/// so that φ̂_t → i H± e^{Kz ∓ iKy} as y → ±∞: the outgoing wave towards side ±1 has amplitude
+/// |H±|/g. @throws std::invalid_argument if the sizes differ from the panels' or side is not ±1.
+std::complex<double> kochinAmplitude(const OuterPanels& panels, const Eigen::VectorXcd& x_hat,
+                                     const Eigen::VectorXcd& b_hat, double K, int side);
 
 /// Rankine integrals over one straight panel [a, b] with unit normal n (out of the fluid):
 /// source = ∫ ln|P−Q| dS_Q, dipole = ∫ ∂ln|P−Q|/∂n_Q dS_Q (= 0 for P on the panel itself,
