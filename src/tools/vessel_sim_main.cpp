@@ -174,6 +174,8 @@ int main(int argc, char** argv) {
       if (const svs::HullHydrodynamics* h = sim.hull()) {
         std::cout << "\n  outer_flow.max_panel_length: " << h->outerModel().config().max_panel_length_m
                   << " m (" << h->outerModel().elements().size() << " hull panels)";
+        std::cout << "\n  outer_flow.memory_length: " << h->outerModel().config().memory_length_s
+                  << " s (" << h->outerModel().memorySteps() << " lags)";
         std::cout << "\n  outer_flow.slow_position_period: " << h->slowPosition().period()
                   << " s (the calm surface follows the sway filtered over this period)";
         std::cout << "\n  outer_flow.second_order_loads: "

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -14,6 +15,7 @@
 
 #include "sloshing_vessel_sim/core/coupling/hydrodynamic_coefficients.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
+#include "sloshing_vessel_sim/core/simulation/vessel_simulation.hpp"
 #include "sloshing_vessel_sim/tools/yaml_param_source.hpp"
 
 namespace svs {
@@ -76,6 +78,48 @@ TEST(ScenarioYaml, ThePanelLengthDefaultsToTheHullsScale) {
   EXPECT_NEAR(load(3.0, 0.6, ""), (3.0 + 2 * 0.6) / 40, 1e-12);
   EXPECT_NEAR(load(60.0, 12.0, ""), (60.0 + 2 * 12.0) / 40, 1e-9);
   EXPECT_DOUBLE_EQ(load(0.3, 0.1, ", max_panel_length: 0.05"), 0.05);
+}
+
+TEST(ScenarioYaml, TheMemoryLengthDefaultsToTheHullsScaleAndPassesTheGrowthTest) {
+  constexpr double kG = 9.80665, kPi = 3.14159265358979323846;
+  // Without outer_flow.memory_length a hull gets 25 sqrt(B_wp/g); a given value is kept. The
+  // default passes the start-up growth test (docs/outer_flow.md §10) on the 0.3 m box, the 3 m
+  // barge and the 46 m LNG section (bilge radius 2.5 m) at their Froude-scaled time steps
+  // (0.0192, 0.05, 0.2 s), where the fixed 20 s it replaces refuses the LNG section (growth
+  // ×7.2e3 in heave over 400 s, measured).
+  const auto scenario = [](double b, double t, double r, double dt, const std::string& extra) {
+    return "simulation: {duration: 1.0, time_step: " + std::to_string(dt) +
+           "}\noutput: {interval: " + std::to_string(dt) +
+           "}\nbody: {motion: free, mass: " + std::to_string(1025.0 * (b * t - 0.5 * (4 - kPi) * r * r)) +
+           ", cog: [0.0, " + std::to_string(-0.3 * t) + "], roll_inertia: " +
+           std::to_string(1025.0 * b * t * 0.1 * b * b) + ", hull: {type: box, breadth: " +
+           std::to_string(b) + ", draught: " + std::to_string(t) + ", depth: " +
+           std::to_string(2 * t) + ", bilge_radius: " + std::to_string(r) +
+           "}}\nouter_flow: {enabled: true" + extra + "}\n";
+  };
+  struct Hull {
+    double b, t, r, dt;
+  };
+  for (const Hull& h : {Hull{0.3, 0.1, 0.0, 0.0192}, Hull{3.0, 0.6, 0.0, 0.05},
+                        Hull{46.0, 11.0, 2.5, 0.2}}) {
+    auto p = YamlParamSource::fromString(scenario(h.b, h.t, h.r, h.dt, ""));
+    const ScenarioConfig c = loadScenarioConfig(p);
+    EXPECT_NEAR(c.vessel.sea.outer.memory_length_s, 25.0 * std::sqrt(h.b / kG), 1e-9) << h.b;
+    try {
+      const VesselSimulation sim(c);
+      std::printf("[ MEASURED ] B %.1f m, time step %.4f s: default memory %.2f s, growth ratio "
+                  "%.3f over %.0f s\n",
+                  h.b, h.dt, c.vessel.sea.outer.memory_length_s, sim.outerStability().ratio,
+                  sim.outerStability().duration_s);
+      EXPECT_LT(sim.outerStability().ratio, 1.0) << h.b;
+    } catch (const ConfigError& e) {
+      ADD_FAILURE() << "B " << h.b << ": " << e.what();
+    }
+  }
+  auto fixed = YamlParamSource::fromString(scenario(46.0, 11.0, 2.5, 0.2, ", memory_length: 20"));
+  EXPECT_THROW(VesselSimulation(loadScenarioConfig(fixed)), ConfigError);
+  auto kept = YamlParamSource::fromString(scenario(0.3, 0.1, 0.0, 0.0192, ", memory_length: 7"));
+  EXPECT_DOUBLE_EQ(loadScenarioConfig(kept).vessel.sea.outer.memory_length_s, 7.0);
 }
 
 TEST(ScenarioYaml, OuterFlowErrorsNameTheScenarioKeys) {

@@ -332,9 +332,17 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
   if (has_hull) s.sea.hull = loadHull(p, errors);
   // Without a panel length, the hull's own scale: its upright wetted contour over 40 panels (a
   // hull that cannot be built keeps the fixed default; its own error is reported below).
+  // Likewise the memory: 25 √(B_wp/g) (kDefaultMemoryLengthScale).
   if (has_hull && !p.has("outer_flow.max_panel_length")) {
     try {
       of.max_panel_length_m = uprightWettedLength(HullSection(s.sea.hull)) / kDefaultHullPanels;
+    } catch (const std::exception&) {
+    }
+  }
+  if (has_hull && !p.has("outer_flow.memory_length")) {
+    try {
+      const double b = uprightHydrostatics(HullSection(s.sea.hull)).waterplane_breadth_m;
+      of.memory_length_s = kDefaultMemoryLengthScale * std::sqrt(b / g);
     } catch (const std::exception&) {
     }
   }

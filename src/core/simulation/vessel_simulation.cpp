@@ -135,8 +135,9 @@ void VesselSimulation::checkOuterStability() {
         "its free response to an impulse grows by a factor " + formatValue(stability_.ratio) +
         " in " + modes[stability_.mode] + " over " + formatValue(stability_.duration_s) +
         " s (a truncated memory is not passive, docs/outer_flow.md §10). Choose another "
-        "memory_length (10 s on the default barge, 50 s on the LNG section are stable), or "
-        "irregular_frequency_removal: none; outer_flow.stability_check: false skips this test" +
+        "memory_length (10 s on the default barge, 50 s on the LNG section are stable; unset, "
+        "it is 25 sqrt(B_wp/g)), or irregular_frequency_removal: none; "
+        "outer_flow.stability_check: false skips this test" +
         step_hint);
   e.throwIfAny();
 }

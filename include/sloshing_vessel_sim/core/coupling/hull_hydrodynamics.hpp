@@ -119,6 +119,13 @@ double uprightWettedLength(const HullSection& hull);
 /// panel count that gives added mass and damping to about 1 % (docs/outer_flow.md §7).
 constexpr int kDefaultHullPanels = 40;
 
+/// The default `outer_flow.memory_length` of a hull, in units of √(B_wp/g) (B_wp its upright
+/// waterplane breadth): 25, the middle of the range 20–30 that passes the growth test on the
+/// 0.3 m box, the 3 m barge and the 46 m LNG section at their Froude-scaled time steps (16 and 40
+/// refuse the LNG section; a fixed 20 s did too), and 0.1 % accurate with the uniform tail
+/// (docs/outer_flow.md §4, §10).
+constexpr double kDefaultMemoryLengthScale = 25.0;
+
 /// The mean panels carried to the body-exact wetted surface at pose q (a building block of the
 /// body-exact instantaneous part and the `exact` memory mode, docs/outer_flow.md §8, §9): the same
 /// number of panels in the same order, each node moved along the hull outline. Arclength σ
