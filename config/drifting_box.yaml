@@ -22,7 +22,7 @@ outer_flow:
   memory: mean_position
   memory_length: 10.0
   max_panel_length: 0.01    # 50 panels
-  irregular_frequency_removal: none   # the lid's start-up growth test refuses this hull (issue 14)
+  second_order_loads: true  # the wave drift force (docs/outer_flow.md §12)
 tanks: []
 waves:
   type: regular

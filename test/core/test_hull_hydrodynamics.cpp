@@ -769,6 +769,7 @@ TEST(HullHydrodynamics, ExactMemoryModeInAFreeHeaveDecay) {
     mean.outer.max_panel_length_m = 0.25;
     mean.outer.memory_length_s = 6.0;
     mean.outer.space_gauss_points = 3;
+    mean.outer.fine_kernel_time_s = 1.0;  // sampled hull weights beyond 1 s: half the exact cost
     mean.outer.irregular_frequency_removal = v.lid;
     mean.outer.hull_elements = v.elements;
     if (v.elements == HullElements::kQuadraticBspline) mean.outer.panel_clustering = 1.0;
@@ -990,6 +991,7 @@ HullHydrodynamicsConfig smallBox() {
   hc.outer.time_step_s = kSmallBoxPeriod / 32;
   hc.outer.memory_length_s = 10.0;
   hc.outer.max_panel_length_m = 0.5 / 30;
+  hc.second_order_loads = true;
   hc.outer.irregular_frequency_removal = IrregularFrequencyRemoval::kNone;
   hc.outer.density_kgpm3 = kRho;
   hc.outer.gravity_mps2 = kG;

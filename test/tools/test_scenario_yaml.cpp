@@ -391,6 +391,7 @@ TEST(RunnerCli, HydroTableInTheExactMemoryMode) {
   const std::string base = std::string(SVS_VESSEL_SIM) + " hydro " SVS_SOURCE_DIR
                            "/config/validation_box.yaml --values 2.5 --jobs 1 "
                            "--set outer_flow.memory_length=4 --set outer_flow.max_panel_length=0.3 "
+                           "--set outer_flow.fine_kernel_time=1 "
                            "--set simulation.time_step=0.1 --set output.interval=0.1 ";
   auto run = [&](const std::string& args, const std::string& out) {
     const int rc = std::system((base + args + " --out " + dir + "/" + out + " >/dev/null 2>" +

@@ -83,8 +83,10 @@ TEST(VesselSimulation, AnUnstableOuterFlowMemoryIsRefusedAtConstruction) {
               std::string::npos)
         << what;
     EXPECT_NE(what.find("outer_flow.stability_check: false"), std::string::npos) << what;
-    // With the lid the message gives the time step in hull units: 0.05 √(9.80665/3) = 0.090.
-    EXPECT_NE(what.find("simulation.time_step 0.05 s is 0.09 sqrt(B_wp/g) with 42 hull panels"),
+    // With the lid the message gives the numerics in hull units: 0.05 √(9.80665/3) = 0.090,
+    // 5 / √(3/9.80665) = 9.04.
+    EXPECT_NE(what.find("the time step is 0.09 sqrt(B_wp/g) and a memory of 9.04 sqrt(B_wp/g) "
+                        "with 42 hull panels"),
               std::string::npos)
         << what;
   }

@@ -204,7 +204,7 @@ void HullHydrodynamicsConfig::validate(const std::string& p, ConfigErrors& e) co
 
 void HullHydrodynamicsConfig::validateSecondOrderLoads(const std::string& p,
                                                        ConfigErrors& e) const {
-  if (second_order_loads.value_or(false)) {
+  if (second_order_loads) {
     if (memory_mode == OuterMemoryMode::kExact)
       e.add(p + ".second_order_loads",
             "true needs memory: mean_position (the exact memory mode integrates its own "
@@ -218,13 +218,6 @@ void HullHydrodynamicsConfig::validateSecondOrderLoads(const std::string& p,
             "slow position, valid for wave-frequency displacements from it; held at the start "
             "a drifting body leaves that range)");
   }
-}
-
-bool HullHydrodynamicsConfig::secondOrderLoadsOn() const {
-  return second_order_loads.value_or(
-      memory_mode == OuterMemoryMode::kMeanPosition &&
-      outer.hull_elements == HullElements::kConstant &&
-      !(slow_position_period_s && *slow_position_period_s == 0.0));
 }
 
 HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
@@ -260,7 +253,9 @@ HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
   centre_y_ = p.point_E.row(0).transpose();
   centre_z_ = p.point_E.row(1).transpose();
   d_.setZero(p.size());
-  second_order_on_ = config_.secondOrderLoadsOn() && model_->panels().size() >= 3;
+  second_order_on_ = config_.second_order_loads && model_->panels().size() >= 3;
+  carried_on_ =
+      second_order_on_ && config_.instantaneous_surface == InstantaneousSurface::kMean;
   if (second_order_on_) {
     const OuterPanels& panels = model_->panels();
     const int n = panels.size();
@@ -365,8 +360,12 @@ Eigen::Vector3d HullHydrodynamics::loadAt(double t, const PlanarMotion& m) {
   const double theta = fraction(t);
   startSlowPosition(m);
   const OuterStepSystem* system = systemAt(m.q);
-  return stepper_.stageForce(theta, m.a, normalData(t, system), system) + exact_correction_ +
-         second_order_;
+  const Eigen::Vector3d f =
+      stepper_.stageForce(theta, m.a, normalData(t, system), system) + exact_correction_ +
+      second_order_;
+  if (!carried_on_) return f;
+  const TankLoads c = carriedAffine(t, m);
+  return f + c.f0 + c.df_da * m.a;
 }
 
 TankLoads HullHydrodynamics::affineLoad(double t, const PlanarMotion& m) {
@@ -377,6 +376,11 @@ TankLoads HullHydrodynamics::affineLoad(double t, const PlanarMotion& m) {
   TankLoads l;
   l.f0 = s.memory_force + exact_correction_ + second_order_;
   l.df_da = -s.added_mass;
+  if (carried_on_) {
+    const TankLoads c = carriedAffine(t, m);
+    l.f0 += c.f0;
+    l.df_da += c.df_da;
+  }
   return l;
 }
 
@@ -389,6 +393,9 @@ void HullHydrodynamics::endStep(double t1, const PlanarMotion& m) {
   if (second_order_on_) {
     phi_s_ += 0.5 * model_->config().time_step_s * (x_before + stepper_.phiT());
     second_order_ = computeSecondOrderLoad(t1, m, xi);
+    second_order_report_ = second_order_;
+    if (carried_on_)
+      second_order_report_ += carriedLoad(stepper_.phiT(), stepper_.normalPhiT(), m.q, xi);
   }
   if (exact_) {
     // The body-exact flow at the completed step: ∂φ_S/∂n = V·n − ∂φ_I/∂n on S(t1); and the
@@ -453,13 +460,29 @@ double quadraticValue(double s, double sa, double fa, double sb, double fb, doub
 
 }  // namespace
 
+double HullHydrodynamics::arcSlope(const Eigen::VectorXd& f, int i) const {
+  // ∂/∂s along S_0 (travel direction) from the panel values: the quadratic through the
+  // collocation point and its neighbours (one-sided at the waterline panels), in arclength.
+  // It differences across the corners of a sharp section as well: keeping to one face is
+  // worse there (measured, docs/outer_flow.md §12).
+  const int n = static_cast<int>(arc_.size());
+  const int c = std::min(std::max(i, 1), n - 2);
+  return quadraticSlope(arc_(i), arc_(c - 1), f(c - 1), arc_(c), f(c), arc_(c + 1), f(c + 1));
+}
+
+double HullHydrodynamics::waterlineValue(const Eigen::VectorXd& f, int end) const {
+  const int n = static_cast<int>(arc_.size());
+  const int c = end == 0 ? 1 : n - 2;
+  return quadraticValue(end == 0 ? 0.0 : arc_length_, arc_(c - 1), f(c - 1), arc_(c), f(c),
+                        arc_(c + 1), f(c + 1));
+}
+
 Eigen::Vector3d HullHydrodynamics::computeSecondOrderLoad(double t1, const PlanarMotion& m,
                                                           double xi) {
   const OuterPanels& P = model_->panels();
   const int n = P.size();
   const double rho = config_.outer.density_kgpm3, g = config_.outer.gravity_mps2;
-  const Eigen::VectorXd& x = stepper_.phiT();         // φ_S,t
-  const Eigen::VectorXd& xn = stepper_.normalPhiT();  // ∂φ_S,t/∂n
+  const Eigen::VectorXd& x = stepper_.phiT();  // φ_S,t
   // Incident velocity on S_0 at ξ and φ_I,t at the two waterline points.
   Eigen::VectorXd uy = Eigen::VectorXd::Zero(n), uz = Eigen::VectorXd::Zero(n);
   Eigen::Vector2d wl_phit_i = Eigen::Vector2d::Zero();
@@ -473,55 +496,69 @@ Eigen::Vector3d HullHydrodynamics::computeSecondOrderLoad(double t1, const Plana
     waves_->kinematics(wy, wz, t1, &wl_kin_);
     wl_phit_i = wl_kin_.phi_t;
   }
-  // ∂/∂s along S_0 (travel direction) from the panel values: the quadratic through the
-  // collocation point and its neighbours (one-sided at the waterline panels), in arclength.
-  // It differences across the corners of a sharp section as well: keeping to one face is
-  // worse there (measured, docs/outer_flow.md §12).
-  auto slope = [&](const Eigen::VectorXd& f, int i) {
-    const int c = std::min(std::max(i, 1), n - 2);
-    return quadraticSlope(arc_(i), arc_(c - 1), f(c - 1), arc_(c), f(c), arc_(c + 1), f(c + 1));
-  };
-  auto endValue = [&](const Eigen::VectorXd& f, int end) {
-    const int c = end == 0 ? 1 : n - 2;
-    return quadraticValue(end == 0 ? 0.0 : arc_length_, arc_(c - 1), f(c - 1), arc_(c), f(c),
-                          arc_(c + 1), f(c + 1));
-  };
-  const bool carried = config_.instantaneous_surface == InstantaneousSurface::kMean;
-  const Eigen::Vector3d q = m.q;
-  const double th = q[2];
   Eigen::Vector3d f = Eigen::Vector3d::Zero();
-  Eigen::Vector2d f_lin = Eigen::Vector2d::Zero();
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector2d nn = P.normal_E.col(i), tt(-nn.y(), nn.x());
     const Eigen::Vector3d nk = P.modes.row(i).transpose();
     // ∇φ_S: tangential from φ_S, normal from the body condition ∂φ_S/∂n = V·n − ∂φ_I/∂n.
     const double un = nk.dot(m.v) - (uy(i) * nn.x() + uz(i) * nn.y());
-    const Eigen::Vector2d gs = slope(phi_s_, i) * tt + un * nn;
+    const Eigen::Vector2d gs = arcSlope(phi_s_, i) * tt + un * nn;
     const Eigen::Vector2d gi(uy(i), uz(i));
-    double p2 = -rho * (gi.dot(gs) + 0.5 * gs.squaredNorm());
-    if (carried) {
-      // −ρ X·∇φ_S,t, X = (y − ξ − θ z, z + θ y) for the S_0 point (y, z) (body axes at rest).
-      const Eigen::Vector2d X(q[0] - xi - th * centre_z_(i), q[1] + th * centre_y_(i));
-      p2 += -rho * X.dot(slope(x, i) * tt + xn(i) * nn);
-      f_lin += -rho * x(i) * P.length_m(i) * nn;
-    }
-    f += p2 * P.length_m(i) * nk;
+    f += -rho * (gi.dot(gs) + 0.5 * gs.squaredNorm()) * P.length_m(i) * nk;
   }
-  if (carried) f.head<2>() += th * Eigen::Vector2d(-f_lin.y(), f_lin.x());  // normals rotated
-  // The waterline points: the band between z = 0 and the surface, p = ρ g (ζ − z), and the
-  // strip by which the carried S_0 overshoots z = 0 (its top point at X_z = z + θ y).
+  // The band between z = 0 and the surface at the waterline points, p = ρ g (ζ − z).
   for (int e = 0; e < 2; ++e) {
-    const int j = e == 0 ? 0 : n - 1;
-    const Eigen::Vector2d nn = P.normal_E.col(j);
+    const Eigen::Vector2d nn = P.normal_E.col(e == 0 ? 0 : n - 1);
     const Eigen::Vector3d nk(nn.x(), nn.y(), wl_y(e) * nn.y());
     const double stretch = 1.0 / std::max(std::abs(nn.x()), 0.1);  // ds per unit height
-    const double phit_wl = endValue(x, e);
-    const double zeta = -(wl_phit_i(e) + phit_wl) / g;
-    double band = 0.5 * rho * g * zeta * zeta;
-    if (carried) band -= -rho * phit_wl * (q[1] + th * wl_y(e));
-    f += band * stretch * nk;
+    const double zeta = -(wl_phit_i(e) + waterlineValue(x, e)) / g;
+    f += 0.5 * rho * g * zeta * zeta * stretch * nk;
   }
   return f;
+}
+
+Eigen::Vector3d HullHydrodynamics::carriedLoad(const Eigen::VectorXd& x, const Eigen::VectorXd& xn,
+                                               const Eigen::Vector3d& q, double xi) const {
+  // S_0 carried to the pose: −ρ X·∇φ_S,t with X = (y − ξ − θ z, z + θ y) for the S_0 point
+  // (y, z) (body axes at rest), the normals rotated by θ, and the strip by which the carried
+  // S_0's top point (at X_z = z + θ y) overshoots z = 0. Linear in (x, xn).
+  const OuterPanels& P = model_->panels();
+  const int n = P.size();
+  const double rho = config_.outer.density_kgpm3, th = q[2];
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();
+  Eigen::Vector2d f_lin = Eigen::Vector2d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d nn = P.normal_E.col(i), tt(-nn.y(), nn.x());
+    const Eigen::Vector2d X(q[0] - xi - th * centre_z_(i), q[1] + th * centre_y_(i));
+    f += -rho * X.dot(arcSlope(x, i) * tt + xn(i) * nn) * P.length_m(i) *
+         P.modes.row(i).transpose();
+    f_lin += -rho * x(i) * P.length_m(i) * nn;
+  }
+  f.head<2>() += th * Eigen::Vector2d(-f_lin.y(), f_lin.x());
+  const Eigen::Vector2d wl_y(P.start_E(0, 0), P.end_E(0, n - 1));
+  for (int e = 0; e < 2; ++e) {
+    const Eigen::Vector2d nn = P.normal_E.col(e == 0 ? 0 : n - 1);
+    const Eigen::Vector3d nk(nn.x(), nn.y(), wl_y(e) * nn.y());
+    const double stretch = 1.0 / std::max(std::abs(nn.x()), 0.1);
+    f += rho * waterlineValue(x, e) * (q[1] + th * wl_y(e)) * stretch * nk;
+  }
+  return f;
+}
+
+TankLoads HullHydrodynamics::carriedAffine(double t, const PlanarMotion& m) {
+  TankLoads l;
+  l.f0.setZero();
+  l.df_da.setZero();
+  if (!carried_on_) return l;
+  const Eigen::VectorXd* d = normalData(t, nullptr);
+  const StagePanelValues sp = stepper_.stagePanels(fraction(t), d, nullptr);
+  const Eigen::VectorXd d0 = d != nullptr ? *d : Eigen::VectorXd::Zero(sp.phi_t.size());
+  const double xi = slowAt(t);
+  l.f0 = carriedLoad(sp.phi_t, d0, m.q, xi);
+  const Eigen::MatrixX3d& modes = model_->elements().modes;
+  for (int k = 0; k < 3; ++k)
+    l.df_da.col(k) = carriedLoad(sp.accel_response.col(k), modes.col(k), m.q, xi);
+  return l;
 }
 
 void HullHydrodynamics::restore(const Checkpoint& c) {
@@ -537,6 +574,7 @@ void HullHydrodynamics::restore(const Checkpoint& c) {
   slow_ = c.slow;
   phi_s_ = c.phi_s;
   second_order_ = c.second_order;
+  second_order_report_ = c.second_order_report;
   cached_pressure_t_ = cached_d_t_ = cached_pose_d_t_ = -1e300;
 }
 
@@ -549,6 +587,7 @@ void HullHydrodynamics::reset(double t) {
   slow_.clear();
   if (second_order_on_) phi_s_.setZero();
   second_order_.setZero();
+  second_order_report_.setZero();
   t_origin_ = t;
   t_start_ = t;
   cached_pressure_t_ = cached_d_t_ = cached_pose_d_t_ = -1e300;

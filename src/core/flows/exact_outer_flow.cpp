@@ -42,7 +42,10 @@ ExactOuterFlow::ExactOuterFlow(const OuterFlowModel& model, const ExactOuterFlow
   memory_steps_ = std::max(
       1, static_cast<int>(std::floor(config_.memory_length_s / config_.time_step_s + 1e-9)));
   gaussLegendreSymmetric(config_.space_gauss_points, &gx_, &gw_);
-  for (int k = 0; k <= memory_steps_; ++k) lag_rules_.push_back(lagSamples(config_, k));
+  for (int k = 0; k <= memory_steps_; ++k) {
+    lag_rules_.push_back(lagSamples(config_, k));
+    lid_lag_rules_.push_back(lagSamples(config_, k, true));  // as the mean mode's lid columns
+  }
   reset();
 }
 
@@ -325,6 +328,10 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
     for (int i = 0; i < nz; ++i) {
       const double py = field(0, i), pz = field(1, i);
       double acc = 0.0;
+      // The lid's columns take the product rule at every lag (lagSamples(…, true)); where the
+      // hull's rule is the sampled one, they are summed apart.
+      const bool lid_apart = nl > 0 && lag_rules_[static_cast<std::size_t>(k)].size() !=
+                                           lid_lag_rules_[static_cast<std::size_t>(k)].size();
       for (const LagSample& ls : lag_rules_[static_cast<std::size_t>(k)]) {
         sourcePoints(k, ls.s, py, pz);
         green_.evaluateBatch(dy.data(), ds.data(), ls.s, nqa + 2, out.data());
@@ -332,7 +339,7 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
         // ∂F/∂n_Q = −n_y F_y + n_z F_z (F depends on y − ξ and z + η).
         for (int q = 0; q < nq; ++q)
           sum += -r.cx[q] * out[q].dF_dy + r.cy[q] * out[q].dF_dz - r.cz[q] * out[q].F;
-        for (int q = 0; q < nl; ++q) {
+        for (int q = 0; q < nl && !lid_apart; ++q) {
           const TransientGreenValue& o = out[nq + q];
           sum += r.cl[q] * (o.dF_deta() + lid_beta_ * o.dF_dt + lid_alpha_ * o.F);
         }
@@ -340,6 +347,17 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
           sum += r.wl_phi[s] * out[nqa + s].dF_dt + r.wl_phit[s] * out[nqa + s].F;
         acc += ls.w * sum;
       }
+      if (lid_apart)
+        for (const LagSample& ls : lid_lag_rules_[static_cast<std::size_t>(k)]) {
+          sourcePoints(k, ls.s, py, pz);
+          green_.evaluateBatch(dy.data() + nq, ds.data() + nq, ls.s, nl, out.data() + nq);
+          double sum = 0.0;
+          for (int q = 0; q < nl; ++q) {
+            const TransientGreenValue& o = out[nq + q];
+            sum += r.cl[q] * (o.dF_deta() + lid_beta_ * o.dF_dt + lid_alpha_ * o.F);
+          }
+          acc += ls.w * sum;
+        }
       rhs(i) += acc;
     }
   }

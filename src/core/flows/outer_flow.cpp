@@ -357,10 +357,10 @@ double UniformTailSum::value() const {
   return c;
 }
 
-std::vector<LagSample> lagSamples(const OuterFlowConfig& config, int k) {
+std::vector<LagSample> lagSamples(const OuterFlowConfig& config, int k, bool product) {
   const double dt = config.time_step_s;
   std::vector<LagSample> samples;
-  if (k == 0 || k * dt <= config.fine_kernel_time_s + 1e-12) {
+  if (product || k == 0 || k * dt <= config.fine_kernel_time_s + 1e-12) {
     // The product rule: Gauss in time against the hat on each half-interval.
     std::vector<double> tx, tw;
     gaussLegendreSymmetric(config.time_gauss_points, &tx, &tw);
@@ -518,6 +518,7 @@ OuterStepSystem OuterFlowModel::stepSystem(const Eigen::MatrixXd& r_lhs,
   wm.topRows(n) = s.weighted_modes;
   s.pressure_to_force = config_.density_kgpm3 * wm.transpose() * s.lu.inverse();
   s.added_mass = -s.pressure_to_force * s.source * s.modes;
+  s.accel_response = -(s.lu.solve(s.source * s.modes)).topRows(n);
   return s;
 }
 
@@ -663,12 +664,15 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
   // Lag-k time samples (s, weight) of ∫ hat_k(s) K(s) ds (lagSamples()), accumulated into the
   // column blocks (dk, sk) of one lag.
   std::vector<LagSample> samples;
-  auto accumulate = [&](double* dk, double* sk) {
+  // Panels j0 … npan − 1 only (their Gauss points are contiguous from j0·ng).
+  auto accumulate = [&](double* dk, double* sk, int j0 = 0) {
+    const int q0 = j0 * ng, count = nq - q0;
     for (const auto& [s, ws] : samples) {
       for (int i = 0; i < np; ++i) {
-        green_.evaluateBatch(&dy[static_cast<std::size_t>(i) * nq],
-                             &ds[static_cast<std::size_t>(i) * nq], s, nq, out.data());
-        for (int j = 0; j < npan; ++j) {
+        green_.evaluateBatch(&dy[static_cast<std::size_t>(i) * nq + q0],
+                             &ds[static_cast<std::size_t>(i) * nq + q0], s, count,
+                             out.data() + q0);
+        for (int j = j0; j < npan; ++j) {
           if (j < ns) {
             for (int r = 0; r < per; ++r) {
               double sum_s = 0.0, sum_d = 0.0;
@@ -739,6 +743,18 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
         dt * (raw_s.middleCols(r * cs, cs) +
               (raw_s.middleCols((r + 1) * cs, cs) - 2.0 * raw_s.middleCols(r * cs, cs) +
                raw_s.middleCols((r - 1) * cs, cs)) / 12.0);
+  }
+  // The lid's columns: the product rule at every lag. Their kernel (∂/∂η + β∂/∂t + α)F from
+  // sources on η = 0 oscillates ever faster with the lag near the surface; the sampled weights
+  // alias it, and the extended system then grew at coarse time steps on small panels
+  // (docs/outer_flow.md §10: the 0.3 m box at Δt 0.05 s, ×1.5e3; with the product rule it
+  // decays).
+  if (nl == 0) return;
+  for (int k = first_sampled; k <= K; ++k) {
+    double* dk = dipole->data() + static_cast<std::size_t>(k) * np * nz;
+    std::fill(dk + static_cast<std::size_t>(n) * np, dk + static_cast<std::size_t>(nz) * np, 0.0);
+    samples = lagSamples(config_, k, true);
+    accumulate(dk, source->data() + static_cast<std::size_t>(k) * np * n, ns);
   }
 }
 
@@ -869,6 +885,17 @@ OuterForceSplit OuterFlowStepper::stageSplit(double theta, const Eigen::VectorXd
   if (extra_normal != nullptr) s.memory_force += y.pressure_to_force * (y.source * (*extra_normal));
   s.added_mass = y.added_mass;
   return s;
+}
+
+StagePanelValues OuterFlowStepper::stagePanels(double theta, const Eigen::VectorXd* extra_normal,
+                                               const OuterStepSystem* system) const {
+  const OuterStepSystem& y = sys(system);
+  Eigen::VectorXd rhs = (1.0 - theta) * memory_now_ + theta * memory_rhs_;
+  if (extra_normal != nullptr) rhs.noalias() -= y.source * (*extra_normal);
+  StagePanelValues v;
+  v.phi_t = y.lu.solve(rhs).head(model_->unknownCount());
+  v.accel_response = y.accel_response;
+  return v;
 }
 
 Eigen::Vector3d OuterFlowStepper::stageForce(double theta, const Eigen::Vector3d& accel,

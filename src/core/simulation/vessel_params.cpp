@@ -326,8 +326,7 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
   of.gravity_mps2 = g;
   if (p.has("outer_flow.slow_position_period"))
     s.sea.slow_position_period_s = p.getDouble("outer_flow.slow_position_period", 0.0);
-  if (p.has("outer_flow.second_order_loads"))
-    s.sea.second_order_loads = p.getBool("outer_flow.second_order_loads", true);
+  s.sea.second_order_loads = p.getBool("outer_flow.second_order_loads", false);
   const bool has_hull = p.has("body.hull.type");
   if (has_hull) s.sea.hull = loadHull(p, errors);
   // Without a panel length, the hull's own scale: its upright wetted contour over 40 panels (a

@@ -115,19 +115,21 @@ void VesselSimulation::checkOuterStability() {
   const char* modes[3] = {"sway", "heave", "roll"};
   std::string step_hint;
   if (c.irregular_frequency_removal == IrregularFrequencyRemoval::kExtendedLid) {
-    // Measured (issue 14, docs/outer_flow.md §10): with the lid the growth depends on the time
-    // step and the panel size together, hardly on the memory length.
+    // Measured (issue 14, docs/stability_matrix.md): with the lid, memories under 15–25
+    // sqrt(B_wp/g) grow on every hull, and at full scale coarse steps with long memories too.
     const double r =
         c.time_step_s * std::sqrt(c.gravity_mps2 / sea_->upright().waterplane_breadth_m);
-    char ratio[32];
-    std::snprintf(ratio, sizeof ratio, "%.2g", r);
-    step_hint = "; with the extended lid the time step and the panel size matter more than the "
-                "memory: simulation.time_step " + formatValue(c.time_step_s) + " s is " + ratio +
-                " sqrt(B_wp/g) with " + std::to_string(sea_->outerModel().elements().size()) +
-                " hull panels (the 0.3 m box of config/drifting_box.yaml: 50 panels pass at "
-                "0.04 s and fail at 0.05 s, 100 panels pass at 0.025 s and fail at 0.03 s, for "
-                "every memory length; the default barge runs at 0.09 sqrt(B_wp/g) with 42): a "
-                "smaller time_step or a longer max_panel_length";
+    const double m =
+        c.memory_length_s / std::sqrt(sea_->upright().waterplane_breadth_m / c.gravity_mps2);
+    char figures[96];
+    std::snprintf(figures, sizeof figures, "%.2g sqrt(B_wp/g) and a memory of %.3g sqrt(B_wp/g)",
+                  r, m);
+    step_hint = "; here the time step is " + std::string(figures) + " with " +
+                std::to_string(sea_->outerModel().elements().size()) +
+                " hull panels. With the extended lid, memories under 15-25 sqrt(B_wp/g) grow on "
+                "every hull measured, and on the 46 m LNG section also long memories at time "
+                "steps above 0.2 sqrt(B_wp/g); without the lid 25-60 sqrt(B_wp/g) decayed in "
+                "every case measured (docs/stability_matrix.md)";
   }
   ConfigErrors e;
   e.add("outer_flow.memory_length",

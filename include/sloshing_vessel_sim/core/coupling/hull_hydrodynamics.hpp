@@ -54,14 +54,16 @@ namespace svs {
 /// Outer-flow settings for a coupled vessel: OuterFlowConfig with two defaults changed from
 /// the bare solver's, both measured in docs/outer_flow.md: the irregular frequencies removed
 /// by the extended lid (§5.4: otherwise they ring undamped, inside the wave band at ship
-/// scale), and the fine lag quadrature over the first 1 s only: since the sampled weights carry
-/// the hat's second moment (§5.5) a and b no longer depend on it (0–15 s agree to 2e-5 at model
-/// scale, 0–50 s to 5e-5 at full scale), and the product rule is the costly part of the set-up
-/// (default scenario 1.6 s at 5 s, 0.5 s at 1 s).
+/// scale), and the product (Gauss-against-the-hat) lag rule over the whole memory
+/// (fine_kernel_time_s = 1e5): with the sampled weights beyond 1 s (the previous default, cheaper
+/// to set up) the extended system grew at coarse time steps on small panels (§10: the 0.3 m box
+/// at Δt 0.05 s, 50 panels, ×1.5e3; 100 panels at 0.03 / 0.04 s, ×1.6e6 / ×2e12), with the
+/// product rule it decays up to 0.08 s. a and b do not depend on the choice (§5.5: 2e-5); the
+/// set-up costs 2.5–4× more (default scenario 0.5 → 1.8 s, LNG section 1.1 → 4.1 s).
 inline OuterFlowConfig vesselOuterFlowDefaults() {
   OuterFlowConfig c;
   c.irregular_frequency_removal = IrregularFrequencyRemoval::kExtendedLid;
-  c.fine_kernel_time_s = 1.0;
+  c.fine_kernel_time_s = 1e5;
   return c;
 }
 
@@ -93,12 +95,11 @@ struct HullHydrodynamicsConfig {
   std::optional<double> slow_position_period_s;
   /// `outer_flow.second_order_loads`: add the second-order (mean drift and sum-frequency) loads
   /// of the scattered + radiated flow that the linear f_S on S_0 leaves out (secondOrderLoad(),
-  /// docs/outer_flow.md §12). Unset: on for `mean_position` memory with constant hull elements
-  /// and a slow position that moves (slow_position_period ≠ 0), off otherwise; true without
-  /// those is a ConfigError.
-  std::optional<bool> second_order_loads;
-  /// second_order_loads as resolved for this config.
-  bool secondOrderLoadsOn() const;
+  /// docs/outer_flow.md §12). Off by default: in violent motion (roll of 20° and more on the
+  /// default barge) the expansion about S_0 breaks down and the run diverges (measured, §12).
+  /// true needs `mean_position` memory, constant hull elements and a slow position that moves
+  /// (slow_position_period ≠ 0), otherwise it is a ConfigError.
+  bool second_order_loads = false;
   /// The second_order_loads combinations refused (part of validate(); the scenario loader
   /// calls it with prefix "outer_flow").
   void validateSecondOrderLoads(const std::string& prefix, ConfigErrors& errors) const;
@@ -185,10 +186,12 @@ class HullHydrodynamics : public AcceleratedLoad {
     SlowPosition slow;
     Eigen::VectorXd phi_s;  ///< φ_S on S_0 (second-order loads)
     Eigen::Vector3d second_order = Eigen::Vector3d::Zero();
+    Eigen::Vector3d second_order_report = Eigen::Vector3d::Zero();
   };
   Checkpoint checkpoint() const {
-    return {model_,           stepper_, t_origin_, t_start_, exact_, shadow_, shadow_phi_,
-            exact_correction_, slow_,   phi_s_,    second_order_};
+    return {model_, stepper_,          t_origin_, t_start_,      exact_,
+            shadow_, shadow_phi_,      exact_correction_, slow_, phi_s_,
+            second_order_, second_order_report_};
   }
   /// kExact: the correction Δf_n = f_exact − f_mean added during the current step.
   const Eigen::Vector3d& exactCorrection() const { return exact_correction_; }
@@ -198,19 +201,20 @@ class HullHydrodynamics : public AcceleratedLoad {
   /// position ξ(t) (at y = 0 before the first step has started it).
   const Eigen::VectorXd& diffractionData(double t_s);
 
-  /// The second-order load of the scattered + radiated flow at the last completed step, added
-  /// to f_S during the next step (zero when secondOrderLoadsOn() is false) [N/m, N/m, N m/m],
-  /// lagged by that one step (the mean is not changed by it, the sum-frequency part shifts
-  /// by 2ωΔt),
-  /// about the body origin: with p_S = −ρ φ_S,t and φ = φ_I + φ_S on S_0 at ξ,
+  /// The second-order load of the scattered + radiated flow at the last completed step (zero
+  /// when secondOrderLoadsOn() is false) [N/m, N/m, N m/m], about the body origin: with
+  /// p_S = −ρ φ_S,t and φ = φ_I + φ_S on S_0 at ξ,
   ///   −ρ ∫_{S0} (∇φ_I·∇φ_S + ½|∇φ_S|²) n dS                      (velocity-squared, cross)
   ///   + Σ_wl ½ρg ζ² n/|n_y|,  ζ = −(φ_I,t + φ_S,t)/g              (the band up to the surface)
   ///   + ∫_{S0} (X·∇p_S) n dS + θ ẑ×F_S − Σ_wl p_S X_z n/|n_y|    (S_0 carried to the pose)
-  /// (X the displacement of an S_0 point by the pose relative to ξ; the last group is left out
-  /// with the body-exact instantaneous surface, whose pressure is already on the posed panels).
-  /// Hydrostatics and Froude–Krylov need none: they are exact at the pose. docs/outer_flow.md
-  /// §12.
-  const Eigen::Vector3d& secondOrderLoad() const { return second_order_; }
+  /// (X the displacement of an S_0 point by the pose relative to ξ). The first two groups are
+  /// evaluated once per completed step and added during the next one (lagged by that step: the
+  /// mean is unchanged, the sum-frequency part shifts by 2ωΔt). The carried group is linear in
+  /// φ_S,t and so affine in the body acceleration: it is part of the stage's affine load, solved
+  /// with the acceleration (lagged, it made violent runs diverge: docs/outer_flow.md §12); it
+  /// is left out with the body-exact instantaneous surface, whose pressure is already on the
+  /// posed panels. Hydrostatics and Froude–Krylov need none: they are exact at the pose.
+  const Eigen::Vector3d& secondOrderLoad() const { return second_order_report_; }
   bool secondOrderLoadsOn() const { return second_order_on_; }
 
   /// The slow position ξ(t) S_0 follows (docs/outer_flow.md §11) and its filter period T_c [s].
@@ -268,15 +272,22 @@ class HullHydrodynamics : public AcceleratedLoad {
   // Second-order loads: on/off, φ_S on S_0 (trapezoidal integral of φ_S,t), the load of the
   // last completed step, the arclength of the collocation points along S_0 from the +y
   // waterline and the contour's length.
-  bool second_order_on_ = false;
+  bool second_order_on_ = false, carried_on_ = false;
   Eigen::VectorXd phi_s_;
-  Eigen::Vector3d second_order_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d second_order_ = Eigen::Vector3d::Zero();         ///< the lagged groups
+  Eigen::Vector3d second_order_report_ = Eigen::Vector3d::Zero();  ///< all, at the step's end
   Eigen::VectorXd arc_;
   double arc_length_ = 0.0;
   WaveKinematics wl_kin_;
-  /// The second-order load at the completed step t1 (pose m, S_0 at ξ), from φ_S,t, its
-  /// normal data and φ_S.
+  /// The lagged groups (velocity squared, band) at the completed step t1 (pose m, S_0 at ξ).
   Eigen::Vector3d computeSecondOrderLoad(double t1, const PlanarMotion& m, double xi);
+  /// The carried group for hull values x = φ_S,t and xn = ∂φ_S,t/∂n at pose q (linear in them).
+  Eigen::Vector3d carriedLoad(const Eigen::VectorXd& x, const Eigen::VectorXd& xn,
+                              const Eigen::Vector3d& q, double xi) const;
+  /// The carried group at a stage as f0 + df_da · a.
+  TankLoads carriedAffine(double t, const PlanarMotion& m);
+  double arcSlope(const Eigen::VectorXd& f, int i) const;   ///< ∂f/∂s at collocation point i
+  double waterlineValue(const Eigen::VectorXd& f, int end) const;  ///< f at waterline end
 };
 
 }  // namespace svs

@@ -152,6 +152,7 @@ class ExactOuterFlow {
   int head_ = 0;  ///< ring slot of the newest step
   std::vector<double> gx_, gw_;                     ///< space Gauss rule on [−1, 1]
   std::vector<std::vector<LagSample>> lag_rules_;  ///< k = 0 … K
+  std::vector<std::vector<LagSample>> lid_lag_rules_;  ///< the lid's: the product rule
   std::vector<Record> ring_;                        ///< K + 1 slots (enough for BDF4)
   UniformTailSum tail_;                             ///< Σ L b per step (uniform tail)
   Eigen::VectorXd phi_, phi_t_, lid_;

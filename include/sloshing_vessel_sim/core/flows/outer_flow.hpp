@@ -173,9 +173,11 @@ struct LagSample {
   double w = 0.0;  ///< weight [s]
 };
 /// The time rule of lag k (OuterFlowModel::dipoleKernel): for k Δt ≤ fine_kernel_time_s (and
-/// k = 0, whose hat is the half [0, Δt]) time_gauss_points Gauss points per half hat times the
-/// hat; beyond, the three samples Δt [K_k + (K_{k+1} − 2K_k + K_{k−1})/12].
-std::vector<LagSample> lagSamples(const OuterFlowConfig& config, int k);
+/// k = 0, whose hat is the half [0, Δt]), or at every lag with `product`, time_gauss_points
+/// Gauss points per half hat times the hat; beyond, the three samples
+/// Δt [K_k + (K_{k+1} − 2K_k + K_{k−1})/12]. The lid's columns always use the product rule
+/// (docs/outer_flow.md §10: sampled, they made the extended system grow at coarse time steps).
+std::vector<LagSample> lagSamples(const OuterFlowConfig& config, int k, bool product = false);
 
 /// ∫_{k−1}^{k+1} hat(u − k)/u du = (k+1) ln((k+1)/k) − (k−1) ln(k/(k−1)), k ≥ 2: the lag-k
 /// weight of the spatially uniform −4/t part of F beyond T_mem (times −4 × the net flux).
@@ -266,6 +268,16 @@ struct OuterStepSystem {
   Eigen::MatrixX3d modes;                   ///< N × 3: generalised normals of the surface
   Eigen::MatrixX3d weighted_modes;          ///< N × 3: W N (panel length × n_k)
   Eigen::Matrix3d added_mass = Eigen::Matrix3d::Zero();  ///< A_step
+  /// N × 3: ∂x/∂a, the hull unknowns' response to the body acceleration within the step
+  /// (x = x₀ + accel_response · a).
+  Eigen::MatrixX3d accel_response;
+};
+
+/// φ_S,t on the hull at a stage as an affine function of the body acceleration:
+/// x(a) = phi_t + accel_response · a (OuterFlowStepper::stagePanels).
+struct StagePanelValues {
+  Eigen::VectorXd phi_t;
+  Eigen::MatrixX3d accel_response;
 };
 
 /// Constant part of the mean-position problem: panels, Rankine matrices, factorisation and the
@@ -434,6 +446,10 @@ class OuterFlowStepper {
                              const OuterStepSystem* system = nullptr);
   OuterForceSplit stageSplit(double theta, const Eigen::VectorXd* extra_normal = nullptr,
                              const OuterStepSystem* system = nullptr) const;
+  /// The hull unknowns at the stage as x₀ + R a (one back-substitution; same interpolation of
+  /// the memory as stageForce()), for loads that need φ_S,t on the panels implicitly in a.
+  StagePanelValues stagePanels(double theta, const Eigen::VectorXd* extra_normal = nullptr,
+                               const OuterStepSystem* system = nullptr) const;
 
   /// φ_S,t and ∂φ_S,t/∂n at time() [m²/s², m/s²]: the panel values (constant elements) or
   /// the B-spline coefficients and the values at the collocation points (kQuadraticBspline).
