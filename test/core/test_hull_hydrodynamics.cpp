@@ -858,6 +858,20 @@ struct MotionRecord {
   std::vector<double> t, y, z, r;
 };
 
+// Steps `sim` for duration_s in steps of dt, recording the pose after each.
+MotionRecord recordMotion(CoupledSimulation* sim, double dt, double duration_s) {
+  MotionRecord rec;
+  const int steps = static_cast<int>(std::lround(duration_s / dt));
+  for (int n = 0; n < steps; ++n) {
+    sim->step(dt);
+    rec.t.push_back(sim->time());
+    rec.y.push_back(sim->pose()[0]);
+    rec.z.push_back(sim->pose()[1]);
+    rec.r.push_back(sim->pose()[2]);
+  }
+  return rec;
+}
+
 MotionRecord boxInWaves(double y0, double phase, double push_N_m, double duration_s,
                         double slow_period_s = -1.0) {
   SeaStateConfig sea = regularSea(0.005, 2.6);
@@ -874,16 +888,7 @@ MotionRecord boxInWaves(double y0, double phase, double push_N_m, double duratio
     return Eigen::Vector3d(fy, 0.0, -2e5 * mo.q[2] - 2e4 * mo.v[2]);
   });
   sim.setState(Eigen::Vector3d(y0, 0.0, 0.0), Eigen::Vector3d::Zero(), 0.0);
-  MotionRecord rec;
-  const int steps = static_cast<int>(std::lround(duration_s / kDt));
-  for (int n = 0; n < steps; ++n) {
-    sim.step(kDt);
-    rec.t.push_back(sim.time());
-    rec.y.push_back(sim.pose()[0]);
-    rec.z.push_back(sim.pose()[1]);
-    rec.r.push_back(sim.pose()[2]);
-  }
-  return rec;
+  return recordMotion(&sim, kDt, duration_s);
 }
 
 TEST(HullHydrodynamics, TheOuterFlowIsTranslationInvariant) {
@@ -1015,17 +1020,7 @@ MotionRecord smallBoxInWaves(bool moored, double duration_s,
     sim.addLoad("mooring", [](double, const PlanarMotion& mo) {
       return Eigen::Vector3d(-30.0 * mo.q[0] - 20.0 * mo.v[0], 0.0, 0.0);
     });
-  MotionRecord rec;
-  const double dt = hc.outer.time_step_s;
-  const int steps = static_cast<int>(std::lround(duration_s / dt));
-  for (int n = 0; n < steps; ++n) {
-    sim.step(dt);
-    rec.t.push_back(sim.time());
-    rec.y.push_back(sim.pose()[0]);
-    rec.z.push_back(sim.pose()[1]);
-    rec.r.push_back(sim.pose()[2]);
-  }
-  return rec;
+  return recordMotion(&sim, hc.outer.time_step_s, duration_s);
 }
 
 TEST(HullHydrodynamics, AFreeSectionDriftsFurtherThanItsBreadthAndHeavesAsItsMooredCopy) {

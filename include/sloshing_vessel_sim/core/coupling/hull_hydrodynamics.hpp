@@ -7,7 +7,8 @@
 /// - hydrostatic and Froude–Krylov (linear −ρ φ_I,t and quadratic −½ρ|∇φ_I|²) pressures
 ///   integrated over the **body-exact** wetted surface at the instantaneous pose
 ///   (hullPressureLoads);
-/// - the scattered + radiated part f_S = −ρ ∫ φ_S,t n_k dS from the time-domain outer flow in
+/// - the scattered + radiated part f_S = −ρ ∫ φ_S,t n_k dS (with `second_order_loads`, plus its
+///   second-order part, secondOrderLoad()) from the time-domain outer flow in
 ///   `mean_position` memory mode (OuterFlowStepper on the mean wetted contour S_0), with the
 ///   body condition ∂φ_S,t/∂n = Σ a_k n_k − ∂φ_I,t/∂n on S_0 (radiation + diffraction); S_0
 ///   sits at the slow sway ξ(t) (SlowPosition, docs/outer_flow.md §11), where the incident wave
@@ -211,9 +212,10 @@ class HullHydrodynamics : public AcceleratedLoad {
   /// evaluated once per completed step and added during the next one (lagged by that step: the
   /// mean is unchanged, the sum-frequency part shifts by 2ωΔt). The carried group is linear in
   /// φ_S,t and so affine in the body acceleration: it is part of the stage's affine load, solved
-  /// with the acceleration (lagged, it made violent runs diverge: docs/outer_flow.md §12); it
-  /// is left out with the body-exact instantaneous surface, whose pressure is already on the
-  /// posed panels. Hydrostatics and Froude–Krylov need none: they are exact at the pose.
+  /// with the acceleration (lagged or not, it makes violent runs diverge, which is why the
+  /// option is off by default: docs/outer_flow.md §12); it is left out with the body-exact
+  /// instantaneous surface, whose pressure is already on the posed panels. Hydrostatics and
+  /// Froude–Krylov need none: they are exact at the pose.
   const Eigen::Vector3d& secondOrderLoad() const { return second_order_report_; }
   bool secondOrderLoadsOn() const { return second_order_on_; }
 
