@@ -239,6 +239,30 @@ tanks:
   }
 }
 
+TEST(ScenarioYaml, ATankNameMustSuitColumnsFieldsAndTopics) {
+  // A name with a quote, a comma or a space broke summary.json and the CSV header and made the
+  // node's topic names invalid (issue 17); it is refused, naming the value and the rule.
+  for (const char* bad : {"a\\\"b,c", "port tank", "1st", "tank/1"}) {
+    auto p = YamlParamSource::fromString(
+        std::string("tanks:\n  - {name: \"") + bad + "\", breadth: 1.0, height: 1.0, fill_depth: 0.4}\n");
+    try {
+      loadScenarioConfig(p);
+      ADD_FAILURE() << "accepted tank name " << bad;
+    } catch (const ConfigError& e) {
+      const std::string all = e.what();
+      EXPECT_NE(all.find("tanks.0.name: value '"), std::string::npos) << all;
+      EXPECT_NE(all.find("is not a tank name: a letter, then letters, digits or '_'"),
+                std::string::npos)
+          << all;
+    }
+  }
+  for (const char* good : {"port", "tank_2", "T"}) {
+    auto p = YamlParamSource::fromString(std::string("tanks:\n  - {name: ") + good +
+                                         ", breadth: 1.0, height: 1.0, fill_depth: 0.4}\n");
+    EXPECT_EQ(loadScenarioConfig(p).vessel.tanks.at(0).name, good);
+  }
+}
+
 TEST(RunnerCli, BadScenarioFailsWithExitTwoAndWritesNothing) {
   const std::string dir = tempDir("bad");
   std::ofstream(dir + "/bad.yaml") << "waves: {type: regular, height: -1, period: 0}\n";

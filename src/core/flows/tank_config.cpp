@@ -1,13 +1,29 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 #include "sloshing_vessel_sim/core/flows/tank_config.hpp"
 
+#include <cctype>
 #include <cmath>
+#include <string>
 
 namespace svs {
 
+bool validTankName(const std::string& name) {
+  if (name.empty() || name.size() > 64 || !std::isalpha(static_cast<unsigned char>(name[0])))
+    return false;
+  for (const char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  return true;
+}
+
 void TankConfig::validate(const std::string& p, ConfigErrors& e) const {
   const std::size_t before = e.messages().size();
-  if (name.empty()) e.add(p + ".name", "must not be empty");
+  if (name.empty()) {
+    e.add(p + ".name", "must not be empty");
+  } else if (!validTankName(name)) {
+    e.add(p + ".name", "value '" + name + "' is not a tank name: a letter, then letters, digits "
+                       "or '_', at most 64 characters (it names CSV columns, summary.json fields "
+                       "and the node's ROS topics)");
+  }
   e.requireInRange(p + ".position[0]", position_B.x(), -1e3, 1e3, "m");
   e.requireInRange(p + ".position[1]", position_B.y(), -1e3, 1e3, "m");
   e.requireAboveAtMost(p + ".breadth", breadth_m, 0.0, 200.0, "m");

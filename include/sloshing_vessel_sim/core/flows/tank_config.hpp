@@ -57,8 +57,12 @@ struct TankNumerics {
   double volume_tolerance = 0.01;
 };
 
+/// A tank name the outputs can carry as it is: a letter, then letters, digits or '_', at most 64
+/// characters (CSV column names, summary.json fields, ROS topic names tank/<name>/…).
+bool validTankName(const std::string& name);
+
 struct TankConfig {
-  std::string name = "tank";
+  std::string name = "tank";  ///< validTankName()
   /// Body-frame position of the tank's bottom centre (the tank frame origin) [m].
   Eigen::Vector2d position_B = Eigen::Vector2d(0.0, -0.3);
   double breadth_m = 1.73;         ///< inner breadth l [m], (0, 200]
