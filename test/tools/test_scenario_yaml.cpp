@@ -122,6 +122,30 @@ TEST(ScenarioYaml, TheMemoryLengthDefaultsToTheHullsScaleAndPassesTheGrowthTest)
   EXPECT_DOUBLE_EQ(loadScenarioConfig(kept).vessel.sea.outer.memory_length_s, 7.0);
 }
 
+TEST(ScenarioYaml, TheIssuesSmallBoxAtACoarseStepPassesTheGrowthTestWithTheLid) {
+  // Issue 14: the 0.3 m box at Δt 0.05 s with the defaults (lid, 40 panels) was refused for every
+  // memory length (×19 to ×2.7e7). The cause was the sampled lag weights aliasing the lid's
+  // kernel (docs/outer_flow.md §10): with the lid's columns on the product rule it decays, also
+  // when the hull's weights are sampled beyond 1 s (fine_kernel_time 1, the old default; with
+  // the lid's columns sampled as well that case is refused, growth ×51 in roll, measured).
+  for (const char* extra : {"", ", fine_kernel_time: 1.0"}) {
+    auto p = YamlParamSource::fromString(
+        std::string("simulation: {duration: 1.0, time_step: 0.05}\n"
+                    "output: {interval: 0.05}\n"
+                    "body: {motion: free, mass: 30.75, cog: [0.0, -0.03], roll_inertia: 0.3075,\n"
+                    "       hull: {type: box, breadth: 0.3, draught: 0.1, depth: 0.2}}\n"
+                    "outer_flow: {enabled: true, memory_length: 10.0") + extra + "}\n");
+    try {
+      const VesselSimulation sim(loadScenarioConfig(p));
+      std::printf("[ MEASURED ] 0.3 m box, time step 0.05 s, lid%s: growth ratio %.3f over %.0f s\n",
+                  extra, sim.outerStability().ratio, sim.outerStability().duration_s);
+      EXPECT_LT(sim.outerStability().ratio, 1.0) << extra;
+    } catch (const ConfigError& e) {
+      ADD_FAILURE() << extra << ": " << e.what();
+    }
+  }
+}
+
 TEST(ScenarioYaml, OuterFlowErrorsNameTheScenarioKeys) {
   auto p = YamlParamSource::fromString(R"(
 simulation: {time_step: 0.05}

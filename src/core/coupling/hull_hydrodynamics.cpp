@@ -360,12 +360,17 @@ Eigen::Vector3d HullHydrodynamics::loadAt(double t, const PlanarMotion& m) {
   const double theta = fraction(t);
   startSlowPosition(m);
   const OuterStepSystem* system = systemAt(m.q);
-  const Eigen::Vector3d f =
-      stepper_.stageForce(theta, m.a, normalData(t, system), system) + exact_correction_ +
-      second_order_;
-  if (!carried_on_) return f;
-  const TankLoads c = carriedAffine(t, m);
-  return f + c.f0 + c.df_da * m.a;
+  const Eigen::VectorXd* d = normalData(t, system);
+  Eigen::Vector3d f =
+      stepper_.stageForce(theta, m.a, d, system) + exact_correction_ + second_order_;
+  if (carried_on_) {
+    // The carried group at this acceleration: x = x₀ + R a, ∂x/∂n = N a + d.
+    const StagePanelValues sp = stepper_.stagePanels(theta, d, nullptr);
+    Eigen::VectorXd xn = model_->elements().modes * m.a;
+    if (d != nullptr) xn += *d;
+    f += carriedLoad(sp.phi_t + sp.accel_response * m.a, xn, m.q, slowAt(t));
+  }
+  return f;
 }
 
 TankLoads HullHydrodynamics::affineLoad(double t, const PlanarMotion& m) {

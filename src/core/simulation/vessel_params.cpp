@@ -329,19 +329,19 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
   s.sea.second_order_loads = p.getBool("outer_flow.second_order_loads", false);
   const bool has_hull = p.has("body.hull.type");
   if (has_hull) s.sea.hull = loadHull(p, errors);
-  // Without a panel length, the hull's own scale: its upright wetted contour over 40 panels (a
-  // hull that cannot be built keeps the fixed default; its own error is reported below).
-  // Likewise the memory: 25 √(B_wp/g) (kDefaultMemoryLengthScale).
-  if (has_hull && !p.has("outer_flow.max_panel_length")) {
+  // Without a panel length, the hull's own scale: its upright wetted contour over 40 panels;
+  // likewise the memory: 25 √(B_wp/g) (kDefaultMemoryLengthScale). A hull that cannot be built,
+  // or does not cut the waterline twice upright, keeps the fixed defaults; its own error is
+  // reported below.
+  const bool panel_default = !p.has("outer_flow.max_panel_length");
+  const bool memory_default = !p.has("outer_flow.memory_length");
+  if (has_hull && (panel_default || memory_default)) {
     try {
-      of.max_panel_length_m = uprightWettedLength(HullSection(s.sea.hull)) / kDefaultHullPanels;
-    } catch (const std::exception&) {
-    }
-  }
-  if (has_hull && !p.has("outer_flow.memory_length")) {
-    try {
-      const double b = uprightHydrostatics(HullSection(s.sea.hull)).waterplane_breadth_m;
-      of.memory_length_s = kDefaultMemoryLengthScale * std::sqrt(b / g);
+      const HullSection hull(s.sea.hull);
+      if (panel_default) of.max_panel_length_m = uprightWettedLength(hull) / kDefaultHullPanels;
+      if (memory_default)
+        of.memory_length_s = kDefaultMemoryLengthScale *
+                             std::sqrt(uprightHydrostatics(hull).waterplane_breadth_m / g);
     } catch (const std::exception&) {
     }
   }
