@@ -51,7 +51,9 @@ coupling:
 outer_flow:
   enabled: true             # false: tank-only run (no hull loads)
   memory: mean_position     # mean_position | exact (offline: ~0.05-0.7 s per step, docs/outer_flow.md §8)
-  memory_length: 10.0       # kept memory [s] ([time_step, 1e5]); the 1/t tail beyond is exact
+  # memory_length: kept memory [s] ([time_step, 1e5]); unset: 70 sqrt(B_wp/g) (38.7 s here),
+  # the 1/t tail beyond is exact and memory_window (bohman | none) tapers the rest passively
+  # (docs/outer_flow.md §4.1)
   max_panel_length: 0.1     # hull panels no longer than this [m] ((0, 1e3]); 42 panels here
   panel_clustering: 0.5     # 0 uniform .. 1 cosine towards corners and waterline ([0, 1])
   density: 1025.0           # sea water [kg/m^3] ([1, 20000])

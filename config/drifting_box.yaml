@@ -20,7 +20,6 @@ mooring: {sway_stiffness: 0.0, sway_damping: 0.0}   # none: it drifts
 outer_flow:
   enabled: true
   memory: mean_position
-  memory_length: 10.0
   max_panel_length: 0.01    # 50 panels
   second_order_loads: true  # the wave drift force (docs/outer_flow.md §12)
 tanks: []

@@ -19,10 +19,10 @@ body:
 
 mooring: {sway_stiffness: 2.0e4, sway_damping: 5.0e4}
 coupling: {method: mode_decomposition}
-# memory_precision single: the memory sum (250 lags, the bandwidth-bound part of a step) in
+# memory_precision single: the memory sum (760 lags, the bandwidth-bound part of a step) in
 # single precision, +30 % speed; motions within 1e-6 of the double-precision run (docs/
 # coupled_vessel.md §4).
-outer_flow: {enabled: true, memory: mean_position, memory_length: 50.0, max_panel_length: 1.7,
+outer_flow: {enabled: true, memory: mean_position, max_panel_length: 1.7,
              density: 1025.0, memory_precision: single}
 
 tanks:

@@ -17,7 +17,7 @@ body:
 
 mooring: {sway_stiffness: 2000.0, sway_damping: 2000.0}
 coupling: {method: mode_decomposition}
-outer_flow: {enabled: true, memory: mean_position, memory_length: 10.0, max_panel_length: 0.1,
+outer_flow: {enabled: true, memory: mean_position, max_panel_length: 0.1,
              density: 1025.0}
 tanks: []
 

@@ -18,7 +18,7 @@ body:
 
 mooring: {sway_stiffness: 2.0e4, sway_damping: 2.0e5}
 coupling: {method: mode_decomposition}
-outer_flow: {enabled: true, memory: mean_position, memory_length: 50.0, max_panel_length: 1.7,
+outer_flow: {enabled: true, memory: mean_position, max_panel_length: 1.7,
              density: 1025.0, memory_precision: single}
 tanks: []
 

@@ -18,6 +18,7 @@ One section per case; writes DOCS_DIR/validation.md and
 DOCS_DIR/img/validation_<TAG>_{rao,coefficients}.png.
 """
 import csv
+import json
 import math
 import os
 import sys
@@ -158,10 +159,13 @@ def case_report(tag, title, scenario_path, hydro_path, rao_path, docs):
     def dph(n):
         return np.degrees(np.angle(np.exp(1j * (td[n][1] - td[n + ".pred"][1]))))
 
+    # The outer flow's memory as the run used it (its defaults scale with the hull).
+    with open(os.path.join(os.path.dirname(rao_path), "case_0", "summary.json")) as f:
+        outer = json.load(f)["outer_flow"]
     lines = [
         f"## {title}",
         "",
-        f"{description(sc, scenario_path, km, cm, gm)}",
+        f"{description(sc, scenario_path, km, cm, gm, outer)}",
         "",
         f"![RAO](img/validation_{tag}_rao.png)",
         "",
@@ -215,7 +219,7 @@ def case_report(tag, title, scenario_path, hydro_path, rao_path, docs):
     return lines, summary, float(np.max(np.abs(haskind)))
 
 
-def description(sc, path, km, cm, gm):
+def description(sc, path, km, cm, gm, outer):
     hull = sc["body"]["hull"]
     r = float(hull.get("bilge_radius", 0.0))
     of = sc["outer_flow"]
@@ -225,9 +229,9 @@ def description(sc, path, km, cm, gm):
         + f", mass = displacement, KG from cog z = {float(sc['body']['cog'][1]):g} m "
         f"(GM = {gm:.3f} m), roll inertia {float(sc['body']['roll_inertia']):g} kg·m²/m about "
         f"G, sway mooring {km:g} N/m and {cm:g} N·s/m, no tank; Δt = "
-        f"{float(sc['simulation']['time_step']):g} s, T_mem = {float(of['memory_length']):g} s, "
-        f"{float(of['max_panel_length']):g} m panels, memory precision "
-        f"{of.get('memory_precision', 'double')} (`{os.path.relpath(path)}`).")
+        f"{float(sc['simulation']['time_step']):g} s, T_mem = {float(outer['memory_length']):.4g} s"
+        f" ({outer['memory_window']} window), {float(of['max_panel_length']):g} m panels, memory "
+        f"precision {outer['memory_precision']} (`{os.path.relpath(path)}`).")
 
 
 HEADER = [

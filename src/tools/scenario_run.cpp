@@ -437,7 +437,13 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
     json << "  \"outer_flow\": {\"body_exact_fallbacks\": " << h->bodyExactFallbacks()
          << ", \"stability_ratio\": " << st.ratio
          << ", \"stability_duration\": " << st.duration_s
-         << ", \"slow_position_period\": " << h->slowPosition().period()
+         << ", \"memory_length\": " << h->outerModel().config().memory_length_s
+         << ", \"memory_window\": \""
+         << (h->outerModel().config().memory_window == MemoryWindow::kBohman ? "bohman" : "none")
+         << "\", \"memory_precision\": \""
+         << (h->outerModel().config().memory_precision == MemoryPrecision::kSingle ? "single"
+                                                                                 : "double")
+         << "\", \"slow_position_period\": " << h->slowPosition().period()
          << ", \"slow_position_final\": " << h->slowPosition().position()
          << ", \"second_order_loads\": " << (h->secondOrderLoadsOn() ? "true" : "false") << "},\n";
     if (st.duration_s > 0)

@@ -12,6 +12,7 @@
 // Exit codes: 0 success, 1 runtime failure, 2 bad usage or invalid scenario.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -175,7 +176,21 @@ int main(int argc, char** argv) {
         std::cout << "\n  outer_flow.max_panel_length: " << h->outerModel().config().max_panel_length_m
                   << " m (" << h->outerModel().elements().size() << " hull panels)";
         std::cout << "\n  outer_flow.memory_length: " << h->outerModel().config().memory_length_s
-                  << " s (" << h->outerModel().memorySteps() << " lags)";
+                  << " s (" << h->outerModel().memorySteps() << " lags, "
+                  << h->outerModel().config().memory_length_s /
+                         std::sqrt(h->upright().waterplane_breadth_m /
+                                   h->outerModel().config().gravity_mps2)
+                  << " sqrt(B_wp/g))";
+        const int lid_panels = h->outerModel().systemSize() - h->outerModel().unknownCount();
+        std::cout << "\n  outer_flow.irregular_frequency_removal: "
+                  << (lid_panels > 0 ? "extended_lid (" + std::to_string(lid_panels) +
+                                           " lid panels; steps up to 0.3 sqrt(B_wp/g) measured "
+                                           "stable, 0.5 and more grow)"
+                                     : std::string("none"));
+        std::cout << "\n  outer_flow.memory_window: "
+                  << (h->outerModel().config().memory_window == svs::MemoryWindow::kBohman
+                          ? "bohman (passive: the memory tapered to zero at memory_length)"
+                          : "none (cut off at memory_length: short memories can grow)");
         std::cout << "\n  outer_flow.slow_position_period: " << h->slowPosition().period()
                   << " s (the calm surface follows the sway filtered over this period)";
         std::cout << "\n  outer_flow.second_order_loads: "

@@ -189,11 +189,16 @@ TEST_F(ExactOuterFlowBox, BsplineElementsAtSmallMotionAgreeWithTheMeanMode) {
 
 TEST_F(ExactOuterFlowBox, ExtendedLidAtSmallMotionAgreesWithTheMeanMode) {
   // The extended lid carried with the body (its strengths x' are extra unknowns at every
-  // step, interior points inside the moving body) against the mean mode with the same lid.
+  // step, interior points inside the moving body) against the mean mode with the same lid; both
+  // with the Bohman memory window, the vessel default (docs/outer_flow.md §4.1), which each mode
+  // applies on its own (OuterFlowModel::applyMemoryWindow, the lag sums of ExactOuterFlow). At
+  // this short memory (6 s, 13 √(B/g)) the window moves a and b by several per cent, so a mode
+  // that left it out would fail the 1 %.
   OuterFlowConfig c = config_;
   c.irregular_frequency_removal = IrregularFrequencyRemoval::kExtendedLid;
+  c.memory_window = MemoryWindow::kBohman;
   expectSmallMotionAgreement(std::make_shared<const OuterFlowModel>(c, meanContour(hull_, c)),
-                             "constant elements, extended lid");
+                             "constant elements, extended lid, Bohman window");
 }
 
 TEST_F(ExactOuterFlowBox, LargeHeaveAndRollAreReported) {

@@ -36,6 +36,13 @@ HullHydrodynamicsConfig boxHydro() {
   c.hull.depth_m = 2.0;
   c.outer.time_step_s = kDt;
   c.outer.memory_length_s = 10.0;
+  // Cut off: the checks here (Haskind, reciprocity, the drift force's momentum balance, …) hold
+  // for the untruncated memory, and 10 s (22 √(B/g)) is converged to 0.1 % cut off (§4) but
+  // biased by 1–3 % with the Bohman window (§4.1), which test_outer_flow tests on its own.
+  c.outer.memory_window = MemoryWindow::kNone;
+  // Double precision: several checks here compare two runs or two schemes to rounding (1e-9 and
+  // below), which the single-precision memory sum (the vessel default, ~1e-6) would blur.
+  c.outer.memory_precision = MemoryPrecision::kDouble;
   c.outer.max_panel_length_m = 0.1;  // 40 panels
   c.outer.density_kgpm3 = kRho;
   c.outer.gravity_mps2 = kG;

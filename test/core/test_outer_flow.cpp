@@ -474,6 +474,37 @@ TEST(OuterFlow, MemoryTruncation) {
   }
 }
 
+TEST(OuterFlow, TheBohmanWindowsBiasFallsAsTheSquareOfTheMemory) {
+  // The window's bias (docs/outer_flow.md §4.1): it smooths a and b over a frequency width
+  // ∝ 1/T_mem, an error ∝ T_mem⁻². Heave and sway as in MemoryTruncation (reference: the
+  // untruncated run); halving the memory from 20 to 10 s (44 → 22 √(B/g)) must multiply the
+  // error of a and b by 4 within 25 %. Measured: 3.5–4.1 (from 10 to 5 s, 2.9–4.2: at 11
+  // √(B/g) the kernel's early part is not yet in the asymptotic range).
+  const double B = 2.0, T = 1.0;
+  OuterFlowConfig c = baseConfig();
+  c.max_panel_length_m = 0.2;
+  const int M = 56, total = 12;
+  c.memory_length_s = total * M * c.time_step_s;
+  const auto ref_model = std::make_shared<const OuterFlowModel>(c, boxContour(B, T));
+  c.memory_window = MemoryWindow::kBohman;
+  for (int mode : {0, 1}) {
+    const HarmonicResult ref = runHarmonic(ref_model, mode, M, 0.01, 3, total, 2);
+    double ea[3], eb[3];
+    const double memories[3] = {5.0, 10.0, 20.0};
+    for (int i = 0; i < 3; ++i) {
+      c.memory_length_s = memories[i];
+      const auto m = std::make_shared<const OuterFlowModel>(c, boxContour(B, T));
+      const HarmonicResult r = runHarmonic(m, mode, M, 0.01, 3, total, 2);
+      ea[i] = r.added_mass / ref.added_mass - 1;
+      eb[i] = r.damping / ref.damping - 1;
+      std::printf("[ MEASURED ] %s, Bohman window, T_mem %4.1f s: a %+.3e  b %+.3e (rel. to "
+                  "untruncated)\n", mode == 0 ? "sway" : "heave", memories[i], ea[i], eb[i]);
+    }
+    EXPECT_NEAR(ea[1] / ea[2], 4.0, 1.0) << mode;
+    EXPECT_NEAR(eb[1] / eb[2], 4.0, 1.0) << mode;
+  }
+}
+
 TEST(OuterFlow, SinglePrecisionMemoryMatchesDouble) {
   // memory_precision kSingle stores the lag weights W_k (k ≥ 1) and the histories in single
   // precision: the same box (lid on), a broadband sway + heave + roll motion over 40 s (four
@@ -991,6 +1022,42 @@ TEST(OuterFlowIrregularRemoval, MemoryStabilityTestMatchesTheRecurrenceSpectrum)
   }
   EXPECT_GE(growing, 3);  // the set really straddles ρ = 1
   EXPECT_GE(decaying, 3);
+}
+
+TEST(OuterFlowIrregularRemoval, TheBohmanWindowMakesTheShortMemoriesStable) {
+  // memory_window: bohman (docs/outer_flow.md §4.1) on the cases of the test above, where the
+  // cut-off memory grows (the lid at 1–3 s, the plain system at 3 s), and more: the spectral
+  // radius of the free recurrence (second method: the companion matrix's eigenvalues) must be
+  // below 1 for every memory length with the window, while at least four of the cut-off ones
+  // are above 1. Measured: cut off, ρ up to 1.13 (the lid at 1 s); windowed, all ≤ 0.99.
+  struct Case {
+    bool lid;
+    double memory_s, dt;
+  };
+  int cut_growing = 0;
+  double worst = 0.0;
+  for (const Case k : {Case{false, 2.0, 0.1}, Case{false, 3.0, 0.1}, Case{false, 4.0, 0.1},
+                       Case{true, 1.0, 0.1}, Case{true, 2.0, 0.1}, Case{true, 3.0, 0.1},
+                       Case{true, 4.0, 0.1}, Case{true, 5.0, 0.1}, Case{true, 1.0, 0.05},
+                       Case{true, 2.0, 0.05}, Case{true, 3.0, 0.2}}) {
+    OuterFlowConfig c = k.lid ? lidConfig() : baseConfig();
+    c.time_step_s = k.dt;
+    c.max_panel_length_m = k.lid ? 0.3 : 0.4;
+    c.uniform_tail = false;
+    c.memory_length_s = k.memory_s;
+    const double cut = recurrenceSpectralRadius(OuterFlowModel(c, boxContour(2.0, 1.0)));
+    c.memory_window = MemoryWindow::kBohman;
+    const double windowed = recurrenceSpectralRadius(OuterFlowModel(c, boxContour(2.0, 1.0)));
+    std::printf("[ MEASURED ] %s, dt %.2f s, T_mem %.1f s: spectral radius cut off %.6f, "
+                "Bohman window %.6f\n",
+                k.lid ? "lid" : "no lid", k.dt, k.memory_s, cut, windowed);
+    EXPECT_LT(windowed, 1.0) << k.memory_s << (k.lid ? " s, lid" : " s");
+    worst = std::max(worst, windowed);
+    if (cut > 1.0) ++cut_growing;
+  }
+  std::printf("[ MEASURED ] largest windowed spectral radius %.6f; %d cut-off cases grow\n", worst,
+              cut_growing);
+  EXPECT_GE(cut_growing, 4);
 }
 
 TEST(OuterFlowIrregularRemoval, ConfigValidationAndLidGeometry) {

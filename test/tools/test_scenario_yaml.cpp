@@ -82,11 +82,11 @@ TEST(ScenarioYaml, ThePanelLengthDefaultsToTheHullsScale) {
 
 TEST(ScenarioYaml, TheMemoryLengthDefaultsToTheHullsScaleAndPassesTheGrowthTest) {
   constexpr double kG = 9.80665, kPi = 3.14159265358979323846;
-  // Without outer_flow.memory_length a hull gets 25 sqrt(B_wp/g); a given value is kept. The
+  // Without outer_flow.memory_length a hull gets 70 sqrt(B_wp/g); a given value is kept. The
   // default passes the start-up growth test (docs/outer_flow.md §10) on the 0.3 m box, the 3 m
   // barge and the 46 m LNG section (bilge radius 2.5 m) at their Froude-scaled time steps
-  // (0.0192, 0.05, 0.2 s), where the fixed 20 s it replaces refuses the LNG section (growth
-  // ×7.2e3 in heave over 400 s, measured).
+  // (0.0192, 0.05, 0.2 s). A fixed 20 s (9.2 sqrt(B_wp/g) there) refuses the LNG section cut off
+  // (growth ×7.2e3 in heave over 400 s, measured) and passes with the Bohman window.
   const auto scenario = [](double b, double t, double r, double dt, const std::string& extra) {
     return "simulation: {duration: 1.0, time_step: " + std::to_string(dt) +
            "}\noutput: {interval: " + std::to_string(dt) +
@@ -104,7 +104,7 @@ TEST(ScenarioYaml, TheMemoryLengthDefaultsToTheHullsScaleAndPassesTheGrowthTest)
                         Hull{46.0, 11.0, 2.5, 0.2}}) {
     auto p = YamlParamSource::fromString(scenario(h.b, h.t, h.r, h.dt, ""));
     const ScenarioConfig c = loadScenarioConfig(p);
-    EXPECT_NEAR(c.vessel.sea.outer.memory_length_s, 25.0 * std::sqrt(h.b / kG), 1e-9) << h.b;
+    EXPECT_NEAR(c.vessel.sea.outer.memory_length_s, 70.0 * std::sqrt(h.b / kG), 1e-9) << h.b;
     try {
       const VesselSimulation sim(c);
       std::printf("[ MEASURED ] B %.1f m, time step %.4f s: default memory %.2f s, growth ratio "
@@ -116,8 +116,11 @@ TEST(ScenarioYaml, TheMemoryLengthDefaultsToTheHullsScaleAndPassesTheGrowthTest)
       ADD_FAILURE() << "B " << h.b << ": " << e.what();
     }
   }
-  auto fixed = YamlParamSource::fromString(scenario(46.0, 11.0, 2.5, 0.2, ", memory_length: 20"));
+  auto fixed = YamlParamSource::fromString(
+      scenario(46.0, 11.0, 2.5, 0.2, ", memory_length: 20, memory_window: none"));
   EXPECT_THROW(VesselSimulation(loadScenarioConfig(fixed)), ConfigError);
+  auto windowed = YamlParamSource::fromString(scenario(46.0, 11.0, 2.5, 0.2, ", memory_length: 20"));
+  EXPECT_LT(VesselSimulation(loadScenarioConfig(windowed)).outerStability().ratio, 1.0);
   auto kept = YamlParamSource::fromString(scenario(0.3, 0.1, 0.0, 0.0192, ", memory_length: 7"));
   EXPECT_DOUBLE_EQ(loadScenarioConfig(kept).vessel.sea.outer.memory_length_s, 7.0);
 }
@@ -579,7 +582,8 @@ TEST(RunnerCli, SweepFitsTheSteadyHarmonicOfEveryColumn) {
 
 TEST(RunnerCli, CheckValidatesAndRefusesAnUnstableMemory) {
   // `check` builds the simulation (no step), so it also runs the outer flow's growth test; an
-  // unstable memory length is a configuration error (exit 2) for `check` and `run` alike.
+  // unstable memory length is a configuration error (exit 2) for `check` and `run` alike. A 5 s
+  // memory grows cut off (memory_window: none) and decays with the default Bohman window.
   const std::string dir = tempDir("check");
   const std::string base = std::string(SVS_VESSEL_SIM) + " check " SVS_SOURCE_DIR
                            "/config/default.yaml";
@@ -590,7 +594,8 @@ TEST(RunnerCli, CheckValidatesAndRefusesAnUnstableMemory) {
   for (const std::string& command : {std::string("check"), std::string("run")}) {
     const int bad = std::system((std::string(SVS_VESSEL_SIM) + " " + command +
                                  " " SVS_SOURCE_DIR "/config/default.yaml "
-                                 "--set outer_flow.memory_length=5" +
+                                 "--set outer_flow.memory_length=5 "
+                                 "--set outer_flow.memory_window=none" +
                                  (command == "run" ? " --out " + dir + "/run" : "") +
                                  " >/dev/null 2>" + dir + "/bad.txt")
                                     .c_str());
@@ -602,6 +607,9 @@ TEST(RunnerCli, CheckValidatesAndRefusesAnUnstableMemory) {
         << command << readFile(dir + "/bad.txt");
   }
   EXPECT_FALSE(exists(dir + "/run"));  // the refused run wrote nothing
+  EXPECT_EQ(std::system((base + " --set outer_flow.memory_length=5 >" + dir + "/short.txt 2>&1").c_str()), 0);
+  EXPECT_NE(readFile(dir + "/short.txt").find("outer_flow.memory_window: bohman"), std::string::npos)
+      << readFile(dir + "/short.txt");
   const int rc =
       std::system((std::string(SVS_VESSEL_SIM) + " frobnicate x.yaml 2>/dev/null").c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);

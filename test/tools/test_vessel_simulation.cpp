@@ -64,17 +64,22 @@ ScenarioConfig shippedWith(const std::string& name, const std::vector<std::strin
 }
 
 TEST(VesselSimulation, AnUnstableOuterFlowMemoryIsRefusedAtConstruction) {
-  // The default barge: 10 s of memory is stable, 5 s grows on its own (docs/outer_flow.md §10;
-  // the guard's growth test is checked against the recurrence's spectrum in test_outer_flow).
+  // The default barge: 5 s of memory cut off (memory_window: none) grows on its own
+  // (docs/outer_flow.md §10; the guard's growth test is checked against the recurrence's
+  // spectrum in test_outer_flow); with the default Bohman window it decays (§4.1).
   const VesselSimulation ok(shipped("default"));
   std::printf("[ MEASURED ] default scenario: outer-flow free response ratio %.3f over %.0f s "
               "(%.2f s at set-up)\n",
               ok.outerStability().ratio, ok.outerStability().duration_s,
               ok.outerStability().seconds);
   EXPECT_LT(ok.outerStability().ratio, 1.0);
-  EXPECT_DOUBLE_EQ(ok.outerStability().duration_s, 200.0);
+  const VesselSimulation windowed(shippedWith("default", {"outer_flow.memory_length=5"}));
+  std::printf("[ MEASURED ] memory_length 5 with the Bohman window: ratio %.3f over %.0f s\n",
+              windowed.outerStability().ratio, windowed.outerStability().duration_s);
+  EXPECT_LT(windowed.outerStability().ratio, 1.0);
   try {
-    VesselSimulation bad(shippedWith("default", {"outer_flow.memory_length=5"}));
+    VesselSimulation bad(shippedWith(
+        "default", {"outer_flow.memory_length=5", "outer_flow.memory_window=none"}));
     ADD_FAILURE() << "a 5 s memory was accepted";
   } catch (const ConfigError& e) {
     const std::string what = e.what();
@@ -83,12 +88,26 @@ TEST(VesselSimulation, AnUnstableOuterFlowMemoryIsRefusedAtConstruction) {
               std::string::npos)
         << what;
     EXPECT_NE(what.find("outer_flow.stability_check: false"), std::string::npos) << what;
-    // With the lid the message gives the numerics in hull units: 0.05 √(9.80665/3) = 0.090,
-    // 5 / √(3/9.80665) = 9.04.
-    EXPECT_NE(what.find("the time step is 0.09 sqrt(B_wp/g) and a memory of 9.04 sqrt(B_wp/g) "
-                        "with 42 hull panels"),
+    // The message gives the numerics in hull units: 0.05 √(9.80665/3) = 0.090,
+    // 5 / √(3/9.80665) = 9.04, and names the window.
+    EXPECT_NE(what.find("the time step is 0.09 sqrt(B_wp/g) and a memory of 9.04 sqrt(B_wp/g). "
+                        "Cut off without a window"),
               std::string::npos)
         << what;
+  }
+  // With the window, a coarse step with the lid grows whatever the memory (0.63 sqrt(B_wp/g),
+  // docs/stability_matrix.md): refused, naming the time step and the step that decayed.
+  try {
+    VesselSimulation coarse(
+        shippedWith("default", {"simulation.time_step=0.35", "output.interval=0.35"}));
+    ADD_FAILURE() << "a 0.35 s step with the lid was accepted";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    std::printf("[ MEASURED ] time_step 0.35 with the lid: %s\n", what.c_str());
+    EXPECT_NE(what.find("simulation.time_step: value 0.35 s makes the outer flow unstable"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("steps up to 0.3 sqrt(B_wp/g) (0.166 s here)"), std::string::npos) << what;
   }
   // Switched off, the same scenario is built (and its memory is then the user's choice).
   const VesselSimulation unchecked(

@@ -325,6 +325,10 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
   const int lags = std::min(K, steps_);
   for (int k = 1; k <= lags; ++k) {
     const Record& r = record(k);
+    // memory_window: the lag's sum less its uniform −4/t part (4 h_k Q, which the tail carries
+    // on beyond K) times the window, as OuterFlowModel::applyMemoryWindow().
+    const double window = memoryWindowWeight(config_.memory_window, k, K);
+    const double uniform = config_.uniform_tail ? 4.0 * uniformTailWeight(k) * r.flux : 0.0;
     for (int i = 0; i < nz; ++i) {
       const double py = field(0, i), pz = field(1, i);
       double acc = 0.0;
@@ -358,7 +362,7 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
           }
           acc += ls.w * sum;
         }
-      rhs(i) += acc;
+      rhs(i) += uniform + window * (acc - uniform);
     }
   }
   if (config_.uniform_tail) {
@@ -451,8 +455,8 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
   for (int q = 0; q < nl; ++q) rec.cl[q] = lw[q] * lid_(q / ng);
   // Net flux ∫ b dS (the elements' flux weights) and the lid layer's α F part, as the mean
   // stepper.
-  if (config_.uniform_tail)
-    tail_.push(el.flux_weights.dot(b) - lid_alpha_ * lid.length_m.dot(lid_));
+  rec.flux = el.flux_weights.dot(b) - lid_alpha_ * lid.length_m.dot(lid_);
+  if (config_.uniform_tail) tail_.push(rec.flux);
   const int r = static_cast<int>(ring_.size());
   head_ = (head_ + r - 1) % r;
   ring_[static_cast<std::size_t>(head_)] = std::move(rec);

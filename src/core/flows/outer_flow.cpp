@@ -42,6 +42,9 @@ void OuterFlowConfig::validate(const std::string& p, ConfigErrors& e) const {
       memory_length_s / time_step_s > 2e5)
     e.add(p + ".memory_length_s",
           "more than 200000 memory steps (" + formatValue(memory_length_s / time_step_s) + ")");
+  if (memory_window != MemoryWindow::kNone && memory_window != MemoryWindow::kBohman)
+    e.add(p + ".memory_window", "value " + std::to_string(static_cast<int>(memory_window)) +
+                                    " is not one of none | bohman");
   if (hull_elements != HullElements::kConstant && hull_elements != HullElements::kQuadraticBspline)
     e.add(p + ".hull_elements", "value " + std::to_string(static_cast<int>(hull_elements)) +
                                     " is not one of constant | quadratic_bspline");
@@ -300,8 +303,15 @@ void rankineMatrices(const OuterPanels& panels, Eigen::MatrixXd* lhs, Eigen::Mat
 }
 
 double uniformTailWeight(int k) {
+  if (k == 1) return 2.0 * std::log(2.0);  // ∫₀² hat(u − 1)/u du
   const double kd = k;
   return (kd + 1.0) * std::log1p(1.0 / kd) + (kd - 1.0) * std::log1p(-1.0 / kd);
+}
+
+double memoryWindowWeight(MemoryWindow window, int k, int memory_steps) {
+  if (window == MemoryWindow::kNone) return 1.0;
+  const double x = std::min(1.0, static_cast<double>(k) / (memory_steps + 1));
+  return (1.0 - x) * std::cos(kPi * x) + std::sin(kPi * x) / kPi;
 }
 
 UniformTailSum::UniformTailSum(int memory_steps) : k_(memory_steps) {
@@ -559,6 +569,7 @@ void OuterFlowModel::assemble() {
       block = bt.solve(Eigen::MatrixXd(block.transpose())).transpose();
     }
   }
+  applyMemoryWindow();
   // The hull block (constant: πI − D0, S0; B-splines: πB − D0, S0 B⁻¹), kept as
   // rankineLhs()/rankineSource(), and the interior rows of the extended system.
   Eigen::MatrixXd ih_lhs, ih_src, r_lhs, r_src;
@@ -572,6 +583,29 @@ void OuterFlowModel::assemble() {
   const Eigen::MatrixXd response = r_lhs.partialPivLu().solve(r_src * elements_.modes);
   added_mass_inf_ = -config_.density_kgpm3 * elements_.weighted_modes.transpose() *
                     response.topRows(n);
+}
+
+void OuterFlowModel::applyMemoryWindow() {
+  // W_k = U_k + w_k (W_k − U_k), k = 1 … K: U_k the uniform −4/t part that the tail continues
+  // beyond K (source columns −4 h_k × flux weight; the lid's columns α × −4 h_k L_l; none without
+  // the tail), so that the kernel the model keeps is U at every lag plus the windowed rest.
+  if (config_.memory_window == MemoryWindow::kNone) return;
+  const int n = unknownCount(), nz = systemSize(), K = memory_steps_;
+  for (int k = 1; k <= K; ++k) {
+    const double w = memoryWindowWeight(config_.memory_window, k, K);
+    const double h = config_.uniform_tail ? uniformTailWeight(k) : 0.0;
+    auto source = source_kernels_.middleCols(static_cast<Eigen::Index>(k) * n, n);
+    for (int c = 0; c < n; ++c) {
+      const double u = -4.0 * h * elements_.flux_weights(c);
+      source.col(c).array() = u + w * (source.col(c).array() - u);
+    }
+    auto dipole = dipole_kernels_.middleCols(static_cast<Eigen::Index>(k) * nz, nz);
+    dipole.leftCols(n) *= w;
+    for (int c = n; c < nz; ++c) {
+      const double u = -4.0 * h * lid_alpha_ * lid_.length_m(c - n);
+      dipole.col(c).array() = u + w * (dipole.col(c).array() - u);
+    }
+  }
 }
 
 OuterStepSystem OuterFlowModel::posedStepSystem(const OuterPanels& posed,

@@ -306,6 +306,9 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
   of.panel_clustering = p.getDouble("outer_flow.panel_clustering", of.panel_clustering);
   of.uniform_tail = p.getBool("outer_flow.uniform_tail", of.uniform_tail);
   of.fine_kernel_time_s = p.getDouble("outer_flow.fine_kernel_time", of.fine_kernel_time_s);
+  readChoice(p, "outer_flow.memory_window",
+             {{"bohman", MemoryWindow::kBohman}, {"none", MemoryWindow::kNone}},
+             &of.memory_window, errors);
   readChoice(p, "outer_flow.irregular_frequency_removal",
              {{"extended_lid", IrregularFrequencyRemoval::kExtendedLid},
               {"none", IrregularFrequencyRemoval::kNone}},

@@ -106,41 +106,51 @@ void VesselSimulation::build() {
 
 void VesselSimulation::checkOuterStability() {
   const OuterFlowConfig& c = sea_->outerModel().config();
-  // 20 memory lengths, 200 … 10000 steps: the growth seen on the default barge (e-folding ≈ 30 s
-  // at T_mem = 7.5 s) and the LNG section (T_mem = 75 s) shows within that (docs §10).
-  const double duration =
-      std::clamp(20.0 * c.memory_length_s, 200 * c.time_step_s, 10000 * c.time_step_s);
+  // Cut off: 20 memory lengths, 200 … 10000 steps: the growth seen on the default barge
+  // (e-folding ≈ 30 s at T_mem = 7.5 s) and the LNG section (T_mem = 75 s) shows within that
+  // (docs §10). With the Bohman window (passive, §4.1) the test is a confirmation over 10 memory
+  // lengths, 200 … 4000 steps: its default memory is 2.8× longer and every windowed case measured
+  // decayed (docs/stability_matrix.md).
+  const bool windowed = c.memory_window != MemoryWindow::kNone;
+  const double duration = std::clamp((windowed ? 10.0 : 20.0) * c.memory_length_s,
+                                     200 * c.time_step_s, (windowed ? 4000 : 10000) * c.time_step_s);
   stability_ = outerMemoryStability(sea_->sharedOuterModel(), duration);
   if (!stability_.grows()) return;
   const char* modes[3] = {"sway", "heave", "roll"};
-  std::string step_hint;
-  if (c.irregular_frequency_removal == IrregularFrequencyRemoval::kExtendedLid) {
-    // Measured (issue 14, docs/stability_matrix.md): with the lid, memories under 15–25
-    // sqrt(B_wp/g) grow on every hull, and at full scale coarse steps with long memories too.
-    const double r =
-        c.time_step_s * std::sqrt(c.gravity_mps2 / sea_->upright().waterplane_breadth_m);
-    const double m =
-        c.memory_length_s / std::sqrt(sea_->upright().waterplane_breadth_m / c.gravity_mps2);
-    char figures[96];
-    std::snprintf(figures, sizeof figures, "%.2g sqrt(B_wp/g) and a memory of %.3g sqrt(B_wp/g)",
-                  r, m);
-    step_hint = "; here the time step is " + std::string(figures) + " with " +
-                std::to_string(sea_->outerModel().elements().size()) +
-                " hull panels. With the extended lid, memories under 15-25 sqrt(B_wp/g) grow on "
-                "every hull measured, and on the 46 m LNG section also long memories at time "
-                "steps above 0.2 sqrt(B_wp/g); without the lid 25-60 sqrt(B_wp/g) decayed in "
-                "every case measured (docs/stability_matrix.md)";
-  }
+  const double sb = std::sqrt(sea_->upright().waterplane_breadth_m / c.gravity_mps2);
+  char figures[160];
+  std::snprintf(figures, sizeof figures,
+                "; here the time step is %.2g sqrt(B_wp/g) and a memory of %.3g sqrt(B_wp/g)",
+                c.time_step_s / sb, c.memory_length_s / sb);
+  const std::string growth = "its free response to an impulse grows by a factor " +
+                             formatValue(stability_.ratio) + " in " + modes[stability_.mode] +
+                             " over " + formatValue(stability_.duration_s) + " s";
   ConfigErrors e;
-  e.add("outer_flow.memory_length",
-        "value " + formatValue(c.memory_length_s) + " s makes the outer flow unstable on its own: "
-        "its free response to an impulse grows by a factor " + formatValue(stability_.ratio) +
-        " in " + modes[stability_.mode] + " over " + formatValue(stability_.duration_s) +
-        " s (a truncated memory is not passive, docs/outer_flow.md §10). Choose another "
-        "memory_length (10 s on the default barge, 50 s on the LNG section are stable; unset, "
-        "it is 25 sqrt(B_wp/g)), or irregular_frequency_removal: none; "
-        "outer_flow.stability_check: false skips this test" +
-        step_hint);
+  if (!windowed) {
+    // Measured (issue 14, docs/stability_matrix.md): cut off without a window, memories under
+    // 15-25 sqrt(B_wp/g) grow on every hull, with the lid at full scale long ones at coarse steps.
+    e.add("outer_flow.memory_length",
+          "value " + formatValue(c.memory_length_s) + " s makes the outer flow unstable on its "
+          "own: " + growth + " (docs/outer_flow.md §4.1, §10); outer_flow.stability_check: false "
+          "skips this test" + figures + ". Cut off without a window, memories under 15-25 "
+          "sqrt(B_wp/g) grow on every hull measured, and with the extended lid on the 46 m LNG "
+          "section also long memories at time steps above 0.2 sqrt(B_wp/g); "
+          "outer_flow.memory_window: bohman (the default) decayed in every case measured "
+          "(docs/stability_matrix.md)");
+  } else {
+    // Windowed, every memory of 5-60 sqrt(B_wp/g) decayed up to 0.3 sqrt(B_wp/g); with the lid
+    // steps of 0.5-0.6 sqrt(B_wp/g) and more grow whatever the memory (the lid's own step).
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%.3g", 0.3 * sb);
+    e.add("simulation.time_step",
+          "value " + formatValue(c.time_step_s) + " s makes the outer flow unstable on its own: " +
+          growth + figures + ". With the Bohman memory window every memory of 5-60 "
+          "sqrt(B_wp/g) decayed at steps up to 0.3 sqrt(B_wp/g) (" + std::string(limit) +
+          " s here) on every hull measured, and with the extended lid steps of 0.5 "
+          "sqrt(B_wp/g) and more grew whatever the memory (docs/stability_matrix.md): a "
+          "smaller time step, or outer_flow.irregular_frequency_removal: none; "
+          "outer_flow.stability_check: false skips this test");
+  }
   e.throwIfAny();
 }
 

@@ -60,11 +60,17 @@ namespace svs {
 /// to set up) the extended system grew at coarse time steps on small panels (§10: the 0.3 m box
 /// at Δt 0.05 s, 50 panels, ×1.5e3; 100 panels at 0.03 / 0.04 s, ×1.6e6 / ×2e12), with the
 /// product rule it decays up to 0.08 s. a and b do not depend on the choice (§5.5: 2e-5); the
-/// set-up costs 2.5–4× more (default scenario 0.5 → 1.8 s, LNG section 1.1 → 4.1 s).
+/// set-up costs 2.5–4× more (default scenario 0.5 → 1.8 s, LNG section 1.1 → 4.1 s). And the
+/// memory ends in the Bohman window (§4.1): cut off, memories under 15–25 √(B_wp/g) grew on
+/// every hull and long ones with the lid at full scale (docs/stability_matrix.md). Its longer
+/// default (70 √(B_wp/g)) is summed in single precision: half the memory traffic, on the default
+/// scenario 21 → 32× real time, forces within 1.2e-6 of the peak of the double sum (§7).
 inline OuterFlowConfig vesselOuterFlowDefaults() {
   OuterFlowConfig c;
   c.irregular_frequency_removal = IrregularFrequencyRemoval::kExtendedLid;
   c.fine_kernel_time_s = 1e5;
+  c.memory_window = MemoryWindow::kBohman;
+  c.memory_precision = MemoryPrecision::kSingle;
   return c;
 }
 
@@ -122,11 +128,11 @@ double uprightWettedLength(const HullSection& hull);
 constexpr int kDefaultHullPanels = 40;
 
 /// The default `outer_flow.memory_length` of a hull, in units of √(B_wp/g) (B_wp its upright
-/// waterplane breadth): 25, the middle of the range 20–30 that passes the growth test on the
-/// 0.3 m box, the 3 m barge and the 46 m LNG section at their Froude-scaled time steps (16 and 40
-/// refuse the LNG section; a fixed 20 s did too), and 0.1 % accurate with the uniform tail
-/// (docs/outer_flow.md §4, §10).
-constexpr double kDefaultMemoryLengthScale = 25.0;
+/// waterplane breadth): 70. With the Bohman window (the vessel default) the memory is passive at
+/// any length and its bias falls as T_mem⁻²: at 70 every a, b and |F| of the 3 m barge and the
+/// 46 m LNG section is within 0.81 % of the peak of its curve of an untruncated run (25: 5.2 %,
+/// 60: 1.1 %; docs/outer_flow.md §4.1).
+constexpr double kDefaultMemoryLengthScale = 70.0;
 
 /// The mean panels carried to the body-exact wetted surface at pose q (a building block of the
 /// body-exact instantaneous part and the `exact` memory mode, docs/outer_flow.md §8, §9): the same

@@ -129,6 +129,7 @@ class ExactOuterFlow {
     std::vector<double> qy, qz;   ///< nq + nl + 2 points [m]
     std::vector<double> cx, cy, cz;  ///< w n_y φ, w n_z φ (dipole), w b (source), per point
     std::vector<double> cl;          ///< w x' per lid Gauss point
+    double flux = 0.0;               ///< the net flux Q of the uniform tail (lid's α part included)
     double wl_phi[2] = {0.0, 0.0};   ///< σ V φ / g at the waterline points
     double wl_phit[2] = {0.0, 0.0};  ///< σ V φ_τ / g
     Eigen::Matrix2Xd points;         ///< collocation points [m]

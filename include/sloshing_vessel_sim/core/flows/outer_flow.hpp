@@ -62,6 +62,12 @@ enum class HullElements {
   kQuadraticBspline,  ///< `quadratic_bspline`: bspline_hull_rankine.hpp, per smooth segment
 };
 
+/// How the memory ends at T_mem (docs/outer_flow.md §4.1).
+enum class MemoryWindow {
+  kNone,    ///< `none`: the lag weights cut off after lag K (not passive: short memories grow)
+  kBohman,  ///< `bohman`: the part beyond the uniform tail tapered by the Bohman window
+};
+
 struct OuterFlowConfig {
   double time_step_s = 0.05;        ///< Δt [s], (0, 10]; the model's kernels are for this Δt
   double memory_length_s = 20.0;    ///< T_mem [s], [Δt, 1e5]: lags k Δt ≤ T_mem kept exactly
@@ -79,6 +85,12 @@ struct OuterFlowConfig {
   /// step; docs/outer_flow.md §4). Without it heave loses the slowly decaying net-source
   /// memory (the 1/t tail of F).
   bool uniform_tail = true;
+  /// The end of the memory: kBohman multiplies lag k's weights, less their uniform −4/t part
+  /// (which the tail carries on), by the Bohman window w(k/(K+1)), a positive-definite window
+  /// (Fourier transform ≥ 0): the damping the kept memory represents is the untruncated one
+  /// smoothed by a non-negative kernel, so the truncation adds no negative damping. Its bias is
+  /// −(π²/2)(t/T_mem)² on the kernel at lag t (docs/outer_flow.md §4.1).
+  MemoryWindow memory_window = MemoryWindow::kNone;
   /// Irregular-frequency treatment (`none` | `extended_lid`), docs/outer_flow.md §5.4.
   IrregularFrequencyRemoval irregular_frequency_removal = IrregularFrequencyRemoval::kNone;
   /// kExtendedLid: the lid covers the middle `lid_fraction` of the waterplane breadth B_w,
@@ -179,9 +191,13 @@ struct LagSample {
 /// (docs/outer_flow.md §10: sampled, they made the extended system grow at coarse time steps).
 std::vector<LagSample> lagSamples(const OuterFlowConfig& config, int k, bool product = false);
 
-/// ∫_{k−1}^{k+1} hat(u − k)/u du = (k+1) ln((k+1)/k) − (k−1) ln(k/(k−1)), k ≥ 2: the lag-k
+/// ∫_{k−1}^{k+1} hat(u − k)/u du = (k+1) ln((k+1)/k) − (k−1) ln(k/(k−1)) (2 ln 2 at k = 1): the lag-k
 /// weight of the spatially uniform −4/t part of F beyond T_mem (times −4 × the net flux).
 double uniformTailWeight(int k);
+
+/// The factor of lag k (1 ≤ k ≤ K) on the memory's lag weights less their uniform part:
+/// 1 for kNone, the Bohman window (1 − x) cos πx + sin(πx)/π at x = k/(K + 1) for kBohman.
+double memoryWindowWeight(MemoryWindow window, int k, int memory_steps);
 
 /// The uniform tail c_n = Σ_{m=1}^{n−K} w(n+1−m) Q_m (w = uniformTailWeight, n fluxes
 /// pushed) in O(J) per step and O(K + J) memory, where the direct sum costs O(n) and keeps every
@@ -356,6 +372,8 @@ class OuterFlowModel {
   /// Memory kernels, Rankine matrices, the mean step system and A∞.
   void assemble();
   void placeLid(const std::vector<Eigen::Vector2d>& contour_E);
+  /// config_.memory_window on the assembled lag weights (OuterFlowConfig::memory_window).
+  void applyMemoryWindow();
   /// Memory kernels for field points `p` (2 × P) against the hull panels (dipole and source)
   /// and the lid panels (dipole only), lag blocks of P × (N+M) and P × N.
   void memoryKernels(const Eigen::Matrix2Xd& p, Eigen::MatrixXd* dipole,
