@@ -156,7 +156,7 @@ body: {motion: free, mass: 900, hull: {type: box, breadth: 2.0, draught: 1.0, de
 outer_flow: {enabled: true, memory: exact, memory_length: 0.01, density: 0, max_panel_length: -1,
              irregular_frequency_removal: chief, lid_fraction: 1.5, memory_precision: half,
              instantaneous_surface: exactly, hull_elements: cubic, slow_position_period: -2,
-             second_order_loads: true}
+             second_order_loads: true, memory_window: hann}
 )");
   try {
     loadScenarioConfig(p);
@@ -170,6 +170,7 @@ outer_flow: {enabled: true, memory: exact, memory_length: 0.01, density: 0, max_
           "outer_flow.irregular_frequency_removal: value 'chief' is not one of extended_lid | none",
           "outer_flow.lid_fraction: value 1.5 is outside the allowed range (0, 1]",
           "outer_flow.memory_precision: value 'half' is not one of double | single",
+          "outer_flow.memory_window: value 'hann' is not one of bohman | none",
           "outer_flow.instantaneous_surface: value 'exactly' is not one of mean | body_exact",
           "outer_flow.hull_elements: value 'cubic' is not one of constant | quadratic_bspline",
           "outer_flow.slow_position_period: value -2 is outside the allowed range [0, 100000] s",
