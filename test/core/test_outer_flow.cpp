@@ -1029,7 +1029,8 @@ TEST(OuterFlowIrregularRemoval, TheBohmanWindowMakesTheShortMemoriesStable) {
   // cut-off memory grows (the lid at 1–3 s, the plain system at 3 s), and more: the spectral
   // radius of the free recurrence (second method: the companion matrix's eigenvalues) must be
   // below 1 for every memory length with the window, while at least four of the cut-off ones
-  // are above 1. Measured: cut off, ρ up to 1.13 (the lid at 1 s); windowed, all ≤ 0.99.
+  // are above 1. Measured: cut off, 6 of 11 above 1, up to 1.0175 (the lid at 1 s, Δt 0.1 s);
+  // windowed, at most 0.9798.
   struct Case {
     bool lid;
     double memory_s, dt;
