@@ -54,8 +54,11 @@ outer_flow:
   # memory_length: kept memory [s] ([time_step, 1e5]); unset: 70 sqrt(B_wp/g) (38.7 s here),
   # the 1/t tail beyond is exact and memory_window (bohman | none) tapers the rest passively
   # (docs/outer_flow.md §4.1)
-  max_panel_length: 0.1     # hull panels no longer than this [m] ((0, 1e3]); 42 panels here
-  panel_clustering: 0.5     # 0 uniform .. 1 cosine towards corners and waterline ([0, 1])
+  # max_panel_length: hull panels no longer than this [m] ((0, 1e3]); unset: the upright wetted
+  # contour over 40 (0.105 m here), within 1 % of a converged run (docs/outer_flow.md §10)
+  # hull_elements: quadratic_bspline | constant; unset: B-splines for a box without a bilge
+  # radius (as here), constant panels otherwise. panel_clustering: 0 uniform .. 1 cosine towards
+  # corners and waterline ([0, 1]); unset: 1 with B-splines, 0.5 with constant panels
   density: 1025.0           # sea water [kg/m^3] ([1, 20000])
   irregular_frequency_removal: extended_lid   # extended_lid | none (docs/outer_flow.md §5.4)
 

@@ -19,11 +19,10 @@ body:
 
 mooring: {sway_stiffness: 2.0e4, sway_damping: 5.0e4}
 coupling: {method: mode_decomposition}
-# memory_precision single: the memory sum (760 lags, the bandwidth-bound part of a step) in
-# single precision, +30 % speed; motions within 1e-6 of the double-precision run (docs/
-# coupled_vessel.md §4).
-outer_flow: {enabled: true, memory: mean_position, max_panel_length: 1.7,
-             density: 1025.0, memory_precision: single}
+# The outer flow's numerics are the hull-scaled defaults (`vessel_sim check` prints them): the
+# wetted contour over 40 constant panels (the hull has a bilge radius), memory 70 sqrt(B_wp/g)
+# in single precision (docs/outer_flow.md §10).
+outer_flow: {enabled: true, memory: mean_position, density: 1025.0}
 
 tanks:
   - name: port

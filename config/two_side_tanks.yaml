@@ -33,8 +33,7 @@ control:
   transfer:
     - {from: port, to: starboard, flow: 0.001, start: 10.0, stop: 15.367, ramp: 1.0}
 coupling: {method: mode_decomposition}
-outer_flow: {enabled: true, memory: mean_position, max_panel_length: 0.1,
-             density: 1025.0}
+outer_flow: {enabled: true, memory: mean_position, density: 1025.0}
 
 tanks:
   - name: port

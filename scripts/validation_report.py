@@ -230,8 +230,10 @@ def description(sc, path, km, cm, gm, outer):
         f"(GM = {gm:.3f} m), roll inertia {float(sc['body']['roll_inertia']):g} kg·m²/m about "
         f"G, sway mooring {km:g} N/m and {cm:g} N·s/m, no tank; Δt = "
         f"{float(sc['simulation']['time_step']):g} s, T_mem = {float(outer['memory_length']):.4g} s"
-        f" ({outer['memory_window']} window), {float(of['max_panel_length']):g} m panels, memory "
-        f"precision {outer['memory_precision']} (`{os.path.relpath(path)}`).")
+        f" ({outer['memory_window']} window), {outer['panels']} {outer['hull_elements']} "
+        f"panels of at most {float(of['max_panel_length']):g} m (clustering "
+        f"{float(outer['panel_clustering']):g}), memory precision {outer['memory_precision']} "
+        f"(`{os.path.relpath(path)}`).")
 
 
 HEADER = [

@@ -443,7 +443,13 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
          << "\", \"memory_precision\": \""
          << (h->outerModel().config().memory_precision == MemoryPrecision::kSingle ? "single"
                                                                                  : "double")
-         << "\", \"slow_position_period\": " << h->slowPosition().period()
+         << "\", \"hull_elements\": \""
+         << (h->outerModel().config().hull_elements == HullElements::kQuadraticBspline
+                 ? "quadratic_bspline"
+                 : "constant")
+         << "\", \"panel_clustering\": " << h->outerModel().config().panel_clustering
+         << ", \"panels\": " << h->outerModel().panels().size()
+         << ", \"slow_position_period\": " << h->slowPosition().period()
          << ", \"slow_position_final\": " << h->slowPosition().position()
          << ", \"second_order_loads\": " << (h->secondOrderLoadsOn() ? "true" : "false") << "},\n";
     if (st.duration_s > 0)

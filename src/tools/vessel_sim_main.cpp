@@ -173,8 +173,15 @@ int main(int argc, char** argv) {
         std::cout << " (outer flow: free response decays, ratio " << sim.outerStability().ratio
                   << " over " << sim.outerStability().duration_s << " s)";
       if (const svs::HullHydrodynamics* h = sim.hull()) {
-        std::cout << "\n  outer_flow.max_panel_length: " << h->outerModel().config().max_panel_length_m
-                  << " m (" << h->outerModel().elements().size() << " hull panels)";
+        const svs::OuterFlowConfig& of = h->outerModel().config();
+        std::cout << "\n  outer_flow.max_panel_length: " << of.max_panel_length_m << " m ("
+                  << h->outerModel().panels().size() << " hull panels)";
+        std::cout << "\n  outer_flow.hull_elements: "
+                  << (of.hull_elements == svs::HullElements::kQuadraticBspline
+                          ? "quadratic_bspline (" + std::to_string(h->outerModel().unknownCount()) +
+                                " unknowns)"
+                          : std::string("constant"))
+                  << ", panel_clustering " << of.panel_clustering;
         std::cout << "\n  outer_flow.memory_length: " << h->outerModel().config().memory_length_s
                   << " s (" << h->outerModel().memorySteps() << " lags, "
                   << h->outerModel().config().memory_length_s /
@@ -184,8 +191,9 @@ int main(int argc, char** argv) {
         const int lid_panels = h->outerModel().systemSize() - h->outerModel().unknownCount();
         std::cout << "\n  outer_flow.irregular_frequency_removal: "
                   << (lid_panels > 0 ? "extended_lid (" + std::to_string(lid_panels) +
-                                           " lid panels; steps up to 0.3 sqrt(B_wp/g) measured "
-                                           "stable, 0.5 and more grow)"
+                                           " lid panels; steps up to 0.2 sqrt(B_wp/g) measured "
+                                           "stable at memories to 100 sqrt(B_wp/g), 0.5 and "
+                                           "more grow)"
                                      : std::string("none"));
         std::cout << "\n  outer_flow.memory_window: "
                   << (h->outerModel().config().memory_window == svs::MemoryWindow::kBohman

@@ -174,11 +174,13 @@ TEST(BsplineHullRankine, BoxAddedMassConvergesFasterThanConstantPanels) {
 }
 
 TEST(BsplineHullRankine, TimeDomainRadiationConvergesFasterThanConstantPanels) {
-  // outer_flow.hull_elements: quadratic_bspline in the time-domain model: forced heave and sway
-  // of the box B/T = 2 at ω²B/2g = 0.49 (Δt = 0.05 s, 10 s of memory, cosine clustering, no
-  // lid). Reference: the B-spline model on 80 panels; the constant panels extrapolated from 40
-  // and 80 panels (Richardson with their observed order) are the second method.
-  const double w = 2.19, rho_bt = kRho * 2.0;
+  // outer_flow.hull_elements: quadratic_bspline in the time-domain model: forced heave, sway
+  // and roll of the box B/T = 2 at ω²B/2g = 0.49 (Δt = 0.05 s, 10 s of memory, cosine
+  // clustering, no lid). Reference: the B-spline model on 80 panels; the constant panels
+  // extrapolated from 40 and 80 panels (Richardson with their observed order) are the second
+  // method. Roll (about the waterline centre, normalised by ρBT·B²) is where the corners matter
+  // most: the reason the vessel default on sharp boxes is B-splines (docs/outer_flow.md §10).
+  const double w = 2.19, rho_bt = kRho * 2.0, rho_btb2 = rho_bt * 4.0;
   auto coefficients = [&](int n, HullElements el) {
     OuterFlowConfig c;
     c.time_step_s = 0.05;
@@ -189,28 +191,39 @@ TEST(BsplineHullRankine, TimeDomainRadiationConvergesFasterThanConstantPanels) {
     c.density_kgpm3 = kRho;
     c.hull_elements = el;
     const auto m = std::make_shared<const OuterFlowModel>(c, box());
-    const std::complex<double> zh = radiationImpedance(m, 1, w)[1], zs = radiationImpedance(m, 0, w)[0];
-    return Eigen::Vector4d(zh.real() / (w * w * rho_bt), -zh.imag() / (w * rho_bt * w),
-                           zs.real() / (w * w * rho_bt), -zs.imag() / (w * rho_bt * w));
+    const std::complex<double> zh = radiationImpedance(m, 1, w)[1], zs = radiationImpedance(m, 0, w)[0],
+                               zr = radiationImpedance(m, 2, w)[2];
+    Eigen::Matrix<double, 6, 1> v;
+    v << zh.real() / (w * w * rho_bt), -zh.imag() / (w * rho_bt * w), zs.real() / (w * w * rho_bt),
+        -zs.imag() / (w * rho_bt * w), zr.real() / (w * w * rho_btb2), -zr.imag() / (w * rho_btb2 * w);
+    return v;
   };
-  const Eigen::Vector4d b20 = coefficients(20, HullElements::kQuadraticBspline),
+  const Eigen::Matrix<double, 6, 1> b20 = coefficients(20, HullElements::kQuadraticBspline),
                         b40 = coefficients(40, HullElements::kQuadraticBspline),
                         b80 = coefficients(80, HullElements::kQuadraticBspline),
                         c20 = coefficients(20, HullElements::kConstant),
                         c40 = coefficients(40, HullElements::kConstant),
                         c80 = coefficients(80, HullElements::kConstant);
-  const char* names[4] = {"a33", "b33", "a22", "b22"};
-  for (int k = 0; k < 4; ++k) {
+  const char* names[6] = {"a33", "b33", "a22", "b22", "a44", "b44"};
+  for (int k = 0; k < 6; ++k) {
     const double p_c = std::log2((c20[k] - c40[k]) / (c40[k] - c80[k]));
     const double c_inf = c80[k] - (c40[k] - c80[k]) / (std::pow(2.0, p_c) - 1.0);
     const double p_b = std::log2((b20[k] - b40[k]) / (b40[k] - b80[k]));
-    std::printf("[ MEASURED ] %s/(rho B T [w]): B-spline 20/40/80 panels %.6f %.6f %.6f (order "
+    std::printf("[ MEASURED ] %s/(rho B T [B^2] [w]): B-spline 20/40/80 panels %.6f %.6f %.6f (order "
                 "%.2f); constant %.6f %.6f %.6f (order %.2f, extrapolated %.6f); errors at 20 "
                 "panels: B-spline %+.3f%%, constant %+.3f%%\n",
                 names[k], b20[k], b40[k], b80[k], p_b, c20[k], c40[k], c80[k], p_c, c_inf,
                 100 * (b20[k] / b80[k] - 1), 100 * (c20[k] / b80[k] - 1));
-    EXPECT_NEAR(b80[k] / c_inf, 1.0, 5e-4) << names[k];    // two methods, one limit
-    EXPECT_NEAR(b20[k] / b80[k], 1.0, 2.5e-3) << names[k];  // 20 B-spline panels: < 0.25 %
+    if (k < 4) {
+      EXPECT_NEAR(b80[k] / c_inf, 1.0, 5e-4) << names[k];    // two methods, one limit
+      EXPECT_NEAR(b20[k] / b80[k], 1.0, 2.5e-3) << names[k];  // 20 B-spline panels: < 0.25 %
+    } else {
+      // Roll converges more slowly for both (measured: constant order ≈ 1.5–1.8, so their
+      // extrapolation carries ~0.1 % of uncertainty; B-spline 20 panels +0.4–0.5 %): the two
+      // limits agree to 0.1–0.18 %, and at the default 40 spans B-splines are within 0.08 %.
+      EXPECT_NEAR(b80[k] / c_inf, 1.0, 2e-3) << names[k];
+      EXPECT_NEAR(b40[k] / b80[k], 1.0, 2e-3) << names[k];
+    }
     EXPECT_GT(std::abs(c20[k] / b80[k] - 1), 4.0 * std::abs(b20[k] / b80[k] - 1)) << names[k];
   }
 }

@@ -125,6 +125,39 @@ TEST(ScenarioYaml, TheMemoryLengthDefaultsToTheHullsScaleAndPassesTheGrowthTest)
   EXPECT_DOUBLE_EQ(loadScenarioConfig(kept).vessel.sea.outer.memory_length_s, 7.0);
 }
 
+TEST(ScenarioYaml, TheHullElementsDefaultToBsplinesOnSharpBoxesAndToConstantPanelsOtherwise) {
+  // docs/outer_flow.md §10: quadratic B-splines on cosine-clustered spans for a box with sharp
+  // corners; constant panels (clustering 0.5) with any bilge radius, where straight B-spline spans
+  // are worse, and with the second-order loads, which use panel values of phi_S (an explicit
+  // quadratic_bspline is then refused naming both keys). Given values are kept.
+  const auto load = [](const std::string& bilge, const std::string& outer) {
+    auto p = YamlParamSource::fromString(
+        "simulation: {duration: 1.0, time_step: 0.05}\noutput: {interval: 0.05}\n"
+        "body: {motion: free, mass: 1845.0, cog: [0.0, -0.18], roll_inertia: 1660.5, "
+        "hull: {type: box, breadth: 3.0, draught: 0.6, depth: 1.2" + bilge + "}}\n"
+        "outer_flow: {enabled: true" + outer + "}\n");
+    return loadScenarioConfig(p).vessel.sea.outer;
+  };
+  EXPECT_EQ(load("", "").hull_elements, HullElements::kQuadraticBspline);
+  EXPECT_DOUBLE_EQ(load("", "").panel_clustering, 1.0);
+  EXPECT_EQ(load(", bilge_radius: 0.05", "").hull_elements, HullElements::kConstant);
+  EXPECT_DOUBLE_EQ(load(", bilge_radius: 0.05", "").panel_clustering, 0.5);
+  EXPECT_EQ(load("", ", second_order_loads: true").hull_elements, HullElements::kConstant);
+  EXPECT_EQ(load("", ", hull_elements: constant").hull_elements, HullElements::kConstant);
+  EXPECT_DOUBLE_EQ(load("", ", hull_elements: constant").panel_clustering, 0.5);
+  EXPECT_DOUBLE_EQ(load("", ", panel_clustering: 0.3").panel_clustering, 0.3);
+  EXPECT_EQ(load(", bilge_radius: 0.05", ", hull_elements: quadratic_bspline").hull_elements,
+            HullElements::kQuadraticBspline);
+  try {
+    load("", ", second_order_loads: true, hull_elements: quadratic_bspline");
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("outer_flow.second_order_loads"), std::string::npos) << what;
+    EXPECT_NE(what.find("hull_elements: constant"), std::string::npos) << what;
+  }
+}
+
 TEST(ScenarioYaml, TheIssuesSmallBoxAtACoarseStepPassesTheGrowthTestWithTheLid) {
   // Issue 14: the 0.3 m box at Δt 0.05 s with the defaults (lid, 40 panels) was refused for every
   // memory length (×19 to ×2.7e7). The cause was the sampled lag weights aliasing the lid's

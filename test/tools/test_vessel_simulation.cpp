@@ -107,7 +107,7 @@ TEST(VesselSimulation, AnUnstableOuterFlowMemoryIsRefusedAtConstruction) {
     EXPECT_NE(what.find("simulation.time_step: value 0.35 s makes the outer flow unstable"),
               std::string::npos)
         << what;
-    EXPECT_NE(what.find("steps up to 0.3 sqrt(B_wp/g) (0.166 s here)"), std::string::npos) << what;
+    EXPECT_NE(what.find("steps up to 0.2 sqrt(B_wp/g) (0.111 s here)"), std::string::npos) << what;
   }
   // Switched off, the same scenario is built (and its memory is then the user's choice).
   const VesselSimulation unchecked(

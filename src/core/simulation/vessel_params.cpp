@@ -332,8 +332,15 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
   s.sea.second_order_loads = p.getBool("outer_flow.second_order_loads", false);
   const bool has_hull = p.has("body.hull.type");
   if (has_hull) s.sea.hull = loadHull(p, errors);
+  // Unset, the elements follow the hull's shape and the second-order loads, the clustering the
+  // elements (defaultHullElements, defaultPanelClustering; docs/outer_flow.md §10). A
+  // quadratic_bspline given with the second-order loads is refused by validateSecondOrderLoads.
+  if (!p.has("outer_flow.hull_elements"))
+    of.hull_elements = defaultHullElements(s.sea.hull, s.sea.second_order_loads);
+  if (!p.has("outer_flow.panel_clustering"))
+    of.panel_clustering = defaultPanelClustering(of.hull_elements);
   // Without a panel length, the hull's own scale: its upright wetted contour over 40 panels;
-  // likewise the memory: 25 √(B_wp/g) (kDefaultMemoryLengthScale). A hull that cannot be built,
+  // likewise the memory: 70 √(B_wp/g) (kDefaultMemoryLengthScale). A hull that cannot be built,
   // or does not cut the waterline twice upright, keeps the fixed defaults; its own error is
   // reported below.
   const bool panel_default = !p.has("outer_flow.max_panel_length");

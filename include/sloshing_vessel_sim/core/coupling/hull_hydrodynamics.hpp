@@ -65,6 +65,8 @@ namespace svs {
 /// every hull and long ones with the lid at full scale (docs/stability_matrix.md). Its longer
 /// default (70 √(B_wp/g)) is summed in single precision: half the memory traffic, on the default
 /// scenario 21 → 32× real time, forces within 1.2e-6 of the peak of the double sum (§7).
+/// The hull elements stay constant panels here; the scenario loader picks them by the hull's
+/// shape (defaultHullElements()).
 inline OuterFlowConfig vesselOuterFlowDefaults() {
   OuterFlowConfig c;
   c.irregular_frequency_removal = IrregularFrequencyRemoval::kExtendedLid;
@@ -123,9 +125,30 @@ std::vector<Eigen::Vector2d> meanContour(const HullSection& hull, const OuterFlo
 /// @throws ConfigError as meanContour.
 double uprightWettedLength(const HullSection& hull);
 
-/// The default `outer_flow.max_panel_length` of a hull: its upright wetted contour over 40, the
-/// panel count that gives added mass and damping to about 1 % (docs/outer_flow.md §7).
+/// The default `outer_flow.max_panel_length` of a hull: its upright wetted contour over 40. With
+/// the default elements (defaultHullElements) that gives added mass, damping and excitation
+/// within 1 % of the peak of a converged run on the 0.3 m and 3 m boxes; on the 46 m LNG section
+/// sway and heave are within 1 %, roll within ~3 % (docs/outer_flow.md §10).
 constexpr int kDefaultHullPanels = 40;
+
+/// The default `outer_flow.hull_elements` of a hull in a scenario (docs/outer_flow.md §10):
+/// quadratic B-splines for a box with sharp corners, where 40 cosine-clustered spans give every
+/// a, b and |F| within 0.8 % of the peak of a converged run and 40 constant panels miss roll by
+/// up to 4.7 % (the corner singularity); constant panels for a hull with curved parts (a bilge
+/// radius, offsets), where the B-splines' straight spans are worse (the 46 m LNG section: roll
+/// damping +5.9 %, §9b's semicircle); constant too when the second-order loads are on (they use
+/// panel values of φ_S).
+inline HullElements defaultHullElements(const HullConfig& hull, bool second_order_loads) {
+  return hull.type == HullType::kBox && hull.bilge_radius_m == 0.0 && !second_order_loads
+             ? HullElements::kQuadraticBspline
+             : HullElements::kConstant;
+}
+
+/// The default `outer_flow.panel_clustering` for the elements: 1 (cosine) for the B-splines,
+/// which converge at ≈ h^2.6 with it and ≈ h^1.5 at 0.5 (§9b); 0.5 for constant panels.
+inline double defaultPanelClustering(HullElements elements) {
+  return elements == HullElements::kQuadraticBspline ? 1.0 : 0.5;
+}
 
 /// The default `outer_flow.memory_length` of a hull, in units of √(B_wp/g) (B_wp its upright
 /// waterplane breadth): 70. With the Bohman window (the vessel default) the memory is passive at
