@@ -191,9 +191,10 @@ int main(int argc, char** argv) {
         const int lid_panels = h->outerModel().systemSize() - h->outerModel().unknownCount();
         std::cout << "\n  outer_flow.irregular_frequency_removal: "
                   << (lid_panels > 0 ? "extended_lid (" + std::to_string(lid_panels) +
-                                           " lid panels; steps up to 0.2 sqrt(B_wp/g) measured "
-                                           "stable at memories to 100 sqrt(B_wp/g), 0.5 and "
-                                           "more grow)"
+                                           " lid panels; steps up to " +
+                                           svs::formatValue(svs::kMeasuredStableTimeStepScale) +
+                                           " sqrt(B_wp/g) measured stable at memories to 100 "
+                                           "sqrt(B_wp/g), 0.5 and more grow)"
                                      : std::string("none"));
         std::cout << "\n  outer_flow.memory_window: "
                   << (h->outerModel().config().memory_window == svs::MemoryWindow::kBohman

@@ -143,11 +143,12 @@ void VesselSimulation::checkOuterStability() {
     // long memories can grow (the 46 m section from 80 sqrt(B_wp/g) at 0.3 with constant panels,
     // from 70 with B-splines), and at 0.5-0.6 and more every memory does (the lid's own step).
     char limit[32];
-    std::snprintf(limit, sizeof limit, "%.3g", 0.2 * sb);
+    std::snprintf(limit, sizeof limit, "%.3g", kMeasuredStableTimeStepScale * sb);
     e.add("simulation.time_step",
           "value " + formatValue(c.time_step_s) + " s makes the outer flow unstable on its own: " +
           growth + figures + ". With the Bohman memory window every memory of 5-100 "
-          "sqrt(B_wp/g) decayed at steps up to 0.2 sqrt(B_wp/g) (" + std::string(limit) +
+          "sqrt(B_wp/g) decayed at steps up to " + formatValue(kMeasuredStableTimeStepScale) +
+          " sqrt(B_wp/g) (" + std::string(limit) +
           " s here) on every hull measured; with the extended lid, long memories grew at 0.25-0.3 "
           "sqrt(B_wp/g) (the 46 m section, the 0.3 m box) and every memory at 0.5 sqrt(B_wp/g) "
           "and more "

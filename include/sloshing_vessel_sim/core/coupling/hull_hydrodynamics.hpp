@@ -150,6 +150,11 @@ inline double defaultPanelClustering(HullElements elements) {
   return elements == HullElements::kQuadraticBspline ? 1.0 : 0.5;
 }
 
+/// The time step, in units of √(B_wp/g), up to which every windowed memory of 5–100 √(B_wp/g)
+/// measured decayed with the extended lid on the three hull sizes (docs/stability_matrix.md):
+/// 0.2. What the start-up refusal and `vessel_sim check` name as the step known to work.
+constexpr double kMeasuredStableTimeStepScale = 0.2;
+
 /// The default `outer_flow.memory_length` of a hull, in units of √(B_wp/g) (B_wp its upright
 /// waterplane breadth): 70. With the Bohman window (the vessel default) the memory is passive at
 /// any length and its bias falls as T_mem⁻²: at 70 every a, b and |F| of the 3 m barge and the
