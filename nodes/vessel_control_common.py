@@ -11,8 +11,8 @@
   jump of the simulator's ~reset and its ~pause, with the ~enable service (std_srvs/SetBool)
   and a start time.
 
-Sign conventions are the simulator's (docs/notation.md): earth/body y to starboard, z up,
-positive roll α turns +y towards +z (starboard up), M_x positive in the same sense.
+Sign conventions are the simulator's (docs/notation.md): earth/body y to port (base_link,
+REP-103), z up, positive roll α turns +y towards +z (port side up), M_x positive in the same sense.
 """
 import collections
 import math

@@ -256,7 +256,7 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
         csv << "," << en << "," << ep;
         for (double y : tanks[static_cast<std::size_t>(k)].probes_y_m)
           csv << "," << vessel.tank(k).elevationAt(s, y);
-        // Monitored every output row (method.md §3): volume, energy, node quality.
+        // Monitored every output row (docs/method.md §3): volume, energy, node quality.
         if (diagnostics.empty()) {
           csv << "," << nan << "," << nan << "," << nan;
         } else {

@@ -240,7 +240,8 @@ TEST(CoupledSimulation, IsitimfbAgreesWithModeDecompositionForALightBody) {
 TEST(CoupledSimulation, SteadyHeelIncludesTheTankFreeSurfaceEffect) {
   // A floating box (B = 4 m, T = 1 m) with the reference tank inside, nonlinear hydrostatics on
   // the instantaneous wetted surface, a steady heeling moment ramped in, damped to rest.
-  // Independent prediction (method.md §8, small angle): M0 = [ρg∇(z_B + BM) − m_s g z_G − K] α,
+  // Independent prediction (docs/method.md §8, small angle):
+  // M0 = [ρg∇(z_B + BM) − m_s g z_G − K] α,
   // K = ρ_l g [l³/12 + l h (z_c + h/2)] the liquid's quasi-static moment (its l³/12 part is the
   // free-surface GM reduction ρ_l l³/(12ρ∇)).
   const double rho = 1025.0, B = 4.0, T = 1.0, l = 1.73, h = 0.6, zc = -0.8, zg = -0.3;

@@ -410,7 +410,8 @@ TEST(LinearSloshing, PorousDampingMatchesDissipationQuadrature) {
       EXPECT_NEAR(e / standingWaveEnergy(0.01, l, 1000.0, kG), 1.0, 1e-10);
     }
   }
-  // method.md's formula (no subtraction term) is exact for odd modes under kWholeBoundary.
+  // The formula (5.3) of docs/method.md §5 (no subtraction term) is exact for odd modes under
+  // kWholeBoundary.
   const double k1 = kPi / l, w1 = naturalFrequency(1, l, h, kG);
   EXPECT_NEAR(porousWallDampingRatio(1, l, h, mu),
               kG * mu * (h + std::sinh(2 * k1 * h) / (2 * k1) + l / 2) /

@@ -1,6 +1,6 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
-/// The 2-D deep-water transient (impulsive-source) free-surface Green function, method.md §4.
+/// The 2-D deep-water transient (impulsive-source) free-surface Green function, docs/method.md §4.
 ///
 /// For an impulsive source at Q = (ξ, η), η ≤ 0, fired at time τ, and a field point
 /// P = (y, z), z ≤ 0 (z up, still water level z = 0):

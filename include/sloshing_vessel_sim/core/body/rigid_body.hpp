@@ -1,6 +1,6 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
-/// Rigid-body equations of motion of the section, written at the body origin o (method.md §7).
+/// Rigid-body equations of motion of the section, written at the body origin o (docs/method.md §7).
 ///
 /// With ρ_G = R(α) r_G the earth-frame offset of the centre of gravity from o, the CoG
 /// acceleration is a_G = ö + α̈ J ρ_G − α̇² ρ_G (J the 90° rotation), and Newton–Euler gives,

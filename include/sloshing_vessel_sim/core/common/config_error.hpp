@@ -5,7 +5,7 @@
 /// Every configuration struct in the core has a `validate(ConfigErrors&)` that appends one
 /// message per bad field, naming the field (dotted scenario key), the value and the allowed
 /// range. Callers collect all errors first and then throw once, so a user sees every mistake
-/// in one run (conventions.md: "every error listed at once").
+/// in one run (project rule: a bad configuration is refused with every bad field reported at once).
 #pragma once
 
 #include <stdexcept>

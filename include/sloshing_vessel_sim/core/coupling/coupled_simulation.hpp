@@ -1,6 +1,6 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
-/// The body, its tanks and the outer flow advanced together (method.md §7): one RK4 step
+/// The body, its tanks and the outer flow advanced together (docs/method.md §7): one RK4 step
 /// integrates the body state (q, v) and every tank's free surface; at every stage the body
 /// acceleration is found either by ISITIMFB (iterate: guess a, solve each tank's Φ_t problem and
 /// the outer flow's φ_t problem with it, integrate the pressures, solve the equations of motion

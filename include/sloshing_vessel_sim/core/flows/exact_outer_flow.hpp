@@ -1,6 +1,6 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
-/// Time-domain radiation of a 2-D section in deep water, `exact` memory mode (method.md §4;
+/// Time-domain radiation of a 2-D section in deep water, `exact` memory mode (docs/method.md §4;
 /// derivation and measurements in docs/outer_flow.md §8): the body-exact wetted surface S(t)
 /// at every step and the memory integral over the PAST wetted surfaces S(τ), with the
 /// waterline term of the moving intersection with z = 0.

@@ -1,7 +1,7 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
 /// Analytic / classical reference solutions for 2-D sloshing in a rectangular tank: the
-/// references the fully nonlinear BEM tank solver is checked against (method.md §8). Nothing
+/// references the fully nonlinear BEM tank solver is checked against (docs/method.md §8). Nothing
 /// here uses the BEM code. Derivations and conventions: docs/linear_sloshing.md.
 ///
 /// Conventions (docs/linear_sloshing.md §1):
@@ -61,12 +61,12 @@ double tadjbakhshKellerFrequencyRatio(double k_rad_m, double amplitude_m, double
 double tadjbakhshKellerCriticalDepthRatio();
 
 // ---------------------------------------------------------------------------------------------
-// 5. Porous-wall dissipation (method.md §5)
+// 5. Porous-wall dissipation (docs/method.md §5)
 // ---------------------------------------------------------------------------------------------
 
 /// How the wall average p̄_d in ∂Φ/∂n = V_e·n + (μ/ρ_l)(p_d − p̄_d) is taken.
 enum class PorousMeanSubtraction {
-  kWholeBoundary,  ///< one average over both side walls and the bottom (method.md reading)
+  kWholeBoundary,  ///< one average over both side walls and the bottom (docs/method.md §5 reading)
   kPerWall,        ///< a separate average over each of the three wall segments
   kNone,           ///< no subtraction (does NOT conserve volume for even modes)
 };

@@ -1,6 +1,6 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
-/// The tank under prescribed body motion (method.md §7): the driver of tank-only scenarios,
+/// The tank under prescribed body motion (docs/method.md §7): the driver of tank-only scenarios,
 /// forced-sloshing checks and the OpenFOAM comparison.
 #pragma once
 
@@ -10,8 +10,8 @@
 
 namespace svs {
 
-/// Steps a tank under prescribed body motion with classical RK4 (method.md §7), with regridding
-/// every `numerics.regrid_interval` steps and constraint repair after every step.
+/// Steps a tank under prescribed body motion with classical RK4 (docs/method.md §7), with
+/// regridding every `numerics.regrid_interval` steps and constraint repair after every step.
 class PrescribedTankSimulation {
  public:
   PrescribedTankSimulation(const TankConfig& config, double gravity_m_s2,

@@ -22,8 +22,8 @@ struct ChamferConfig {
 
 enum class DissipationMode {
   kNone,          ///< inviscid walls
-  kMu,            ///< porous-wall coefficient μ given [s/m] (method.md §5)
-  /// Target first-mode damping ratio ζ₁: μ from the rectangular-tank formula (method.md §5),
+  kMu,            ///< porous-wall coefficient μ given [s/m] (docs/method.md §5)
+  /// Target first-mode damping ratio ζ₁: μ from the rectangular-tank formula (docs/method.md §5),
   /// or, for a chamfered tank, calibrated by a short free-decay run at construction.
   kDampingRatio,
 };

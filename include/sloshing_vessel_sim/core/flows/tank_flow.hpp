@@ -1,6 +1,6 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
-/// Fully nonlinear potential-flow sloshing in a moving tank (method.md §3, §5;
+/// Fully nonlinear potential-flow sloshing in a moving tank (docs/method.md §3, §5;
 /// docs/tank_flow.md for every equation referenced as (T·)).
 ///
 /// Each call to evaluate() is one boundary-element stage: the liquid boundary is rebuilt from
@@ -75,7 +75,7 @@ struct TankLoads {
   Eigen::Vector3d at(const Eigen::Vector3d& a) const { return f0 + df_da * a; }
 };
 
-/// Monitored every step (method.md §3).
+/// Monitored every step (docs/method.md §3).
 struct TankDiagnostics {
   double volume_m2 = 0;             ///< liquid area [m²/m... per unit length: m²]
   double volume_error = 0;          ///< (volume − initial) / initial [-]

@@ -1,7 +1,7 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
 /// Nonlinear hydrostatic and Froude–Krylov loads: pressure integrated over the body-exact
-/// wetted surface at the instantaneous pose (method.md §4), and the upright section's
+/// wetted surface at the instantaneous pose (docs/method.md §4), and the upright section's
 /// hydrostatic particulars (docs/hydrostatics.md §3–4).
 ///
 /// A load is a generalised force in the order of q = (y_o, z_o, α):

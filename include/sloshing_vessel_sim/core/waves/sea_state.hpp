@@ -2,7 +2,7 @@
 /// @file
 /// Sea-state configuration and its synthesis into linear (Airy, deep-water) components.
 ///
-/// Conventions (docs/notation.md, method.md §2, §6): earth frame E, y horizontal, z up,
+/// Conventions (docs/notation.md, docs/method.md §2, §6): earth frame E, y horizontal, z up,
 /// calm surface z = 0. A component i has amplitude a_i, angular frequency ω_i, wavenumber
 /// k_i = ω_i²/g (deep water), phase θ_i and propagates towards `direction`·y:
 ///   η_i = a_i cos(ω_i t − d k_i y + θ_i).
