@@ -56,9 +56,10 @@ outer_flow:
   # (docs/outer_flow.md §4.1)
   # max_panel_length: hull panels no longer than this [m] ((0, 1e3]); unset: the upright wetted
   # contour over 40 (0.105 m here), within 1 % of a converged run (docs/outer_flow.md §10)
-  # hull_elements: quadratic_bspline | constant; unset: B-splines for a box without a bilge
-  # radius (as here), constant panels otherwise. panel_clustering: 0 uniform .. 1 cosine towards
-  # corners and waterline ([0, 1]); unset: 1 with B-splines, 0.5 with constant panels
+  # hull_elements: quadratic_bspline | constant; unset: B-splines (constant panels with
+  # second_order_loads). panel_clustering: 0 uniform .. 1 cosine towards corners and waterline
+  # ([0, 1]); unset: 1 with B-splines, 0.5 with constant panels. max_panel_turn: the largest
+  # turning of a curved contour across one panel [rad] ([0, 0.3]; unset 0.175)
   density: 1025.0           # sea water [kg/m^3] ([1, 20000])
   irregular_frequency_removal: extended_lid   # extended_lid | none (docs/outer_flow.md §5.4)
 

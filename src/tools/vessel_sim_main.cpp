@@ -175,7 +175,8 @@ int main(int argc, char** argv) {
       if (const svs::HullHydrodynamics* h = sim.hull()) {
         const svs::OuterFlowConfig& of = h->outerModel().config();
         std::cout << "\n  outer_flow.max_panel_length: " << of.max_panel_length_m << " m ("
-                  << h->outerModel().panels().size() << " hull panels)";
+                  << h->outerModel().panels().size() << " hull panels), max_panel_turn "
+                  << of.max_panel_turn_rad << " rad";
         std::cout << "\n  outer_flow.hull_elements: "
                   << (of.hull_elements == svs::HullElements::kQuadraticBspline
                           ? "quadratic_bspline (" + std::to_string(h->outerModel().unknownCount()) +
@@ -191,10 +192,10 @@ int main(int argc, char** argv) {
         const int lid_panels = h->outerModel().systemSize() - h->outerModel().unknownCount();
         std::cout << "\n  outer_flow.irregular_frequency_removal: "
                   << (lid_panels > 0 ? "extended_lid (" + std::to_string(lid_panels) +
-                                           " lid panels; steps up to " +
-                                           svs::formatValue(svs::kMeasuredStableTimeStepScale) +
-                                           " sqrt(B_wp/g) measured stable at memories to 100 "
-                                           "sqrt(B_wp/g), 0.5 and more grow)"
+                                           " lid panels; every step up to the allowed " +
+                                           svs::formatValue(svs::kMaxOuterTimeStepScale) +
+                                           " sqrt(B_wp/g) measured stable at memories of "
+                                           "10-200 sqrt(B_wp/g))"
                                      : std::string("none"));
         std::cout << "\n  outer_flow.memory_window: "
                   << (h->outerModel().config().memory_window == svs::MemoryWindow::kBohman

@@ -2,8 +2,9 @@
 // Quadratic B-spline Rankine problem on the hull (docs/outer_flow.md §10): the exact span
 // moments against the constant-panel integrals (partition of unity) and dense quadrature, and the
 // convergence of the box's A∞ against the constant panels.
-#include "sloshing_vessel_sim/core/flows/bspline_hull_rankine.hpp"
+#include "sloshing_vessel_sim/core/coupling/hull_hydrodynamics.hpp"
 #include "sloshing_vessel_sim/core/coupling/hydrodynamic_coefficients.hpp"
+#include "sloshing_vessel_sim/core/flows/bspline_hull_rankine.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,6 +20,7 @@ namespace svs {
 namespace {
 
 constexpr double kRho = 1025.0;
+constexpr double kPi = 3.14159265358979323846;
 
 std::vector<Eigen::Vector2d> box() { return {{1.0, 0.0}, {1.0, -1.0}, {-1.0, -1.0}, {-1.0, 0.0}}; }
 
@@ -171,6 +173,44 @@ TEST(BsplineHullRankine, BoxAddedMassConvergesFasterThanConstantPanels) {
     // Symmetric section: no sway–heave coupling.
     EXPECT_LT(std::abs(ab(0, 1)), 1e-9 * ab(1, 1));
   }
+}
+
+TEST(BsplineHullRankine, ATurningLimitKeepsACurvedHullOneSegment) {
+  // A semicircle of radius 1 as a box hull (B 2, T 1, bilge radius 1, 256 chords per quarter):
+  // heave A∞ = ρπ/2 (half the circle's in infinite fluid, φ = 0 on z = 0). On 8 panels of
+  // 22.5° every node turns past the 20° corner rule, so the B-splines break into 8 segments;
+  // with the 0.175 rad limit the contour gets 18 panels and one segment (N + 2 unknowns), and
+  // what is left is the inscribed polygon's geometry, bounded by its area deficit θ²/6 per
+  // chord angle θ.
+  HullConfig hull;
+  hull.breadth_m = 2.0;
+  hull.draught_m = 1.0;
+  hull.depth_m = 2.0;
+  hull.bilge_radius_m = 1.0;
+  hull.bilge_segments = 256;
+  const HullSection section(hull);
+  OuterFlowConfig c;
+  c.max_panel_length_m = uprightWettedLength(section) / 8;
+  c.panel_clustering = 0.0;
+  const double exact = kRho * kPi / 2;
+  int nb_plain = 0, nb_limited = 0;
+  const OuterPanels plain = makeOuterPanels(meanContour(section, c), c);
+  const double e_plain = bsplineRankineAddedMass(plain, kRho, &nb_plain)(1, 1) / exact - 1;
+  c.max_panel_turn_rad = 0.175;
+  const OuterPanels limited = makeOuterPanels(meanContour(section, c), c);
+  const double e_limited = bsplineRankineAddedMass(limited, kRho, &nb_limited)(1, 1) / exact - 1;
+  const double e_constant = rankineAddedMass(limited, kRho)(1, 1) / exact - 1;
+  std::printf(
+      "[ MEASURED ] semicircle heave A_inf: %d panels, %d unknowns: %+.2e; with the turn "
+      "limit %d panels, %d unknowns: %+.2e (constant panels %+.2e)\n",
+      plain.size(), nb_plain, e_plain, limited.size(), nb_limited, e_limited, e_constant);
+  EXPECT_EQ(plain.size(), 8);
+  EXPECT_EQ(nb_plain, 8 * 3);  // a segment per panel
+  EXPECT_EQ(limited.size(), 18);
+  EXPECT_EQ(nb_limited, 18 + 2);
+  const double theta = kPi / limited.size();
+  EXPECT_LT(std::abs(e_limited), theta * theta / 6);
+  EXPECT_GT(std::abs(e_plain), 2 * std::abs(e_limited));
 }
 
 TEST(BsplineHullRankine, TimeDomainRadiationConvergesFasterThanConstantPanels) {

@@ -345,6 +345,51 @@ TEST(WettedSurface, CosineClusteringRefinesTowardsTheWaterlineAndCorners) {
   EXPECT_THROW(resampleWettedContour(w, opt), std::invalid_argument);
 }
 
+TEST(WettedSurface, ATurningLimitRefinesTheBilgeArcsOnly) {
+  // B 4, T 1, bilge radius 0.5 in 256 chords per quarter circle (the polyline's own turning,
+  // 0.0061 rad per vertex, is the tolerance); each interval's turning is measured on the exact
+  // arcs, centres (±1.5, −0.5).
+  HullConfig hc = box(4, 1, 2, 0.5);
+  hc.bilge_segments = 256;
+  const WettedSurface w = computeWettedSurface(HullSection(hc), Eigen::Vector3d::Zero());
+  ASSERT_TRUE(w.ok()) << w.message;
+  WettedMeshOptions opt;
+  opt.num_nodes = 21;
+  const WettedMesh plain = resampleWettedContour(w, opt);
+  opt.max_turn_rad = 0.1;
+  const WettedMesh fine = resampleWettedContour(w, opt);
+  ASSERT_EQ(plain.nodes_E.cols(), 21);
+  // The exact contour's tangent angle at a point of it (clockwise round the hull from the +y
+  // waterline: −π/2 down the +y side, −π along the bottom, −3π/2 up the −y side; θ − π/2 on an
+  // arc at angle θ about its centre), so an interval turns by |ψ(b) − ψ(a)|.
+  auto psi = [](const Pt& p) {
+    if (std::abs(p.x()) > 1.5 && p.y() < -0.5)
+      return std::atan2(p.y() + 0.5, p.x() - (p.x() > 0 ? 1.5 : -1.5)) - kPi / 2;
+    return p.x() >= 1.5 ? -kPi / 2 : p.x() <= -1.5 ? -1.5 * kPi : -kPi;
+  };
+  auto turning = [&](const Pt& a, const Pt& b) { return std::abs(psi(b) - psi(a)); };
+  double worst_plain = 0, worst_fine = 0, longest_plain = 0, longest_fine = 0;
+  for (Eigen::Index i = 0; i + 1 < plain.nodes_E.cols(); ++i) {
+    worst_plain = std::max(worst_plain, turning(plain.nodes_E.col(i), plain.nodes_E.col(i + 1)));
+    longest_plain =
+        std::max(longest_plain, (plain.nodes_E.col(i + 1) - plain.nodes_E.col(i)).norm());
+  }
+  for (Eigen::Index i = 0; i + 1 < fine.nodes_E.cols(); ++i) {
+    worst_fine = std::max(worst_fine, turning(fine.nodes_E.col(i), fine.nodes_E.col(i + 1)));
+    longest_fine = std::max(longest_fine, (fine.nodes_E.col(i + 1) - fine.nodes_E.col(i)).norm());
+  }
+  EXPECT_GT(worst_plain, 0.3);  // without the limit, a few chords per bilge
+  EXPECT_LE(worst_fine, 0.1 + 0.0062);
+  // The straight parts are not refined: the longest interval (mid-bottom) stays, and the
+  // extra nodes are about what the two arcs need, π / 0.1 ≈ 32, less their plain share.
+  EXPECT_GT(longest_fine, 0.9 * longest_plain);
+  EXPECT_LE(longest_fine, longest_plain + 1e-12);
+  EXPECT_LE(fine.nodes_E.cols(), 21 + 33);
+  EXPECT_GE(fine.nodes_E.cols(), 21 + 24);
+  EXPECT_EQ(fine.nodes_E.col(0), plain.nodes_E.col(0));
+  EXPECT_EQ(fine.nodes_E.col(fine.nodes_E.cols() - 1), plain.nodes_E.col(20));
+}
+
 TEST(WettedSurface, DrySubmergedAndMultipleCrossings) {
   const HullSection hull(box(2, 0.5, 1));
   const WettedSurface dry = computeWettedSurface(hull, Eigen::Vector3d(0, 0.6, 0));

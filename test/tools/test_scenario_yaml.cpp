@@ -80,23 +80,28 @@ TEST(ScenarioYaml, ThePanelLengthDefaultsToTheHullsScale) {
   EXPECT_DOUBLE_EQ(load(0.3, 0.1, ", max_panel_length: 0.05"), 0.05);
 }
 
+// A free box hull (breadth b, draught t, bilge radius r) floating at its draught, time step dt,
+// the outer flow on with `extra` appended to its keys.
+std::string hullScenario(double b, double t, double r, double dt, const std::string& extra) {
+  constexpr double kPi = 3.14159265358979323846;
+  return "simulation: {duration: 1.0, time_step: " + std::to_string(dt) +
+         "}\noutput: {interval: " + std::to_string(dt) + "}\nbody: {motion: free, mass: " +
+         std::to_string(1025.0 * (b * t - 0.5 * (4 - kPi) * r * r)) + ", cog: [0.0, " +
+         std::to_string(-0.3 * t) +
+         "], roll_inertia: " + std::to_string(1025.0 * b * t * 0.1 * b * b) +
+         ", hull: {type: box, breadth: " + std::to_string(b) + ", draught: " + std::to_string(t) +
+         ", depth: " + std::to_string(2 * t) + ", bilge_radius: " + std::to_string(r) +
+         "}}\nouter_flow: {enabled: true" + extra + "}\n";
+}
+
 TEST(ScenarioYaml, TheMemoryLengthDefaultsToTheHullsScaleAndPassesTheGrowthTest) {
-  constexpr double kG = 9.80665, kPi = 3.14159265358979323846;
+  constexpr double kG = 9.80665;
   // Without outer_flow.memory_length a hull gets 70 sqrt(B_wp/g); a given value is kept. The
   // default passes the start-up growth test (docs/outer_flow.md §10) on the 0.3 m box, the 3 m
   // barge and the 46 m LNG section (bilge radius 2.5 m) at their Froude-scaled time steps
   // (0.0192, 0.05, 0.2 s). A fixed 20 s (9.2 sqrt(B_wp/g) there) refuses the LNG section cut off
   // (growth ×7.2e3 in heave over 400 s, measured) and passes with the Bohman window.
-  const auto scenario = [](double b, double t, double r, double dt, const std::string& extra) {
-    return "simulation: {duration: 1.0, time_step: " + std::to_string(dt) +
-           "}\noutput: {interval: " + std::to_string(dt) +
-           "}\nbody: {motion: free, mass: " + std::to_string(1025.0 * (b * t - 0.5 * (4 - kPi) * r * r)) +
-           ", cog: [0.0, " + std::to_string(-0.3 * t) + "], roll_inertia: " +
-           std::to_string(1025.0 * b * t * 0.1 * b * b) + ", hull: {type: box, breadth: " +
-           std::to_string(b) + ", draught: " + std::to_string(t) + ", depth: " +
-           std::to_string(2 * t) + ", bilge_radius: " + std::to_string(r) +
-           "}}\nouter_flow: {enabled: true" + extra + "}\n";
-  };
+  const auto scenario = hullScenario;
   struct Hull {
     double b, t, r, dt;
   };
@@ -121,15 +126,35 @@ TEST(ScenarioYaml, TheMemoryLengthDefaultsToTheHullsScaleAndPassesTheGrowthTest)
   EXPECT_THROW(VesselSimulation(loadScenarioConfig(fixed)), ConfigError);
   auto windowed = YamlParamSource::fromString(scenario(46.0, 11.0, 2.5, 0.2, ", memory_length: 20"));
   EXPECT_LT(VesselSimulation(loadScenarioConfig(windowed)).outerStability().ratio, 1.0);
+  // Within the schema's step (0.3 sqrt(B_wp/g)) every windowed memory measured decays; the growth
+  // test still refuses numerics outside them, naming the time step and the measured range: the
+  // LNG section's hull weights sampled beyond 1 s (fine_kernel_time, docs/outer_flow.md §5.5) at
+  // 0.64 s (0.295 sqrt(B_wp/g)) with 100 sqrt(B_wp/g) of memory grow (measured ×84 in sway).
+  try {
+    auto sampled = YamlParamSource::fromString(
+        scenario(46.0, 11.0, 2.5, 0.64, ", memory_length: 216.6, fine_kernel_time: 1.0"));
+    const VesselSimulation sim(loadScenarioConfig(sampled));
+    ADD_FAILURE() << "sampled lag weights at 0.64 s were accepted, ratio "
+                  << sim.outerStability().ratio;
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    std::printf("[ MEASURED ] LNG section, 0.64 s, fine_kernel_time 1: %s\n", what.c_str());
+    EXPECT_NE(what.find("simulation.time_step: value 0.64 s makes the outer flow unstable"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("decayed at every step up to the allowed 0.3 sqrt(B_wp/g)"),
+              std::string::npos)
+        << what;
+  }
   auto kept = YamlParamSource::fromString(scenario(0.3, 0.1, 0.0, 0.0192, ", memory_length: 7"));
   EXPECT_DOUBLE_EQ(loadScenarioConfig(kept).vessel.sea.outer.memory_length_s, 7.0);
 }
 
-TEST(ScenarioYaml, TheHullElementsDefaultToBsplinesOnSharpBoxesAndToConstantPanelsOtherwise) {
-  // docs/outer_flow.md §10: quadratic B-splines on cosine-clustered spans for a box with sharp
-  // corners; constant panels (clustering 0.5) with any bilge radius, where straight B-spline spans
-  // are worse, and with the second-order loads, which use panel values of phi_S (an explicit
-  // quadratic_bspline is then refused naming both keys). Given values are kept.
+TEST(ScenarioYaml, TheHullElementsDefaultToBsplinesAndToConstantPanelsWithSecondOrderLoads) {
+  // docs/outer_flow.md §10: quadratic B-splines on cosine-clustered spans, on sharp boxes and
+  // on hulls with a bilge radius (whose arcs get a panel per 0.175 rad of turning); constant
+  // panels (clustering 0.5) with the second-order loads, which use panel values of phi_S (an
+  // explicit quadratic_bspline is then refused naming both keys). Given values are kept.
   const auto load = [](const std::string& bilge, const std::string& outer) {
     auto p = YamlParamSource::fromString(
         "simulation: {duration: 1.0, time_step: 0.05}\noutput: {interval: 0.05}\n"
@@ -140,14 +165,18 @@ TEST(ScenarioYaml, TheHullElementsDefaultToBsplinesOnSharpBoxesAndToConstantPane
   };
   EXPECT_EQ(load("", "").hull_elements, HullElements::kQuadraticBspline);
   EXPECT_DOUBLE_EQ(load("", "").panel_clustering, 1.0);
-  EXPECT_EQ(load(", bilge_radius: 0.05", "").hull_elements, HullElements::kConstant);
-  EXPECT_DOUBLE_EQ(load(", bilge_radius: 0.05", "").panel_clustering, 0.5);
+  EXPECT_EQ(load(", bilge_radius: 0.05", "").hull_elements, HullElements::kQuadraticBspline);
+  EXPECT_DOUBLE_EQ(load(", bilge_radius: 0.05", "").panel_clustering, 1.0);
+  EXPECT_DOUBLE_EQ(load(", bilge_radius: 0.05", "").max_panel_turn_rad, 0.175);
+  EXPECT_DOUBLE_EQ(load(", bilge_radius: 0.05", ", max_panel_turn: 0").max_panel_turn_rad, 0.0);
   EXPECT_EQ(load("", ", second_order_loads: true").hull_elements, HullElements::kConstant);
   EXPECT_EQ(load("", ", hull_elements: constant").hull_elements, HullElements::kConstant);
   EXPECT_DOUBLE_EQ(load("", ", hull_elements: constant").panel_clustering, 0.5);
   EXPECT_DOUBLE_EQ(load("", ", panel_clustering: 0.3").panel_clustering, 0.3);
-  EXPECT_EQ(load(", bilge_radius: 0.05", ", hull_elements: quadratic_bspline").hull_elements,
-            HullElements::kQuadraticBspline);
+  EXPECT_EQ(load(", bilge_radius: 0.05", ", hull_elements: constant").hull_elements,
+            HullElements::kConstant);
+  EXPECT_EQ(load(", bilge_radius: 0.05", ", second_order_loads: true").hull_elements,
+            HullElements::kConstant);
   try {
     load("", ", second_order_loads: true, hull_elements: quadratic_bspline");
     ADD_FAILURE() << "expected a ConfigError";
@@ -182,6 +211,63 @@ TEST(ScenarioYaml, TheIssuesSmallBoxAtACoarseStepPassesTheGrowthTestWithTheLid) 
   }
 }
 
+TEST(ScenarioYaml, TheWindowedMemoryDecaysAcrossStepsMemoriesAndTheLidWithinTheSchema) {
+  // A slice of docs/stability_matrix.md (scripts/stability_matrix runs the whole): the 0.3 m box
+  // at dt sqrt(g/B) 0.1 and 0.3 (the schema's longest) with 25 and 150 sqrt(B/g) of memory, with
+  // and without the lid, and the 46 m LNG section at 0.3 with 100 and the lid. With the bare
+  // quadrature (4 Gauss points per panel, 3 per half hat) the box at 0.3 with 150 grew ×45 in
+  // sway and the LNG cell ×6e4; with the vessel quadrature (5, and 6 for the lid's columns) all
+  // decay. Steps and memories beyond the schema's (0.3 and 200 sqrt(B_wp/g)) are refused.
+  constexpr double kG = 9.80665;
+  struct Cell {
+    double b, t, r, step, memory;
+    const char* lid;
+  };
+  std::vector<Cell> cells;
+  for (double step : {0.1, 0.3})
+    for (double memory : {25.0, 150.0})
+      for (const char* lid : {"extended_lid", "none"})
+        cells.push_back({0.3, 0.1, 0.0, step, memory, lid});
+  cells.push_back({46.0, 11.0, 2.5, 0.3, 100.0, "extended_lid"});
+  for (const Cell& c : cells) {
+    const double s = std::sqrt(c.b / kG);
+    auto p = YamlParamSource::fromString(
+        hullScenario(c.b, c.t, c.r, 0.999 * c.step * s,
+                     ", memory_length: " + std::to_string(c.memory * s) +
+                         ", irregular_frequency_removal: " + c.lid));
+    try {
+      const VesselSimulation sim(loadScenarioConfig(p));
+      std::printf(
+          "[ MEASURED ] B %.1f m, dt %.2f sqrt(B/g), memory %.0f sqrt(B/g), %s: ratio %.3f\n", c.b,
+          c.step, c.memory, c.lid, sim.outerStability().ratio);
+      EXPECT_LT(sim.outerStability().ratio, 1.0) << c.b << " " << c.step << " " << c.memory;
+    } catch (const ConfigError& e) {
+      ADD_FAILURE() << "B " << c.b << ", step " << c.step << ", memory " << c.memory << ", "
+                    << c.lid << ": " << e.what();
+    }
+  }
+  const double s = std::sqrt(0.3 / kG);
+  for (const std::string& extra :
+       {std::string(""), ", memory_length: " + std::to_string(201.0 * s)}) {
+    const double dt = extra.empty() ? 0.31 * s : 0.02;
+    auto p = YamlParamSource::fromString(hullScenario(0.3, 0.1, 0.0, dt, extra));
+    try {
+      loadScenarioConfig(p);
+      ADD_FAILURE() << "accepted: dt " << dt << extra;
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(extra.empty() ? "simulation.time_step: value"
+                                        : "outer_flow.memory_length: value"),
+                std::string::npos)
+          << what;
+      EXPECT_NE(what.find(extra.empty() ? "at most 0.3 sqrt(B_wp/g) for this hull"
+                                        : "at most 200 sqrt(B_wp/g) for this hull"),
+                std::string::npos)
+          << what;
+    }
+  }
+}
+
 TEST(ScenarioYaml, OuterFlowErrorsNameTheScenarioKeys) {
   auto p = YamlParamSource::fromString(R"(
 simulation: {time_step: 0.05}
@@ -189,7 +275,7 @@ body: {motion: free, mass: 900, hull: {type: box, breadth: 2.0, draught: 1.0, de
 outer_flow: {enabled: true, memory: exact, memory_length: 0.01, density: 0, max_panel_length: -1,
              irregular_frequency_removal: chief, lid_fraction: 1.5, memory_precision: half,
              instantaneous_surface: exactly, hull_elements: cubic, slow_position_period: -2,
-             second_order_loads: true, memory_window: hann}
+             second_order_loads: true, memory_window: hann, max_panel_turn: 0.5}
 )");
   try {
     loadScenarioConfig(p);
@@ -200,6 +286,7 @@ outer_flow: {enabled: true, memory: exact, memory_length: 0.01, density: 0, max_
          {"outer_flow.memory_length: value 0.01 is outside the allowed range [0.05, 100000]",
           "outer_flow.density: value 0 is outside the allowed range [1, 20000] kg/m^3",
           "outer_flow.max_panel_length: value -1 is outside the allowed range (0, 1000] m",
+          "outer_flow.max_panel_turn: value 0.5 is outside the allowed range [0, 0.3] rad",
           "outer_flow.irregular_frequency_removal: value 'chief' is not one of extended_lid | none",
           "outer_flow.lid_fraction: value 1.5 is outside the allowed range (0, 1]",
           "outer_flow.memory_precision: value 'half' is not one of double | single",

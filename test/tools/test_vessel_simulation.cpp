@@ -95,19 +95,20 @@ TEST(VesselSimulation, AnUnstableOuterFlowMemoryIsRefusedAtConstruction) {
               std::string::npos)
         << what;
   }
-  // With the window, a coarse step with the lid grows whatever the memory (0.63 sqrt(B_wp/g),
-  // docs/stability_matrix.md): refused, naming the time step and the step that decayed.
+  // A step beyond 0.3 sqrt(B_wp/g) (0.166 s for the barge) is refused by the schema, naming the
+  // limit: with the lid, the 46 m section grew at 0.4 with long memories and the boxes from 0.6
+  // (docs/stability_matrix.md). Before it, 0.35 s (0.63 sqrt(B_wp/g)) reached the growth test.
   try {
-    VesselSimulation coarse(
-        shippedWith("default", {"simulation.time_step=0.35", "output.interval=0.35"}));
-    ADD_FAILURE() << "a 0.35 s step with the lid was accepted";
+    shippedWith("default", {"simulation.time_step=0.35", "output.interval=0.35"});
+    ADD_FAILURE() << "a 0.35 s step with the outer flow was accepted";
   } catch (const ConfigError& e) {
     const std::string what = e.what();
-    std::printf("[ MEASURED ] time_step 0.35 with the lid: %s\n", what.c_str());
-    EXPECT_NE(what.find("simulation.time_step: value 0.35 s makes the outer flow unstable"),
+    std::printf("[ MEASURED ] time_step 0.35: %s\n", what.c_str());
+    EXPECT_NE(what.find("simulation.time_step: value 0.35 is outside the allowed range (0, "
+                        "0.1659"),
               std::string::npos)
         << what;
-    EXPECT_NE(what.find("steps up to 0.2 sqrt(B_wp/g) (0.111 s here)"), std::string::npos) << what;
+    EXPECT_NE(what.find("at most 0.3 sqrt(B_wp/g) for this hull"), std::string::npos) << what;
   }
   // Switched off, the same scenario is built (and its memory is then the user's choice).
   const VesselSimulation unchecked(

@@ -58,6 +58,7 @@ std::vector<Eigen::Vector2d> meanContour(const HullSection& hull, const OuterFlo
   const double length = polylineLength(c);
   opt.num_nodes = std::max(3, static_cast<int>(std::ceil(length / cfg.max_panel_length_m)) + 1);
   opt.clustering = cfg.panel_clustering > 0.0 ? NodeClustering::kCosine : NodeClustering::kUniform;
+  opt.max_turn_rad = cfg.max_panel_turn_rad;
   WettedMesh mesh;
   try {
     mesh = resampleWettedContour(w, opt);

@@ -44,7 +44,8 @@ ExactOuterFlow::ExactOuterFlow(const OuterFlowModel& model, const ExactOuterFlow
   gaussLegendreSymmetric(config_.space_gauss_points, &gx_, &gw_);
   for (int k = 0; k <= memory_steps_; ++k) {
     lag_rules_.push_back(lagSamples(config_, k));
-    lid_lag_rules_.push_back(lagSamples(config_, k, true));  // as the mean mode's lid columns
+    // The lid columns as in the mean mode (OuterFlowModel::memoryKernels).
+    lid_lag_rules_.push_back(lagSamples(config_, k, true, config_.lid_time_gauss_points));
   }
   reset();
 }

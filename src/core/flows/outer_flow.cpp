@@ -33,8 +33,10 @@ void OuterFlowConfig::validate(const std::string& p, ConfigErrors& e) const {
     e.requireInRange(p + ".memory_length_s", memory_length_s, 0.0, 1e5, "s");
   e.requireAboveAtMost(p + ".max_panel_length_m", max_panel_length_m, 0.0, 1e3, "m");
   e.requireInRange(p + ".panel_clustering", panel_clustering, 0.0, 1.0, "");
+  e.requireInRange(p + ".max_panel_turn_rad", max_panel_turn_rad, 0.0, 0.3, "rad");
   e.requireIntInRange(p + ".space_gauss_points", space_gauss_points, 1, 16);
   e.requireIntInRange(p + ".time_gauss_points", time_gauss_points, 1, 8);
+  e.requireIntInRange(p + ".lid_time_gauss_points", lid_time_gauss_points, 1, 8);
   e.requireInRange(p + ".fine_kernel_time_s", fine_kernel_time_s, 0.0, 1e5, "s");
   e.requireInRange(p + ".density_kgpm3", density_kgpm3, 1.0, 20000.0, "kg/m^3");
   e.requireInRange(p + ".gravity_mps2", gravity_mps2, 0.1, 100.0, "m/s^2");
@@ -367,13 +369,14 @@ double UniformTailSum::value() const {
   return c;
 }
 
-std::vector<LagSample> lagSamples(const OuterFlowConfig& config, int k, bool product) {
+std::vector<LagSample> lagSamples(const OuterFlowConfig& config, int k, bool product,
+                                  int gauss_points) {
   const double dt = config.time_step_s;
   std::vector<LagSample> samples;
   if (product || k == 0 || k * dt <= config.fine_kernel_time_s + 1e-12) {
     // The product rule: Gauss in time against the hat on each half-interval.
     std::vector<double> tx, tw;
-    gaussLegendreSymmetric(config.time_gauss_points, &tx, &tw);
+    gaussLegendreSymmetric(gauss_points > 0 ? gauss_points : config.time_gauss_points, &tx, &tw);
     const double tk = k * dt;
     auto addGauss = [&](double lo, double hi) {
       for (std::size_t m = 0; m < tx.size(); ++m) {
@@ -699,14 +702,15 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
   // column blocks (dk, sk) of one lag.
   std::vector<LagSample> samples;
   // Panels j0 … npan − 1 only (their Gauss points are contiguous from j0·ng).
-  auto accumulate = [&](double* dk, double* sk, int j0 = 0) {
-    const int q0 = j0 * ng, count = nq - q0;
+  auto accumulate = [&](double* dk, double* sk, int j0 = 0, int j1 = -1) {
+    if (j1 < 0) j1 = npan;
+    const int q0 = j0 * ng, count = j1 * ng - q0;
     for (const auto& [s, ws] : samples) {
       for (int i = 0; i < np; ++i) {
         green_.evaluateBatch(&dy[static_cast<std::size_t>(i) * nq + q0],
                              &ds[static_cast<std::size_t>(i) * nq + q0], s, count,
                              out.data() + q0);
-        for (int j = j0; j < npan; ++j) {
+        for (int j = j0; j < j1; ++j) {
           if (j < ns) {
             for (int r = 0; r < per; ++r) {
               double sum_s = 0.0, sum_d = 0.0;
@@ -752,10 +756,18 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
       first_sampled = k;
       break;
     }
+  // The lid's columns take lid_time_gauss_points (their kernel chirps, see below).
+  const int lid_gauss = config_.lid_time_gauss_points;
+  const bool split = nl > 0 && lid_gauss != config_.time_gauss_points;
   for (int k = 0; k < first_sampled && k <= K; ++k) {
     samples = lagSamples(config_, k);
-    accumulate(dipole->data() + static_cast<std::size_t>(k) * np * nz,
-               source->data() + static_cast<std::size_t>(k) * np * n);
+    double* dk = dipole->data() + static_cast<std::size_t>(k) * np * nz;
+    double* sk = source->data() + static_cast<std::size_t>(k) * np * n;
+    accumulate(dk, sk, 0, split ? ns : npan);
+    if (split) {
+      samples = lagSamples(config_, k, true, lid_gauss);
+      accumulate(dk, sk, ns);
+    }
   }
   if (first_sampled > K) return;
   const int raw_count = K + 3 - first_sampled;  // lags first_sampled − 1 … K + 1
@@ -778,16 +790,17 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
               (raw_s.middleCols((r + 1) * cs, cs) - 2.0 * raw_s.middleCols(r * cs, cs) +
                raw_s.middleCols((r - 1) * cs, cs)) / 12.0);
   }
-  // The lid's columns: the product rule at every lag. Their kernel (∂/∂η + β∂/∂t + α)F from
-  // sources on η = 0 oscillates ever faster with the lag near the surface; the sampled weights
-  // alias it, and the extended system then grew at coarse time steps on small panels
-  // (docs/outer_flow.md §10: the 0.3 m box at Δt 0.05 s, ×1.5e3; with the product rule it
-  // decays).
+  // The lid's columns: the product rule at every lag, with lid_time_gauss_points. Their kernel
+  // (∂/∂η + β∂/∂t + α)F from sources on η = 0 oscillates ever faster with the lag near the
+  // surface; the sampled weights alias it, and the extended system then grew at coarse time
+  // steps on small panels (docs/outer_flow.md §10: the 0.3 m box at Δt 0.05 s, ×1.5e3; with the
+  // product rule it decays). With 3 Gauss points long memories still grew at coarse steps (the
+  // 46 m section at 0.25-0.3 sqrt(B_wp/g) from 70 sqrt(B_wp/g); 4 were enough at 100, 5 at 150).
   if (nl == 0) return;
   for (int k = first_sampled; k <= K; ++k) {
     double* dk = dipole->data() + static_cast<std::size_t>(k) * np * nz;
     std::fill(dk + static_cast<std::size_t>(n) * np, dk + static_cast<std::size_t>(nz) * np, 0.0);
-    samples = lagSamples(config_, k, true);
+    samples = lagSamples(config_, k, true, lid_gauss);
     accumulate(dk, source->data() + static_cast<std::size_t>(k) * np * n, ns);
   }
 }

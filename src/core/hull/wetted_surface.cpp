@@ -168,6 +168,72 @@ DisplacedSection displacedSection(const WettedSurface& wetted) {
   return d;
 }
 
+namespace {
+
+// The clustering map of a node parameter u ∈ [0, 1] to the fraction of the edge's arc length.
+double clusteredFraction(NodeClustering clustering, double u) {
+  return clustering == NodeClustering::kCosine ? 0.5 * (1.0 - std::cos(kPi * u)) : u;
+}
+
+// The interior node parameters u ∈ (0, 1) of the contour edge between vertices a < b (arc
+// lengths s), before the clustering map: u = k / intervals without a turning limit. With
+// options.max_turn_rad > 0 they equidistribute n(u) = max(intervals, θ'(u) / max_turn) on a
+// fine grid in u, θ(σ) the tangent's accumulated |turning| along the edge (each vertex's turn
+// spread linearly between the midpoints of its two segments), so no interval turns by more
+// than max_turn and a straight edge keeps its uniform parameters.
+std::vector<double> edgeNodeParameters(const Eigen::Matrix2Xd& c, const std::vector<double>& s,
+                                       Eigen::Index a, Eigen::Index b, int intervals,
+                                       const WettedMeshOptions& options) {
+  std::vector<double> u;
+  // θ at the segment midpoints a..b−1 (piecewise linear between them, flat beyond).
+  std::vector<double> mid, theta;
+  for (Eigen::Index k = a; k < b; ++k) {
+    double turned = theta.empty() ? 0.0 : theta.back();
+    if (k > a) {
+      const Eigen::Vector2d t0 = c.col(k) - c.col(k - 1), t1 = c.col(k + 1) - c.col(k);
+      turned += std::abs(std::atan2(t0.x() * t1.y() - t0.y() * t1.x(), t0.dot(t1)));
+    }
+    mid.push_back(0.5 * (s[k] + s[k + 1]) - s[a]);
+    theta.push_back(turned);
+  }
+  if (options.max_turn_rad <= 0.0 || theta.back() == 0.0) {
+    for (int k = 1; k < intervals; ++k) u.push_back(static_cast<double>(k) / intervals);
+    return u;
+  }
+  const double len = s[b] - s[a];
+  auto thetaAt = [&](double sigma) {
+    if (sigma <= mid.front()) return theta.front();
+    if (sigma >= mid.back()) return theta.back();
+    const std::size_t k =
+        static_cast<std::size_t>(std::upper_bound(mid.begin(), mid.end(), sigma) - mid.begin());
+    const double gap = mid[k] - mid[k - 1];  // 0 only between repeated vertices
+    return gap > 0.0 ? theta[k - 1] + (theta[k] - theta[k - 1]) * (sigma - mid[k - 1]) / gap
+                     : theta[k];
+  };
+  constexpr int kGrid = 4096;
+  std::vector<double> cum(kGrid + 1, 0.0);  // ∫ n du at the grid points
+  double previous = 0.0;
+  for (int g = 1; g <= kGrid; ++g) {
+    const double u = static_cast<double>(g) / kGrid;
+    const double th = thetaAt(clusteredFraction(options.clustering, u) * len);
+    const double turn_density = (th - previous) * kGrid / options.max_turn_rad;
+    cum[static_cast<std::size_t>(g)] =
+        cum[static_cast<std::size_t>(g - 1)] + std::max<double>(intervals, turn_density) / kGrid;
+    previous = th;
+  }
+  const int total = std::max(intervals, static_cast<int>(std::ceil(cum.back() - 1e-9)));
+  for (int k = 1; k < total; ++k) {
+    const double target = cum.back() * k / total;
+    const std::size_t g =
+        static_cast<std::size_t>(std::lower_bound(cum.begin(), cum.end(), target) - cum.begin());
+    const double w = (target - cum[g - 1]) / (cum[g] - cum[g - 1]);
+    u.push_back((static_cast<double>(g - 1) + w) / kGrid);
+  }
+  return u;
+}
+
+}  // namespace
+
 WettedMesh resampleWettedContour(const WettedSurface& wetted, const WettedMeshOptions& options) {
   if (!wetted.ok())
     throw std::invalid_argument("cannot mesh the wetted surface (" +
@@ -219,8 +285,7 @@ WettedMesh resampleWettedContour(const WettedSurface& wetted, const WettedMeshOp
   }
 
   WettedMesh mesh;
-  mesh.nodes_E.resize(2, n);
-  int node = 0;
+  std::vector<Eigen::Vector2d> nodes;
   Eigen::Index seg = 0;  // polygon segment holding the current arc length
   auto pointAt = [&](double target) {
     while (seg + 2 < m && s[seg + 1] < target) ++seg;
@@ -230,17 +295,18 @@ WettedMesh resampleWettedContour(const WettedSurface& wetted, const WettedMeshOp
   };
   for (int e = 0; e < edges; ++e) {
     const double s0 = s[corners[e]], len = s[corners[e + 1]] - s0;
-    mesh.corner_nodes.push_back(node);
-    mesh.nodes_E.col(node++) = c.col(corners[e]);  // corners exactly
-    for (int k = 1; k < intervals[e]; ++k) {
-      const double x = static_cast<double>(k) / intervals[e];
-      const double f =
-          options.clustering == NodeClustering::kCosine ? 0.5 * (1.0 - std::cos(kPi * x)) : x;
-      mesh.nodes_E.col(node++) = pointAt(s0 + f * len);
+    mesh.corner_nodes.push_back(static_cast<int>(nodes.size()));
+    nodes.emplace_back(c.col(corners[e]));  // corners exactly
+    for (const double u :
+         edgeNodeParameters(c, s, corners[e], corners[e + 1], intervals[e], options)) {
+      nodes.push_back(pointAt(s0 + clusteredFraction(options.clustering, u) * len));
     }
   }
-  mesh.corner_nodes.push_back(node);
-  mesh.nodes_E.col(node) = c.col(m - 1);
+  mesh.corner_nodes.push_back(static_cast<int>(nodes.size()));
+  nodes.emplace_back(c.col(m - 1));
+  mesh.nodes_E.resize(2, static_cast<Eigen::Index>(nodes.size()));
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    mesh.nodes_E.col(static_cast<Eigen::Index>(i)) = nodes[i];
   return mesh;
 }
 

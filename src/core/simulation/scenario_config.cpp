@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 
+#include "sloshing_vessel_sim/core/coupling/hull_hydrodynamics.hpp"
+#include "sloshing_vessel_sim/core/hull/hydrostatics.hpp"
 #include "sloshing_vessel_sim/core/waves/sea_state_params.hpp"
 
 namespace svs {
@@ -20,6 +23,32 @@ void ScenarioConfig::validate(ConfigErrors& errors) const {
     if (vessel.outer_flow_enabled)
       errors.requireInRange("outer_flow.memory_length", vessel.sea.outer.memory_length_s,
                             time_step_s, 1e5, "s (at least simulation.time_step)");
+    // The outer flow's step and memory relative to the hull (√(B_wp/g)): within
+    // kMaxOuterTimeStepScale and kMaxMemoryLengthScale every case measured decays
+    // (docs/stability_matrix.md); beyond the step the lid's own step grows. A hull that cannot be
+    // built reports its own error.
+    if (vessel.outer_flow_enabled && std::isfinite(gravity_m_s2) && gravity_m_s2 > 0) {
+      double scale = 0.0;
+      try {
+        scale = std::sqrt(uprightHydrostatics(HullSection(vessel.sea.hull)).waterplane_breadth_m /
+                          gravity_m_s2);
+      } catch (const std::exception&) {
+      }
+      // Only the hull's bounds: values outside the fixed ranges are already reported above.
+      if (scale > 0.0 && time_step_s <= 1.0)
+        errors.requireAboveAtMost(
+            "simulation.time_step", time_step_s, 0.0, kMaxOuterTimeStepScale * scale,
+            "s (with the outer flow, at most " + formatValue(kMaxOuterTimeStepScale) +
+                " sqrt(B_wp/g) for this hull: at longer steps its free response grows, "
+                "docs/stability_matrix.md)");
+      const double memory = vessel.sea.outer.memory_length_s;
+      if (scale > 0.0 && memory >= time_step_s && memory <= 1e5)
+        errors.requireInRange("outer_flow.memory_length", memory, time_step_s,
+                              kMaxMemoryLengthScale * scale,
+                              "s (at most " + formatValue(kMaxMemoryLengthScale) +
+                                  " sqrt(B_wp/g) for this hull, the longest measured stable; "
+                                  "docs/stability_matrix.md)");
+    }
   }
   for (std::size_t i = 0; i < wave_probes_y_m.size(); ++i)
     errors.requireInRange("output.wave_probes_y[" + std::to_string(i) + "]", wave_probes_y_m[i],

@@ -304,6 +304,7 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
   of.memory_length_s = p.getDouble("outer_flow.memory_length", of.memory_length_s);
   of.max_panel_length_m = p.getDouble("outer_flow.max_panel_length", of.max_panel_length_m);
   of.panel_clustering = p.getDouble("outer_flow.panel_clustering", of.panel_clustering);
+  of.max_panel_turn_rad = p.getDouble("outer_flow.max_panel_turn", kDefaultMaxPanelTurnRad);
   of.uniform_tail = p.getBool("outer_flow.uniform_tail", of.uniform_tail);
   of.fine_kernel_time_s = p.getDouble("outer_flow.fine_kernel_time", of.fine_kernel_time_s);
   readChoice(p, "outer_flow.memory_window",
@@ -332,11 +333,11 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
   s.sea.second_order_loads = p.getBool("outer_flow.second_order_loads", false);
   const bool has_hull = p.has("body.hull.type");
   if (has_hull) s.sea.hull = loadHull(p, errors);
-  // Unset, the elements follow the hull's shape and the second-order loads, the clustering the
-  // elements (defaultHullElements, defaultPanelClustering; docs/outer_flow.md §10). A
-  // quadratic_bspline given with the second-order loads is refused by validateSecondOrderLoads.
+  // Unset, the elements follow the second-order loads, the clustering the elements
+  // (defaultHullElements, defaultPanelClustering; docs/outer_flow.md §10). A quadratic_bspline
+  // given with the second-order loads is refused by validateSecondOrderLoads.
   if (!p.has("outer_flow.hull_elements"))
-    of.hull_elements = defaultHullElements(s.sea.hull, s.sea.second_order_loads);
+    of.hull_elements = defaultHullElements(s.sea.second_order_loads);
   if (!p.has("outer_flow.panel_clustering"))
     of.panel_clustering = defaultPanelClustering(of.hull_elements);
   // Without a panel length, the hull's own scale: its upright wetted contour over 40 panels;
@@ -367,6 +368,7 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
     errors.requireAboveAtMost("outer_flow.max_panel_length", of.max_panel_length_m, 0.0, 1e3,
                               "m");
     errors.requireInRange("outer_flow.panel_clustering", of.panel_clustering, 0.0, 1.0, "");
+    errors.requireInRange("outer_flow.max_panel_turn", of.max_panel_turn_rad, 0.0, 0.3, "rad");
     errors.requireInRange("outer_flow.density", of.density_kgpm3, 1.0, 20000.0, "kg/m^3");
     errors.requireInRange("outer_flow.fine_kernel_time", of.fine_kernel_time_s, 0.0, 1e5, "s");
     errors.requireAboveAtMost("outer_flow.lid_fraction", of.lid_fraction, 0.0, 1.0, "");

@@ -138,23 +138,20 @@ void VesselSimulation::checkOuterStability() {
           "outer_flow.memory_window: bohman (the default) decayed in every case measured "
           "(docs/stability_matrix.md)");
   } else {
-    // Windowed (docs/stability_matrix.md, constant and B-spline elements): every memory of
-    // 5-100 sqrt(B_wp/g) decayed up to 0.2 sqrt(B_wp/g) on every hull; with the lid at 0.25-0.3
-    // long memories can grow (the 46 m section from 80 sqrt(B_wp/g) at 0.3 with constant panels,
-    // from 70 with B-splines), and at 0.5-0.6 and more every memory does (the lid's own step).
-    char limit[32];
-    std::snprintf(limit, sizeof limit, "%.3g", kMeasuredStableTimeStepScale * sb);
+    // Windowed (docs/stability_matrix.md, constant and B-spline elements, the vessel
+    // quadrature): every memory of 10-200 sqrt(B_wp/g) decayed at every step the schema allows
+    // (up to kMaxOuterTimeStepScale sqrt(B_wp/g)) on the three hulls measured, with and
+    // without the lid. A growth here is outside what was measured.
     e.add("simulation.time_step",
-          "value " + formatValue(c.time_step_s) + " s makes the outer flow unstable on its own: " +
-          growth + figures + ". With the Bohman memory window every memory of 5-100 "
-          "sqrt(B_wp/g) decayed at steps up to " + formatValue(kMeasuredStableTimeStepScale) +
-          " sqrt(B_wp/g) (" + std::string(limit) +
-          " s here) on every hull measured; with the extended lid, long memories grew at 0.25-0.3 "
-          "sqrt(B_wp/g) (the 46 m section, the 0.3 m box) and every memory at 0.5 sqrt(B_wp/g) "
-          "and more "
-          "(docs/stability_matrix.md): a smaller time step, a shorter outer_flow.memory_length, "
-          "or outer_flow.irregular_frequency_removal: none; outer_flow.stability_check: false "
-          "skips this test");
+          "value " + formatValue(c.time_step_s) +
+              " s makes the outer flow unstable on its own: " + growth + figures +
+              ". With the Bohman memory window every memory of 10-200 "
+              "sqrt(B_wp/g) decayed at every step up to the allowed " +
+              formatValue(kMaxOuterTimeStepScale) +
+              " sqrt(B_wp/g) on the 0.3 m, 3 m and 46 m hulls measured (docs/stability_matrix.md), "
+              "so these numerics are outside that: a smaller time step, a shorter "
+              "outer_flow.memory_length, or outer_flow.irregular_frequency_removal: none; "
+              "outer_flow.stability_check: false skips this test");
   }
   e.throwIfAny();
 }

@@ -1,6 +1,6 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
-/// The sea's loads on the hull for the coupler (method.md §4, docs/coupled_vessel.md):
+/// The sea's loads on the hull for the coupler (docs/method.md §4, docs/coupled_vessel.md):
 ///
 ///   f_sea = f_hydrostatic(q) + f_FK(q, t) + f_S(t, a),
 ///
@@ -18,7 +18,7 @@
 /// solved on the body-exact wetted surface at the stage pose instead (panelsAtPose(), the
 /// lid translated with the sway; OuterFlowModel::posedStepSystem()), with the body condition
 /// and the diffraction data at the posed panels and the pressure integrated there; the memory
-/// stays that of S_0, carried panel by panel (method.md §4: "the instantaneous part …
+/// stays that of S_0, carried panel by panel (docs/method.md §4: "the instantaneous part …
 /// body-exact"; docs/outer_flow.md §9).
 ///
 /// With OuterMemoryMode::kExact (`outer_flow.memory: exact`, an offline mode) an ExactOuterFlow
@@ -65,14 +65,22 @@ namespace svs {
 /// every hull and long ones with the lid at full scale (docs/stability_matrix.md). Its longer
 /// default (70 √(B_wp/g)) is summed in single precision: half the memory traffic, on the default
 /// scenario 21 → 32× real time, forces within 1.2e-6 of the peak of the double sum (§7).
-/// The hull elements stay constant panels here; the scenario loader picks them by the hull's
-/// shape (defaultHullElements()).
+/// The memory's quadrature is finer than the bare solver's: 5 Gauss points per panel in space
+/// and 6 per half hat in time for the lid's columns (the bare 4 and 3). With the bare ones long
+/// memories (70–200 √(B_wp/g)) grew at coarse steps: the lid's columns on the 46 m section at
+/// 0.2–0.3 √(B_wp/g) (×15 to ×6e4), the space rule on the 0.3 m box at 0.3 (×3 to ×110);
+/// with these every case measured within the schema decays (docs/stability_matrix.md). Only the
+/// set-up costs more (`vessel_sim check` of the default scenario 4.6 → 6.7 s).
+/// The hull elements stay constant panels here; the scenario loader picks them
+/// (defaultHullElements(): B-splines unless the second-order loads are on).
 inline OuterFlowConfig vesselOuterFlowDefaults() {
   OuterFlowConfig c;
   c.irregular_frequency_removal = IrregularFrequencyRemoval::kExtendedLid;
   c.fine_kernel_time_s = 1e5;
   c.memory_window = MemoryWindow::kBohman;
   c.memory_precision = MemoryPrecision::kSingle;
+  c.space_gauss_points = 5;
+  c.lid_time_gauss_points = 6;
   return c;
 }
 
@@ -126,22 +134,25 @@ std::vector<Eigen::Vector2d> meanContour(const HullSection& hull, const OuterFlo
 double uprightWettedLength(const HullSection& hull);
 
 /// The default `outer_flow.max_panel_length` of a hull: its upright wetted contour over 40. With
-/// the default elements (defaultHullElements) that gives added mass, damping and excitation
-/// within 1 % of the peak of a converged run on the 0.3 m and 3 m boxes; on the 46 m LNG section
-/// sway and heave are within 1 %, roll within ~3 % (docs/outer_flow.md §10).
+/// the default elements (defaultHullElements) and turning limit (kDefaultMaxPanelTurnRad) that
+/// gives every added mass, damping and excitation coefficient within 0.8 % of the peak of a
+/// converged run on the 0.3 m and 3 m boxes and the 46 m LNG section (docs/outer_flow.md §10).
 constexpr int kDefaultHullPanels = 40;
 
-/// The default `outer_flow.hull_elements` of a hull in a scenario (docs/outer_flow.md §10):
-/// quadratic B-splines for a box with sharp corners, where 40 cosine-clustered spans give every
-/// a, b and |F| within 0.8 % of the peak of a converged run and 40 constant panels miss roll by
-/// up to 4.7 % (the corner singularity); constant panels for a hull with curved parts (a bilge
-/// radius, offsets), where the B-splines' straight spans are worse (the 46 m LNG section: roll
-/// damping +5.9 %, §9b's semicircle); constant too when the second-order loads are on (they use
-/// panel values of φ_S).
-inline HullElements defaultHullElements(const HullConfig& hull, bool second_order_loads) {
-  return hull.type == HullType::kBox && hull.bilge_radius_m == 0.0 && !second_order_loads
-             ? HullElements::kQuadraticBspline
-             : HullElements::kConstant;
+/// The default `outer_flow.max_panel_turn` of a scenario [rad]: at most 0.175 rad (10°) of a
+/// curved outline per panel. The 46 m LNG section's 2.5 m bilges then get 8 panels each instead
+/// of 4 (70 in all instead of 62), no panel joint turns past the B-splines' 20° corner rule, and
+/// roll damping is within 0.7 % with B-splines (+5.9 % before, the bilge nodes taken for
+/// corners), within 1.7 % with constant panels (+3.9 % before; docs/outer_flow.md §10).
+constexpr double kDefaultMaxPanelTurnRad = 0.175;
+
+/// The default `outer_flow.hull_elements` of a scenario (docs/outer_flow.md §10): quadratic
+/// B-splines, where 40 cosine-clustered spans give every a, b and |F| within 0.8 % of the peak
+/// of a converged run on the three hulls measured and 40 constant panels miss roll by up to
+/// 4.7 % on sharp boxes (the corner singularity) and 1.7 % on the LNG section; constant panels
+/// when the second-order loads are on (they use panel values of φ_S).
+inline HullElements defaultHullElements(bool second_order_loads) {
+  return second_order_loads ? HullElements::kConstant : HullElements::kQuadraticBspline;
 }
 
 /// The default `outer_flow.panel_clustering` for the elements: 1 (cosine) for the B-splines,
@@ -150,10 +161,20 @@ inline double defaultPanelClustering(HullElements elements) {
   return elements == HullElements::kQuadraticBspline ? 1.0 : 0.5;
 }
 
-/// The time step, in units of √(B_wp/g), up to which every windowed memory of 5–100 √(B_wp/g)
-/// measured decayed with the extended lid on the three hull sizes (docs/stability_matrix.md):
-/// 0.2. What the start-up refusal and `vessel_sim check` name as the step known to work.
-constexpr double kMeasuredStableTimeStepScale = 0.2;
+/// The longest time step a scenario with the outer flow may take, in units of √(B_wp/g): 0.3.
+/// Up to it every windowed memory of 10–200 √(B_wp/g) measured decayed, with and without the
+/// lid, on the three hull sizes (with the vessel quadrature, vesselOuterFlowDefaults). With the
+/// lid, the 46 m section grew at 0.4 from 70 √(B_wp/g) on (×7e5 to ×3e16) and at 0.45 whatever
+/// the memory; the boxes decayed to 0.5 and grew from 0.6 (docs/stability_matrix.md): the lid's
+/// own step, which more quadrature does not remove. `simulation.time_step` is refused beyond
+/// it; the start-up refusal and `vessel_sim check` name it.
+constexpr double kMaxOuterTimeStepScale = 0.3;
+
+/// The longest `outer_flow.memory_length` of a scenario, in units of √(B_wp/g): 200, the longest
+/// memory the stability matrix measured (every windowed one decayed up to it within the step
+/// limit; docs/stability_matrix.md). The window's bias there is ≈ 0.1 % of a, b (it falls as
+/// T_mem⁻², 0.81 % at the default 70; docs/outer_flow.md §4.1), so longer memories buy nothing.
+constexpr double kMaxMemoryLengthScale = 200.0;
 
 /// The default `outer_flow.memory_length` of a hull, in units of √(B_wp/g) (B_wp its upright
 /// waterplane breadth): 70. With the Bohman window (the vessel default) the memory is passive at

@@ -1,7 +1,7 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
 /// Time-domain radiation / diffraction of a 2-D section in deep water, `mean_position` memory
-/// mode (method.md §4; derivation, signs and measured results in docs/outer_flow.md).
+/// mode (docs/method.md §4; derivation, signs and measured results in docs/outer_flow.md).
 ///
 /// Only the mean wetted contour S_0 is discretised. With the transient Green function
 /// G = δ(t−τ)[ln r − ln r₁] + H(t−τ) F (transient_green_function.hpp) and normals n pointing
@@ -75,11 +75,20 @@ struct OuterFlowConfig {
   /// Blend of uniform (0) and cosine (1) node spacing on each contour segment, [0, 1]:
   /// clusters panels towards corners and the waterline.
   double panel_clustering = 0.5;
+  /// The mean wetted contour's largest turning across one panel [rad], [0, 0.3]; 0 = no limit.
+  /// A resampled curved outline (bilge arcs, offsets) gets extra nodes on its curved parts
+  /// (WettedMeshOptions::max_turn_rad); a polygon of corners (a sharp box) is unaffected.
+  double max_panel_turn_rad = 0.0;
   int space_gauss_points = 4;  ///< Gauss–Legendre points per panel for F, [1, 16]
   /// Gauss points per half hat-interval in the lag integral for lags ≤ fine_kernel_time_s,
   /// [1, 8]; beyond, the hat-weighted integral from samples at the lag and its neighbours
   /// with the hat's second moment, Δt [K_k + (K_{k+1} − 2K_k + K_{k−1})/12] (docs §5.5).
   int time_gauss_points = 3;
+  /// The same for the extended lid's columns, at every lag, [1, 8]. Their kernel from sources on
+  /// z = 0 chirps ever faster with the lag; with 3 points long memories grew at coarse steps
+  /// (the 46 m section at Δt 0.25–0.3 √(B_wp/g) from T_mem 70 √(B_wp/g)); 4 were enough at 100,
+  /// 5 at 150 (docs/stability_matrix.md). The vessel default is 6 (vesselOuterFlowDefaults).
+  int lid_time_gauss_points = 3;
   double fine_kernel_time_s = 2.0;  ///< [s], [0, 1e5]
   /// Carry the spatially uniform −4/t part of F beyond T_mem exactly (one scalar per past
   /// step; docs/outer_flow.md §4). Without it heave loses the slowly decaying net-source
@@ -186,10 +195,11 @@ struct LagSample {
 };
 /// The time rule of lag k (OuterFlowModel::dipoleKernel): for k Δt ≤ fine_kernel_time_s (and
 /// k = 0, whose hat is the half [0, Δt]), or at every lag with `product`, time_gauss_points
-/// Gauss points per half hat times the hat; beyond, the three samples
+/// (or `gauss_points` if > 0) Gauss points per half hat times the hat; beyond, the three samples
 /// Δt [K_k + (K_{k+1} − 2K_k + K_{k−1})/12]. The lid's columns always use the product rule
 /// (docs/outer_flow.md §10: sampled, they made the extended system grow at coarse time steps).
-std::vector<LagSample> lagSamples(const OuterFlowConfig& config, int k, bool product = false);
+std::vector<LagSample> lagSamples(const OuterFlowConfig& config, int k, bool product = false,
+                                  int gauss_points = 0);
 
 /// ∫_{k−1}^{k+1} hat(u − k)/u du = (k+1) ln((k+1)/k) − (k−1) ln(k/(k−1)) (2 ln 2 at k = 1): the lag-k
 /// weight of the spatially uniform −4/t part of F beyond T_mem (times −4 × the net flux).

@@ -1,7 +1,7 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
 /// The body-exact wetted surface: the hull outline at its instantaneous pose cut by the
-/// LINEAR free surface z_E = 0 (method.md §4), and its resampling into boundary-element nodes
+/// LINEAR free surface z_E = 0 (docs/method.md §4), and its resampling into boundary-element nodes
 /// (docs/hydrostatics.md §2).
 ///
 /// Orientation (the same as BoundaryMesh, docs/bem.md): a wetted piece is listed with the
@@ -83,6 +83,10 @@ struct WettedMeshOptions {
   /// more than this [rad]. The default 0.35 rad (20°) keeps box corners and deck-edge corners
   /// but not the vertices of finely sampled bilge arcs.
   double corner_angle_rad = 0.35;
+  /// Largest turning of the contour across one interval [rad]; 0 = no limit. Curved parts
+  /// (bilge arcs) get the extra nodes this needs, graded with the turning rate; straight edges
+  /// keep their node count, so the mesh then has num_nodes or more nodes.
+  double max_turn_rad = 0.0;
 };
 
 struct WettedMesh {
@@ -92,7 +96,8 @@ struct WettedMesh {
 
 /// Resamples the single wetted contour into N nodes: corners are nodes, the nodes between two
 /// consecutive corners (or a corner and a waterline point) are spread by arc length along the
-/// polygon, their number proportional to the edge length (at least one interval per edge).
+/// polygon, their number proportional to the edge length (at least one interval per edge);
+/// with options.max_turn_rad, curved edges get more (WettedMeshOptions::max_turn_rad).
 /// @throws std::invalid_argument if !wetted.ok() (with wetted.message) or N < corners + 2.
 WettedMesh resampleWettedContour(const WettedSurface& wetted, const WettedMeshOptions& options);
 
