@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/hull/hull_section.hpp"
 
 namespace svs_ros {
@@ -293,7 +294,7 @@ struct VesselMarkers::Impl {
   Eigen::VectorXd sea_y, sea_eta, probe_y, probe_eta;
   std::vector<char> sea_inside;
   std::vector<Load> loads;
-  double gravity = 9.80665;
+  double gravity = svs::kStandardGravity;
 
   // Scratch, reused every update.
   std::vector<Eigen::Vector2d> poly, tri;

@@ -14,16 +14,12 @@
 #include <thread>
 
 #include "sloshing_vessel_sim/core/common/config_error.hpp"
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/coupling/hydrodynamic_coefficients.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
 #include "sloshing_vessel_sim/tools/yaml_param_source.hpp"
 
 namespace svs {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-}  // namespace
 
 int runHydroTable(const HydroTableRequest& r, std::ostream& out, std::ostream& status) {
   // 1. Validate the scenario and the periods before writing anything.

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
 #include "sloshing_vessel_sim/core/simulation/vessel_simulation.hpp"
 #include "sloshing_vessel_sim/core/diagnostics/record_statistics.hpp"
@@ -305,7 +306,7 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
       std::snprintf(line, sizeof(line),
                     "%s  t = %8.2f / %.2f s   roll = %+7.3f deg   sway = %+8.4f m   max wall eta "
                     "= %7.4f m   %7.1fx real time   ETA %6.1f s ",
-                    interactive ? "\r" : "", t, sc.duration_s, q[2] * 180.0 / M_PI, q[0], wall_max,
+                    interactive ? "\r" : "", t, sc.duration_s, q[2] * 180.0 / kPi, q[0], wall_max,
                     rtf, rtf > 0 ? (sc.duration_s - t) / rtf : 0.0);
       status << line << (interactive ? "" : "\n") << std::flush;
     }
@@ -344,7 +345,7 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
     const SpectralMoments band =
         spectrum.moments(sc.waves.omega_min_factor * wp, sc.waves.omega_max_factor * wp);
     out << "spectrum:  Hm0 = " << full.hm0() << " m, Tz = " << full.tz() << " s, T1 = " << full.t1()
-        << " s, Tp = " << 2 * M_PI / wp << " s\n";
+        << " s, Tp = " << 2 * kPi / wp << " s\n";
     out << "band:      [" << sc.waves.omega_min_factor << ", " << sc.waves.omega_max_factor
         << "] wp holds " << 100.0 * band.m0 / full.m0 << " % of m0: Hm0 = " << band.hm0()
         << " m, Tz = " << band.tz() << " s\n";

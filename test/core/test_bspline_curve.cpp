@@ -6,12 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/geometry/bspline_curve.hpp"
 
 namespace svs {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Nodes on a circle of radius R, angles theta0..theta1, smoothly non-uniform (deterministic).
 Eigen::Matrix2Xd circleArc(double radius, double theta0, double theta1, int n) {

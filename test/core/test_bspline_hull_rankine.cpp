@@ -20,7 +20,6 @@ namespace svs {
 namespace {
 
 constexpr double kRho = 1025.0;
-constexpr double kPi = 3.14159265358979323846;
 
 std::vector<Eigen::Vector2d> box() { return {{1.0, 0.0}, {1.0, -1.0}, {-1.0, -1.0}, {-1.0, 0.0}}; }
 

@@ -17,7 +17,6 @@ namespace svs {
 namespace {
 
 constexpr double kG = 9.80665;
-constexpr double kPi = 3.14159265358979323846;
 
 // Holds the body in heave (a buoyancy-like constant plus a stiff spring) so sway/roll tests
 // do not fall: F_z = m_total g − k_z z − c_z ż.

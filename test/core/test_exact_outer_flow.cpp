@@ -17,8 +17,6 @@
 namespace svs {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 HullConfig box(double breadth, double draught) {
   HullConfig h;
   h.type = HullType::kBox;

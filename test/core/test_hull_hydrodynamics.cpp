@@ -23,7 +23,6 @@ namespace svs {
 namespace {
 
 constexpr double kG = 9.80665;
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kRho = 1025.0;
 constexpr double kB = 2.0, kT = 1.0;  // box B/T = 2
 constexpr double kDt = 0.05;

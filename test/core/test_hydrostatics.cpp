@@ -19,7 +19,6 @@
 namespace svs {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846264338327950288;
 constexpr double kRho = 1025.0;
 constexpr double kG = 9.80665;
 

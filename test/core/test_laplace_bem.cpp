@@ -10,6 +10,7 @@
 
 #include "sloshing_vessel_sim/core/bem/laplace_bem.hpp"
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 
 #if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
 // Allocation counter for the "re-solve allocates nothing" test: the executable's malloc
@@ -28,8 +29,6 @@ extern "C" void* malloc(std::size_t size) {
 
 namespace svs {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // ---------------------------------------------------------------------------------------------
 // Manufactured harmonic functions Phi(y, z) with their gradients.

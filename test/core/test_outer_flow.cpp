@@ -26,7 +26,6 @@ namespace svs {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kG = TransientGreenFunction::kStandardGravity;
 constexpr double kRho = 1025.0;
 

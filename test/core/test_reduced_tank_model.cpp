@@ -17,7 +17,6 @@ namespace svs {
 namespace {
 
 constexpr double kG = 9.80665;
-constexpr double kPi = 3.14159265358979323846;
 
 TankConfig referenceTank() {
   TankConfig c;

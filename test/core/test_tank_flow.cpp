@@ -17,7 +17,6 @@ namespace svs {
 namespace {
 
 constexpr double kG = 9.80665;
-constexpr double kPi = 3.14159265358979323846;
 
 TankConfig rectangularTank(double l, double h, int nodes = 25) {
   TankConfig c;

@@ -22,7 +22,6 @@ namespace svs {
 namespace {
 
 constexpr double kG = 9.80665;
-constexpr double kPi = 3.14159265358979323846;
 
 // ---------------------------------------------------------------------------------------------
 // Reference 1: composite 20-point Gauss–Legendre quadrature of (4.2) with k = u²:

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/waves/wave_spectrum.hpp"
 
 namespace svs {
 namespace {
 
 constexpr double kG = 9.80665;
-constexpr double kPi = 3.14159265358979323846;
 
 SpectrumConfig jonswap(double hs, double tp, double gamma) {
   SpectrumConfig c;

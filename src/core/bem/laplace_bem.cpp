@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 
 namespace svs {
 
@@ -47,7 +48,7 @@ const ChebyshevVandermonde& chebyshevVandermonde(int k) {
       Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxBsplineOrder, kMaxBsplineOrder>
           v(kk, kk);
       for (int i = 0; i < kk; ++i) {
-        t[kk].tau[i] = std::cos(3.14159265358979323846 * (2 * i + 1) / (2.0 * kk));
+        t[kk].tau[i] = std::cos(kPi * (2 * i + 1) / (2.0 * kk));
         double p = 1.0;
         for (int m = 0; m < kk; ++m, p *= t[kk].tau[i]) v(i, m) = p;
       }

@@ -7,6 +7,7 @@
 #include <vector>
 #include <utility>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/hull/wetted_surface.hpp"
 
 namespace svs {
@@ -74,7 +75,6 @@ std::vector<Eigen::Vector2d> meanContour(const HullSection& hull, const OuterFlo
   return out;
 }
 
-
 namespace {
 
 // The hull outline walked clockwise (fluid on the left, the wetted contour's direction) as a
@@ -120,7 +120,7 @@ struct OutlineWalk {
       const Eigen::Vector2d a = p[k] - p[(k + n - 1) % n], b = p[k + 1] - p[k];
       if (a.norm() == 0.0 || b.norm() == 0.0) continue;
       const double turn = std::atan2(std::abs(cross2(a, b)), a.dot(b));
-      if (turn > 20.0 * 3.14159265358979323846 / 180.0) c.push_back(s[k]);
+      if (turn > 20.0 * kPi / 180.0) c.push_back(s[k]);
     }
     return c;
   }

@@ -9,13 +9,12 @@
 #include <vector>
 
 #include "sloshing_vessel_sim/core/common/config_error.hpp"
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/diagnostics/record_statistics.hpp"
 #include "sloshing_vessel_sim/core/waves/incident_wave_field.hpp"
 
 namespace svs {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 void checkRun(double omega, const ForcedRunOptions& o) {
   if (!(omega > 0.0) || !std::isfinite(omega))

@@ -5,10 +5,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
+
 namespace svs {
 
 SlowPosition::SlowPosition(double period_s)
-    : period_s_(period_s), tau_(period_s / (2.0 * 3.14159265358979323846)) {
+    : period_s_(period_s), tau_(period_s / (2.0 * kPi)) {
   if (!(period_s >= 0.0) || !std::isfinite(period_s))
     throw std::invalid_argument("SlowPosition: the filter period must be finite and >= 0, got " +
                                 std::to_string(period_s));

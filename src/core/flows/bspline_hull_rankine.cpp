@@ -8,10 +8,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
+
 namespace svs {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 /// Segments break where consecutive panels turn by more than this (as panelsAtPose's corners).
 const double kCornerCos = std::cos(20.0 * kPi / 180.0);
 

@@ -8,10 +8,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
+
 namespace svs {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 void requirePositive(double v, const char* what) {
   if (!std::isfinite(v) || v <= 0.0) {

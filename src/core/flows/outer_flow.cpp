@@ -4,6 +4,7 @@
 #include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
 
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/flows/bspline_hull_rankine.hpp"
 
 #include <Eigen/Dense>
@@ -18,7 +19,6 @@
 namespace svs {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 /// Automatic lid panel length / longest hull panel (docs §5.4: lid panels shorter than the hull
 /// panels make the extended step unstable; 1.5 keeps a margin).
 constexpr double kLidPanelFactor = 1.5;

@@ -5,13 +5,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/flows/linear_sloshing.hpp"
 #include "sloshing_vessel_sim/core/flows/tank_frame.hpp"
 
 namespace svs {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Matrix3d poseTransform(double alpha) {
   const double c = std::cos(alpha), s = std::sin(alpha);

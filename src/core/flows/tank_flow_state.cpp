@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/flows/linear_sloshing.hpp"
 #include "sloshing_vessel_sim/core/flows/prescribed_tank_simulation.hpp"
 #include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
@@ -99,13 +100,13 @@ double TankFlowImpl::shortestWavenumber(const TankState& s) const {
   double ds = even;
   for (Eigen::Index i = 1; i < s.markers.cols(); ++i)
     ds = std::min(ds, (s.markers.col(i) - s.markers.col(i - 1)).norm());
-  return 3.14159265358979323846 / std::max(ds, 0.25 * even);
+  return kPi / std::max(ds, 0.25 * even);
 }
 
 double TankFlow::stableTimeStep(const TankState& s, double gravity_scale) const {
   const TankFlowImpl& m = *impl_;
   const double k = m.shortestWavenumber(s);
-  const double depth = std::max(m.cfg.fill_depth_m, 3.14159265358979323846 / k);
+  const double depth = std::max(m.cfg.fill_depth_m, kPi / k);
   const double omega = std::sqrt(std::max(gravity_scale, 0.1) * m.g * k * std::tanh(k * depth));
   double limit = 0.9 * 2.0 * std::sqrt(2.0) / omega;
   // The breaking absorber adds the real rate −ν k to the shortest wave: ω Δt ≤ 0.9·2√2 together
@@ -437,11 +438,11 @@ double calibratePorousCoefficient(const TankConfig& config, double g, double mu0
   trial.dissipation = DissipationMode::kMu;
   trial.mu_s_m = mu0;
   PrescribedTankSimulation sim(trial, g, PrescribedMotion());
-  const double l = config.breadth_m, k = 3.14159265358979323846 / l, a = 1e-3 * l;
+  const double l = config.breadth_m, k = kPi / l, a = 1e-3 * l;
   sim.setState(sim.flow().initialState([=](double y) { return a * std::cos(k * (y + 0.5 * l)); },
                                        [](double) { return 0.0; }),
                0.0);
-  const double T = 2.0 * 3.14159265358979323846 /
+  const double T = 2.0 * kPi /
                    naturalFrequency(1, l, config.fill_depth_m - config.sideWallBottom() / 2, g);
   const int spp = 24, n = sim.flow().numMarkers();
   // Antisymmetric wall elevation (η(−l/2) − η(+l/2))/2: the first mode's signature.
@@ -469,13 +470,12 @@ double calibratePorousCoefficient(const TankConfig& config, double g, double mu0
   for (std::size_t i = 0; i < tp.size(); ++i)
     st += tp[i], sl += lp[i], stt += tp[i] * tp[i], stl += tp[i] * lp[i];
   const double slope = (m * stl - st * sl) / (m * stt - st * st);
-  const double omega = 3.14159265358979323846 * (m - 1) / (tp.back() - tp.front());
+  const double omega = kPi * (m - 1) / (tp.back() - tp.front());
   const double zeta_trial = -slope / omega;
   if (!(zeta_trial > 0))
     throw std::runtime_error("tank '" + config.name + "': damping calibration measured no decay");
   return mu0 * config.damping_ratio / zeta_trial;
 }
-
 
 TankFlow::AttemptState TankFlow::attemptState() const {
   return {impl_->p_d, impl_->absorber_nu, impl_->absorbed_energy_J_m, impl_->wall_work_J_m};
@@ -544,7 +544,7 @@ bool TankFlowImpl::absorberFor(const TankState& s, Eigen::VectorXd* nu_out) cons
   nu.setZero(n);
   const double c_b = cfg.numerics.breaking_absorber, theta_c = cfg.numerics.breaking_angle;
   if (!(c_b > 0.0) || s.markers.cols() != n) return false;
-  const double nu_b = c_b * std::sqrt(g * cfg.breadth_m / (n - 1) / 3.14159265358979323846);
+  const double nu_b = c_b * std::sqrt(g * cfg.breadth_m / (n - 1) / kPi);
   const double taper[3] = {1.0, 0.6, 0.2};
   bool any = false;
   for (int i = 1; i < n - 1; ++i) {

@@ -4,10 +4,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
+
 namespace svs {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846264338327950288;
 constexpr double kMaxCoordinate_m = 1000.0;
 
 // Proper or touching intersection of closed segments [a, b] and [c, d].

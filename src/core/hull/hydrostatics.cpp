@@ -2,6 +2,7 @@
 #include "sloshing_vessel_sim/core/hull/hydrostatics.hpp"
 
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,6 @@
 namespace svs {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846264338327950288;
 constexpr int kMaxGaussPoints = 16;
 
 // Number of panels of a piece: open pieces have m − 1, the closed (submerged) loop m.

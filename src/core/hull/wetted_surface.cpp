@@ -5,10 +5,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
+
 namespace svs {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846264338327950288;
 
 std::string poseText(const Eigen::Vector3d& q) {
   return "pose y_o = " + formatValue(q[0]) + " m, z_o = " + formatValue(q[1]) +

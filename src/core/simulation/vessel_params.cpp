@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
+
 namespace svs {
 namespace {
 
@@ -122,8 +124,6 @@ HullConfig loadHull(ParamSource& p, ConfigErrors& errors) {
   }
   return h;
 }
-
-constexpr double kPi = 3.14159265358979323846;
 
 // ∫_{−∞}^{x} R(τ) dτ for the half-cosine step R of length r (PumpSchedule).
 double rampIntegral(double x, double r) {

@@ -3,9 +3,10 @@
 
 #include <cmath>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
+
 namespace svs {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 /// One component's contribution at n points (the hot loop of kinematics()). Vectorised with
 /// glibc's vector math (this file: -ffast-math -fopenmp-simd); an AVX2 clone is chosen at run

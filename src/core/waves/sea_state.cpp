@@ -3,12 +3,12 @@
 
 #include <cmath>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/waves/portable_random.hpp"
 
 namespace svs {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kBreakingSteepness = 1.0 / 7.0;  // Stokes/Michell limit H/λ
 constexpr double kLinearSteepness = 1.0 / 20.0;   // beyond: linear outer flow questionable
 

@@ -5,10 +5,10 @@
 #include <array>
 #include <cmath>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
+
 namespace svs {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // 8-point Gauss–Legendre nodes/weights on [-1, 1].
 constexpr std::array<double, 8> kGlX = {

@@ -22,6 +22,8 @@
 
 #include <Eigen/Core>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
+
 namespace svs {
 
 /// F and its derivatives at one (P, Q, t); SI units, g the gravity of the evaluator.
@@ -62,7 +64,7 @@ struct TransientGreenValue {
 class TransientGreenFunction {
  public:
   /// Standard gravity [m/s^2].
-  static constexpr double kStandardGravity = 9.80665;
+  static constexpr double kStandardGravity = svs::kStandardGravity;
   /// |ζ| = β/2 at and above which the asymptotic series + Stokes term is used (β ≥ 12). There
   /// the optimally truncated series is accurate to ~3e-16 relative (docs §5.3).
   static constexpr double kAsymptoticSwitch = 6.0;

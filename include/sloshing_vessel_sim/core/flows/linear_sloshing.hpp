@@ -23,10 +23,12 @@
 #include <complex>
 #include <functional>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
+
 namespace svs {
 
 /// Standard gravity [m/s²] (the project's default g).
-constexpr double kLinearSloshingGravity = 9.80665;
+constexpr double kLinearSloshingGravity = kStandardGravity;
 
 // ---------------------------------------------------------------------------------------------
 // 1. Natural frequencies

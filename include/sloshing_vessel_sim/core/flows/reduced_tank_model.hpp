@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "sloshing_vessel_sim/core/body/planar_motion.hpp"
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/flows/tank_config.hpp"
 #include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
 
@@ -51,7 +52,7 @@ class ReducedTankModel {
   double depth() const { return h_; }
   double liquidMass() const { return m_l_; }   ///< ρ × liquid area [kg/m]
   /// First-mode period 2π/ω_1 [s].
-  double firstPeriod() const { return 2.0 * 3.14159265358979323846 / omega_[0]; }
+  double firstPeriod() const { return 2.0 * kPi / omega_[0]; }
   double frequency(int i) const { return omega_[i]; }
   double modalMass(int i) const { return m_[i]; }
   double massHeight(int i) const { return z_[i]; }
@@ -99,7 +100,7 @@ class ReducedTankModel {
 
  private:
   TankConfig cfg_;
-  double g_ = 9.80665, rho_ = 1000, l_ = 1, h_ = 1, m_l_ = 0, zbar_ = 0.5;
+  double g_ = kStandardGravity, rho_ = 1000, l_ = 1, h_ = 1, m_l_ = 0, zbar_ = 0.5;
   Eigen::Matrix<double, kModes, 1> k_, omega_, m_, z_, zeta_, p_;
   Eigen::Matrix3d d_body_ = Eigen::Matrix3d::Zero();
 };

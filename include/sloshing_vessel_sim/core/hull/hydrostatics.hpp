@@ -17,6 +17,7 @@
 #include <string>
 
 #include "sloshing_vessel_sim/core/common/config_error.hpp"
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/hull/hull_section.hpp"
 #include "sloshing_vessel_sim/core/hull/wetted_surface.hpp"
 #include "sloshing_vessel_sim/core/waves/incident_wave_field.hpp"
@@ -26,7 +27,7 @@ namespace svs {
 /// Sea-water properties and the quadrature of the Froude–Krylov pressure.
 struct PressureIntegrationOptions {
   double density_kg_m3 = 1025.0;  ///< ρ [kg/m³], [1, 20000]
-  double gravity_m_s2 = 9.80665;  ///< g [m/s²], [1, 30]
+  double gravity_m_s2 = kStandardGravity;  ///< g [m/s²], [1, 30]
   /// Gauss–Legendre points per sub-panel for the Froude–Krylov pressure [-], [1, 16].
   int gauss_points = 6;
   /// Longest sub-panel for the Froude–Krylov quadrature [m], [0, 1e4]; 0 = automatic, 1/32 of

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/common/param_source.hpp"
 #include "sloshing_vessel_sim/core/simulation/vessel_params.hpp"
 #include "sloshing_vessel_sim/core/waves/sea_state.hpp"
@@ -15,7 +16,7 @@
 namespace svs {
 
 struct ScenarioConfig {
-  double gravity_m_s2 = 9.80665;                ///< `gravity` [m/s²], [1, 30]
+  double gravity_m_s2 = kStandardGravity;                ///< `gravity` [m/s²], [1, 30]
   double duration_s = 600.0;                    ///< `simulation.duration` [s], (0, 1e6]
   double time_step_s = 0.02;                    ///< `simulation.time_step` [s], (0, 1]
   std::vector<double> wave_probes_y_m = {0.0};  ///< `output.wave_probes_y` earth y [m]

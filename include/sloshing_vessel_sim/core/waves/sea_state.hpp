@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sloshing_vessel_sim/core/common/config_error.hpp"
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/waves/wave_spectrum.hpp"
 
 namespace svs {
@@ -27,7 +28,7 @@ struct SeaStateConfig {
   /// starboard in ROS base_link), −1 towards −y.
   int direction = 1;
   double ramp_time_s = 10.0;  ///< half-cosine start-up / cross-fade time [s], [0, 1e4]
-  double gravity_m_s2 = 9.80665;
+  double gravity_m_s2 = kStandardGravity;
 
   // Regular (Airy) wave.
   double height_m = 0.05;  ///< crest-to-trough height H [m], (0, 30], H/λ <= 1/7
@@ -58,7 +59,7 @@ struct WaveComponents {
   std::vector<double> wavenumber_rad_m;
   std::vector<double> phase_rad;
   int direction = 1;
-  double gravity_m_s2 = 9.80665;
+  double gravity_m_s2 = kStandardGravity;
 
   std::size_t size() const { return amplitude_m.size(); }
   /// Σ a_i²/2 [m²]: the record variance these components give over a long time.
