@@ -186,8 +186,7 @@ int main(int argc, char** argv) {
         std::cout << "\n  outer_flow.memory_length: " << h->outerModel().config().memory_length_s
                   << " s (" << h->outerModel().memorySteps() << " lags, "
                   << h->outerModel().config().memory_length_s /
-                         std::sqrt(h->upright().waterplane_breadth_m /
-                                   h->outerModel().config().gravity_mps2)
+                         h->upright().froudeTime(h->outerModel().config().gravity_mps2)
                   << " sqrt(B_wp/g))";
         const int lid_panels = h->outerModel().systemSize() - h->outerModel().unknownCount();
         std::cout << "\n  outer_flow.irregular_frequency_removal: "

@@ -6,9 +6,11 @@
 // large-angle and general-shape cases. Figures are printed with "[ MEASURED ]".
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sloshing_vessel_sim/core/hull/hull_section.hpp"
@@ -367,16 +369,17 @@ TEST(WettedSurface, ATurningLimitRefinesTheBilgeArcsOnly) {
     return p.x() >= 1.5 ? -kPi / 2 : p.x() <= -1.5 ? -1.5 * kPi : -kPi;
   };
   auto turning = [&](const Pt& a, const Pt& b) { return std::abs(psi(b) - psi(a)); };
-  double worst_plain = 0, worst_fine = 0, longest_plain = 0, longest_fine = 0;
-  for (Eigen::Index i = 0; i + 1 < plain.nodes_E.cols(); ++i) {
-    worst_plain = std::max(worst_plain, turning(plain.nodes_E.col(i), plain.nodes_E.col(i + 1)));
-    longest_plain =
-        std::max(longest_plain, (plain.nodes_E.col(i + 1) - plain.nodes_E.col(i)).norm());
-  }
-  for (Eigen::Index i = 0; i + 1 < fine.nodes_E.cols(); ++i) {
-    worst_fine = std::max(worst_fine, turning(fine.nodes_E.col(i), fine.nodes_E.col(i + 1)));
-    longest_fine = std::max(longest_fine, (fine.nodes_E.col(i + 1) - fine.nodes_E.col(i)).norm());
-  }
+  // The largest turning and the longest interval of a mesh.
+  auto extremes = [&](const WettedMesh& mesh) {
+    double worst = 0, longest = 0;
+    for (Eigen::Index i = 0; i + 1 < mesh.nodes_E.cols(); ++i) {
+      worst = std::max(worst, turning(mesh.nodes_E.col(i), mesh.nodes_E.col(i + 1)));
+      longest = std::max(longest, (mesh.nodes_E.col(i + 1) - mesh.nodes_E.col(i)).norm());
+    }
+    return std::make_pair(worst, longest);
+  };
+  const auto [worst_plain, longest_plain] = extremes(plain);
+  const auto [worst_fine, longest_fine] = extremes(fine);
   EXPECT_GT(worst_plain, 0.3);  // without the limit, a few chords per bilge
   EXPECT_LE(worst_fine, 0.1 + 0.0062);
   // The straight parts are not refined: the longest interval (mid-bottom) stays, and the

@@ -238,7 +238,7 @@ HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
       stepper_(model_),
       slow_(config_.slow_position_period_s
                 ? *config_.slow_position_period_s
-                : 40.0 * std::sqrt(upright_.waterplane_breadth_m / config_.outer.gravity_mps2)) {
+                : 40.0 * upright_.froudeTime(config_.outer.gravity_mps2)) {
   const OuterFlowConfig& mc = model_->config();
   if (mc.time_step_s != config_.outer.time_step_s ||
       mc.memory_length_s != config_.outer.memory_length_s ||

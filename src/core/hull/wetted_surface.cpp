@@ -170,6 +170,12 @@ DisplacedSection displacedSection(const WettedSurface& wetted) {
 
 namespace {
 
+// The signed turning of the polygon c at its interior vertex k [rad] (> 0 counter-clockwise).
+double turningAt(const Eigen::Matrix2Xd& c, Eigen::Index k) {
+  const Eigen::Vector2d t0 = c.col(k) - c.col(k - 1), t1 = c.col(k + 1) - c.col(k);
+  return std::atan2(t0.x() * t1.y() - t0.y() * t1.x(), t0.dot(t1));
+}
+
 // The clustering map of a node parameter u ∈ [0, 1] to the fraction of the edge's arc length.
 double clusteredFraction(NodeClustering clustering, double u) {
   return clustering == NodeClustering::kCosine ? 0.5 * (1.0 - std::cos(kPi * u)) : u;
@@ -189,10 +195,7 @@ std::vector<double> edgeNodeParameters(const Eigen::Matrix2Xd& c, const std::vec
   std::vector<double> mid, theta;
   for (Eigen::Index k = a; k < b; ++k) {
     double turned = theta.empty() ? 0.0 : theta.back();
-    if (k > a) {
-      const Eigen::Vector2d t0 = c.col(k) - c.col(k - 1), t1 = c.col(k + 1) - c.col(k);
-      turned += std::abs(std::atan2(t0.x() * t1.y() - t0.y() * t1.x(), t0.dot(t1)));
-    }
+    if (k > a) turned += std::abs(turningAt(c, k));
     mid.push_back(0.5 * (s[k] + s[k + 1]) - s[a]);
     theta.push_back(turned);
   }
@@ -245,12 +248,8 @@ WettedMesh resampleWettedContour(const WettedSurface& wetted, const WettedMeshOp
   std::vector<double> s(m, 0.0);
   for (Eigen::Index i = 1; i < m; ++i) s[i] = s[i - 1] + (c.col(i) - c.col(i - 1)).norm();
   std::vector<Eigen::Index> corners{0};
-  for (Eigen::Index i = 1; i + 1 < m; ++i) {
-    const Eigen::Vector2d t0 = c.col(i) - c.col(i - 1), t1 = c.col(i + 1) - c.col(i);
-    const double turn =
-        std::atan2(t0.x() * t1.y() - t0.y() * t1.x(), t0.dot(t1));  // signed turning angle
-    if (std::abs(turn) > options.corner_angle_rad) corners.push_back(i);
-  }
+  for (Eigen::Index i = 1; i + 1 < m; ++i)
+    if (std::abs(turningAt(c, i)) > options.corner_angle_rad) corners.push_back(i);
   corners.push_back(m - 1);
   const int edges = static_cast<int>(corners.size()) - 1;
   const int n = options.num_nodes;

@@ -30,8 +30,7 @@ void ScenarioConfig::validate(ConfigErrors& errors) const {
     if (vessel.outer_flow_enabled && std::isfinite(gravity_m_s2) && gravity_m_s2 > 0) {
       double scale = 0.0;
       try {
-        scale = std::sqrt(uprightHydrostatics(HullSection(vessel.sea.hull)).waterplane_breadth_m /
-                          gravity_m_s2);
+        scale = uprightHydrostatics(HullSection(vessel.sea.hull)).froudeTime(gravity_m_s2);
       } catch (const std::exception&) {
       }
       // Only the hull's bounds: values outside the fixed ranges are already reported above.

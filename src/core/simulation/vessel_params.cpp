@@ -351,8 +351,7 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
       const HullSection hull(s.sea.hull);
       if (panel_default) of.max_panel_length_m = uprightWettedLength(hull) / kDefaultHullPanels;
       if (memory_default)
-        of.memory_length_s = kDefaultMemoryLengthScale *
-                             std::sqrt(uprightHydrostatics(hull).waterplane_breadth_m / g);
+        of.memory_length_s = kDefaultMemoryLengthScale * uprightHydrostatics(hull).froudeTime(g);
     } catch (const std::exception&) {
     }
   }

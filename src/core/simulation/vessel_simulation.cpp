@@ -117,7 +117,7 @@ void VesselSimulation::checkOuterStability() {
   stability_ = outerMemoryStability(sea_->sharedOuterModel(), duration);
   if (!stability_.grows()) return;
   const char* modes[3] = {"sway", "heave", "roll"};
-  const double sb = std::sqrt(sea_->upright().waterplane_breadth_m / c.gravity_mps2);
+  const double sb = sea_->upright().froudeTime(c.gravity_mps2);
   char figures[160];
   std::snprintf(figures, sizeof figures,
                 "; here the time step is %.2g sqrt(B_wp/g) and a memory of %.3g sqrt(B_wp/g)",

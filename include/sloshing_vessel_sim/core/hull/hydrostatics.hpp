@@ -14,6 +14,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <string>
 
 #include "sloshing_vessel_sim/core/common/config_error.hpp"
@@ -86,6 +87,9 @@ struct UprightHydrostatics {
   double c44(double rho, double g, double z_G_B) const {
     return rho * g * displaced_area_m2 * gm(z_G_B);
   }
+  /// √(B_wp/g) [s]: the hull's Froude time unit, in which the outer flow's defaults and limits
+  /// (memory length, time step, slow-position period) are given.
+  double froudeTime(double g) const { return std::sqrt(waterplane_breadth_m / g); }
 };
 /// @throws std::invalid_argument if the upright section does not cross z = 0 exactly twice.
 UprightHydrostatics uprightHydrostatics(const HullSection& hull);
