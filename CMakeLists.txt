@@ -53,28 +53,28 @@ add_library(svs_core
   src/core/body/rigid_body.cpp
   src/core/common/config_error.cpp
   src/core/coupling/coupled_simulation.cpp
-  src/core/coupling/hull_hydrodynamics.cpp
-  src/core/coupling/hydrodynamic_coefficients.cpp
-  src/core/coupling/slow_position.cpp
   src/core/diagnostics/record_statistics.cpp
-  src/core/flows/bspline_hull_rankine.cpp
-  src/core/flows/exact_outer_flow.cpp
-  src/core/flows/linear_sloshing.cpp
-  src/core/flows/outer_flow.cpp
-  src/core/flows/reduced_tank_model.cpp
-  src/core/flows/tank_fallback.cpp
-  src/core/flows/prescribed_tank_simulation.cpp
-  src/core/flows/tank_config.cpp
-  src/core/flows/tank_flow.cpp
-  src/core/flows/tank_flow_state.cpp
   src/core/geometry/bspline_curve.cpp
   src/core/hull/hull_section.cpp
   src/core/hull/hydrostatics.cpp
   src/core/hull/wetted_surface.cpp
+  src/core/outer/bspline_hull_rankine.cpp
+  src/core/outer/exact_outer_flow.cpp
+  src/core/outer/hull_hydrodynamics.cpp
+  src/core/outer/hydrodynamic_coefficients.cpp
+  src/core/outer/outer_flow.cpp
+  src/core/outer/slow_position.cpp
   src/core/simulation/ballast_control.cpp
   src/core/simulation/scenario_config.cpp
   src/core/simulation/vessel_params.cpp
   src/core/simulation/vessel_simulation.cpp
+  src/core/tank/linear_sloshing.cpp
+  src/core/tank/prescribed_tank_simulation.cpp
+  src/core/tank/reduced_tank_model.cpp
+  src/core/tank/tank_config.cpp
+  src/core/tank/tank_fallback.cpp
+  src/core/tank/tank_flow.cpp
+  src/core/tank/tank_flow_state.cpp
   src/core/waves/incident_wave_field.cpp
   src/core/waves/sea_state.cpp
   src/core/waves/sea_state_params.cpp

@@ -41,8 +41,8 @@
 #include <utility>
 #include <vector>
 
-#include "sloshing_vessel_sim/core/flows/exact_outer_flow.hpp"
-#include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
+#include "sloshing_vessel_sim/core/outer/exact_outer_flow.hpp"
+#include "sloshing_vessel_sim/core/outer/outer_flow.hpp"
 
 namespace {
 

@@ -4,8 +4,8 @@
 // The counter "RTF" is the real-time factor at dt = T/24 (see tank_convergence for accuracy).
 #include <benchmark/benchmark.h>
 
-#include "sloshing_vessel_sim/core/flows/prescribed_tank_simulation.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
+#include "sloshing_vessel_sim/core/tank/prescribed_tank_simulation.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_flow.hpp"
 
 namespace {
 

@@ -21,8 +21,8 @@
 #include <utility>
 #include <vector>
 
-#include "sloshing_vessel_sim/core/coupling/hydrodynamic_coefficients.hpp"
-#include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
+#include "sloshing_vessel_sim/core/outer/hydrodynamic_coefficients.hpp"
+#include "sloshing_vessel_sim/core/outer/outer_flow.hpp"
 
 namespace {
 

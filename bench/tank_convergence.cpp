@@ -12,8 +12,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include "sloshing_vessel_sim/core/flows/prescribed_tank_simulation.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
+#include "sloshing_vessel_sim/core/tank/prescribed_tank_simulation.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_flow.hpp"
 
 namespace {
 

@@ -15,7 +15,7 @@
 
 #include "sloshing_vessel_sim/core/common/config_error.hpp"
 #include "sloshing_vessel_sim/core/common/constants.hpp"
-#include "sloshing_vessel_sim/core/coupling/hydrodynamic_coefficients.hpp"
+#include "sloshing_vessel_sim/core/outer/hydrodynamic_coefficients.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
 #include "sloshing_vessel_sim/tools/yaml_param_source.hpp"
 

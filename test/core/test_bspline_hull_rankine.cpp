@@ -2,9 +2,9 @@
 // Quadratic B-spline Rankine problem on the hull (docs/outer_flow.md §10): the exact span
 // moments against the constant-panel integrals (partition of unity) and dense quadrature, and the
 // convergence of the box's A∞ against the constant panels.
-#include "sloshing_vessel_sim/core/coupling/hull_hydrodynamics.hpp"
-#include "sloshing_vessel_sim/core/coupling/hydrodynamic_coefficients.hpp"
-#include "sloshing_vessel_sim/core/flows/bspline_hull_rankine.hpp"
+#include "sloshing_vessel_sim/core/outer/bspline_hull_rankine.hpp"
+#include "sloshing_vessel_sim/core/outer/hull_hydrodynamics.hpp"
+#include "sloshing_vessel_sim/core/outer/hydrodynamic_coefficients.hpp"
 
 #include <gtest/gtest.h>
 

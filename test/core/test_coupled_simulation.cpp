@@ -9,9 +9,9 @@
 
 #include "sloshing_vessel_sim/core/body/planar_motion.hpp"
 #include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
-#include "sloshing_vessel_sim/core/flows/linear_sloshing.hpp"
 #include "sloshing_vessel_sim/core/hull/hydrostatics.hpp"
 #include "sloshing_vessel_sim/core/hull/wetted_surface.hpp"
+#include "sloshing_vessel_sim/core/tank/linear_sloshing.hpp"
 
 namespace svs {
 namespace {

@@ -3,9 +3,9 @@
 // mean-position stepper fed with velocities, to rounding; in forced harmonic motion of small
 // amplitude its added mass and damping are the mean mode's; the difference grows linearly with
 // the amplitude (a second-order effect); large motion is reported.
-#include "sloshing_vessel_sim/core/coupling/hydrodynamic_coefficients.hpp"
-#include "sloshing_vessel_sim/core/coupling/hull_hydrodynamics.hpp"
-#include "sloshing_vessel_sim/core/flows/exact_outer_flow.hpp"
+#include "sloshing_vessel_sim/core/outer/exact_outer_flow.hpp"
+#include "sloshing_vessel_sim/core/outer/hull_hydrodynamics.hpp"
+#include "sloshing_vessel_sim/core/outer/hydrodynamic_coefficients.hpp"
 
 #include <gtest/gtest.h>
 

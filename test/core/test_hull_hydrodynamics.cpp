@@ -15,9 +15,9 @@
 #include <Eigen/Dense>
 
 #include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
-#include "sloshing_vessel_sim/core/coupling/hull_hydrodynamics.hpp"
-#include "sloshing_vessel_sim/core/coupling/hydrodynamic_coefficients.hpp"
 #include "sloshing_vessel_sim/core/diagnostics/record_statistics.hpp"
+#include "sloshing_vessel_sim/core/outer/hull_hydrodynamics.hpp"
+#include "sloshing_vessel_sim/core/outer/hydrodynamic_coefficients.hpp"
 
 namespace svs {
 namespace {
@@ -75,7 +75,7 @@ std::complex<double> harmonicAmplitude(const std::vector<double>& t, const std::
 }
 
 // Column k of the radiation impedance at ω, Z_jk = F_j / X_k = ω² a_jk − iω b_jk, by a forced
-// run of an independent stepper on the same model (core/coupling/hydrodynamic_coefficients).
+// run of an independent stepper on the same model (core/outer/hydrodynamic_coefficients).
 Eigen::Vector3cd radiationImpedance(const HullHydrodynamics& hydro, int k, double omega) {
   return svs::radiationImpedance(hydro.sharedOuterModel(), k, omega);
 }

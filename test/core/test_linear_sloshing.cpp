@@ -12,7 +12,7 @@
 #include <functional>
 #include <vector>
 
-#include "sloshing_vessel_sim/core/flows/linear_sloshing.hpp"
+#include "sloshing_vessel_sim/core/tank/linear_sloshing.hpp"
 
 namespace svs {
 namespace {

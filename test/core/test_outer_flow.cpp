@@ -7,7 +7,7 @@
 // box vs the Haskind relation (closed-form Airy incident wave, Froude–Krylov + diffraction);
 // box B/T = 3; Kramers–Kronig causality from one impulse run.
 #include "sloshing_vessel_sim/core/diagnostics/record_statistics.hpp"
-#include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
+#include "sloshing_vessel_sim/core/outer/outer_flow.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,10 +8,10 @@
 #include <complex>
 #include <cstdio>
 
-#include "sloshing_vessel_sim/core/flows/linear_sloshing.hpp"
-#include "sloshing_vessel_sim/core/flows/reduced_tank_model.hpp"
-#include "sloshing_vessel_sim/core/flows/prescribed_tank_simulation.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
+#include "sloshing_vessel_sim/core/tank/linear_sloshing.hpp"
+#include "sloshing_vessel_sim/core/tank/prescribed_tank_simulation.hpp"
+#include "sloshing_vessel_sim/core/tank/reduced_tank_model.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_flow.hpp"
 
 namespace svs {
 namespace {

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "sloshing_vessel_sim/core/diagnostics/record_statistics.hpp"
-#include "sloshing_vessel_sim/core/flows/linear_sloshing.hpp"
-#include "sloshing_vessel_sim/core/flows/prescribed_tank_simulation.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
+#include "sloshing_vessel_sim/core/tank/linear_sloshing.hpp"
+#include "sloshing_vessel_sim/core/tank/prescribed_tank_simulation.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_flow.hpp"
 
 namespace svs {
 namespace {

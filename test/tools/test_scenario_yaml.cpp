@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "sloshing_vessel_sim/core/coupling/hydrodynamic_coefficients.hpp"
+#include "sloshing_vessel_sim/core/outer/hydrodynamic_coefficients.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
 #include "sloshing_vessel_sim/core/simulation/vessel_simulation.hpp"
 #include "sloshing_vessel_sim/tools/yaml_param_source.hpp"

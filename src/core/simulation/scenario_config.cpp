@@ -5,8 +5,8 @@
 #include <cmath>
 #include <exception>
 
-#include "sloshing_vessel_sim/core/coupling/hull_hydrodynamics.hpp"
 #include "sloshing_vessel_sim/core/hull/hydrostatics.hpp"
+#include "sloshing_vessel_sim/core/outer/hull_hydrodynamics.hpp"
 #include "sloshing_vessel_sim/core/waves/sea_state_params.hpp"
 
 namespace svs {

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "sloshing_vessel_sim/core/body/rigid_body.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_fallback.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_fallback.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_flow.hpp"
 
 namespace svs {
 

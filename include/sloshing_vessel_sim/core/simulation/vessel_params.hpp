@@ -12,8 +12,8 @@
 #include "sloshing_vessel_sim/core/body/rigid_body.hpp"
 #include "sloshing_vessel_sim/core/common/param_source.hpp"
 #include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
-#include "sloshing_vessel_sim/core/coupling/hull_hydrodynamics.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_config.hpp"
+#include "sloshing_vessel_sim/core/outer/hull_hydrodynamics.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_config.hpp"
 
 namespace svs {
 

@@ -20,10 +20,10 @@
 #include <vector>
 
 #include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
-#include "sloshing_vessel_sim/core/coupling/hull_hydrodynamics.hpp"
-#include "sloshing_vessel_sim/core/flows/prescribed_tank_simulation.hpp"
+#include "sloshing_vessel_sim/core/outer/hull_hydrodynamics.hpp"
 #include "sloshing_vessel_sim/core/simulation/ballast_control.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
+#include "sloshing_vessel_sim/core/tank/prescribed_tank_simulation.hpp"
 #include "sloshing_vessel_sim/core/waves/incident_wave_field.hpp"
 
 namespace svs {

@@ -1,6 +1,6 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 // Quadratic B-spline Rankine problem on the hull (docs/outer_flow.md §9b).
-#include "sloshing_vessel_sim/core/flows/bspline_hull_rankine.hpp"
+#include "sloshing_vessel_sim/core/outer/bspline_hull_rankine.hpp"
 
 #include <Eigen/Dense>
 #include <array>

@@ -1,5 +1,5 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
-#include "sloshing_vessel_sim/core/flows/prescribed_tank_simulation.hpp"
+#include "sloshing_vessel_sim/core/tank/prescribed_tank_simulation.hpp"
 
 #include <stdexcept>
 #include <string>

@@ -1,7 +1,7 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 // Analytic reference solutions for linear sloshing in a rectangular tank
 // (docs/linear_sloshing.md). Independent of the BEM code by construction.
-#include "sloshing_vessel_sim/core/flows/linear_sloshing.hpp"
+#include "sloshing_vessel_sim/core/tank/linear_sloshing.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,9 +7,9 @@
 
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
 #include "sloshing_vessel_sim/core/common/constants.hpp"
-#include "sloshing_vessel_sim/core/flows/linear_sloshing.hpp"
-#include "sloshing_vessel_sim/core/flows/prescribed_tank_simulation.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
+#include "sloshing_vessel_sim/core/tank/linear_sloshing.hpp"
+#include "sloshing_vessel_sim/core/tank/prescribed_tank_simulation.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_flow.hpp"
 #include "tank_flow_impl.hpp"
 
 namespace svs {

@@ -1,7 +1,7 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 // `exact` memory mode of the outer flow: body-exact S(t), memory over the past surfaces
 // (docs/outer_flow.md §8).
-#include "sloshing_vessel_sim/core/flows/exact_outer_flow.hpp"
+#include "sloshing_vessel_sim/core/outer/exact_outer_flow.hpp"
 
 #include <algorithm>
 #include <cmath>

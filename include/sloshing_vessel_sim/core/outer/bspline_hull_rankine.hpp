@@ -19,7 +19,7 @@
 #include <array>
 #include <vector>
 
-#include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
+#include "sloshing_vessel_sim/core/outer/outer_flow.hpp"
 
 namespace svs {
 

@@ -45,8 +45,8 @@
 #include <vector>
 
 #include "sloshing_vessel_sim/core/bem/transient_green_function.hpp"
-#include "sloshing_vessel_sim/core/flows/bspline_hull_rankine.hpp"
-#include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
+#include "sloshing_vessel_sim/core/outer/bspline_hull_rankine.hpp"
+#include "sloshing_vessel_sim/core/outer/outer_flow.hpp"
 
 namespace svs {
 

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "sloshing_vessel_sim/core/body/planar_motion.hpp"
-#include "sloshing_vessel_sim/core/flows/reduced_tank_model.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
+#include "sloshing_vessel_sim/core/tank/reduced_tank_model.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_flow.hpp"
 
 namespace svs {
 

@@ -1,13 +1,13 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 // The reduced (linear modal, equivalent mechanical) tank model: docs/tank_flow.md §Reduced model.
-#include "sloshing_vessel_sim/core/flows/reduced_tank_model.hpp"
+#include "sloshing_vessel_sim/core/tank/reduced_tank_model.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "sloshing_vessel_sim/core/common/constants.hpp"
-#include "sloshing_vessel_sim/core/flows/linear_sloshing.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_frame.hpp"
+#include "sloshing_vessel_sim/core/tank/linear_sloshing.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_frame.hpp"
 
 namespace svs {
 

@@ -23,12 +23,12 @@
 #include <vector>
 
 #include "sloshing_vessel_sim/core/bem/laplace_bem.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_config.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_frame.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_config.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_frame.hpp"
 
 namespace svs {
 
-struct TankFlowImpl;  // private data (src/core/flows/tank_flow_impl.hpp)
+struct TankFlowImpl;  // private data (src/core/tank/tank_flow_impl.hpp)
 
 /// A step failure that smoothing and sub-stepping cannot cure (e.g. a non-converged ISITIMFB
 /// iteration): stepWithRecovery() restores the state and rethrows it at once.

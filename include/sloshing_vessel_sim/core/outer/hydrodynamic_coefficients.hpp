@@ -17,9 +17,9 @@
 #include <Eigen/Core>
 #include <memory>
 
-#include "sloshing_vessel_sim/core/coupling/hull_hydrodynamics.hpp"
-#include "sloshing_vessel_sim/core/flows/exact_outer_flow.hpp"
-#include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
+#include "sloshing_vessel_sim/core/outer/exact_outer_flow.hpp"
+#include "sloshing_vessel_sim/core/outer/hull_hydrodynamics.hpp"
+#include "sloshing_vessel_sim/core/outer/outer_flow.hpp"
 
 namespace svs {
 

@@ -1,7 +1,7 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 // Tank flow: one BEM stage (geometry → assembly → factorisation → Φ solve → rates) and the
 // Φ_t problems for the loads. Equations (T·) are those of docs/tank_flow.md.
-#include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_flow.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
-#include "sloshing_vessel_sim/core/flows/linear_sloshing.hpp"
+#include "sloshing_vessel_sim/core/tank/linear_sloshing.hpp"
 #include "tank_flow_impl.hpp"
 
 namespace svs {

@@ -1,11 +1,11 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 // Mean-position time-domain outer flow (docs/outer_flow.md): panels, Rankine matrices,
 // memory kernels (model) and the time stepper.
-#include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
+#include "sloshing_vessel_sim/core/outer/outer_flow.hpp"
 
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
 #include "sloshing_vessel_sim/core/common/constants.hpp"
-#include "sloshing_vessel_sim/core/flows/bspline_hull_rankine.hpp"
+#include "sloshing_vessel_sim/core/outer/bspline_hull_rankine.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>

@@ -32,8 +32,8 @@
 
 #include "sloshing_vessel_sim/core/body/planar_motion.hpp"
 #include "sloshing_vessel_sim/core/common/constants.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_config.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_config.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_flow.hpp"
 
 namespace svs {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "sloshing_vessel_sim/core/bem/laplace_bem.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_flow.hpp"
 
 namespace svs {
 

@@ -5,8 +5,8 @@
 #pragma once
 
 #include "sloshing_vessel_sim/core/body/planar_motion.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_fallback.hpp"
-#include "sloshing_vessel_sim/core/flows/tank_flow.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_fallback.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_flow.hpp"
 
 namespace svs {
 

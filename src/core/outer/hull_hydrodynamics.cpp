@@ -1,5 +1,5 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
-#include "sloshing_vessel_sim/core/coupling/hull_hydrodynamics.hpp"
+#include "sloshing_vessel_sim/core/outer/hull_hydrodynamics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
-#include "sloshing_vessel_sim/core/flows/tank_fallback.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_fallback.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
-#include "sloshing_vessel_sim/core/coupling/slow_position.hpp"
+#include "sloshing_vessel_sim/core/outer/slow_position.hpp"
 
 #include <cmath>
 #include <stdexcept>

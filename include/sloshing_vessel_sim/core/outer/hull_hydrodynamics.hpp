@@ -43,11 +43,11 @@
 #include <string>
 
 #include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
-#include "sloshing_vessel_sim/core/coupling/slow_position.hpp"
-#include "sloshing_vessel_sim/core/flows/exact_outer_flow.hpp"
-#include "sloshing_vessel_sim/core/flows/outer_flow.hpp"
 #include "sloshing_vessel_sim/core/hull/hull_section.hpp"
 #include "sloshing_vessel_sim/core/hull/hydrostatics.hpp"
+#include "sloshing_vessel_sim/core/outer/exact_outer_flow.hpp"
+#include "sloshing_vessel_sim/core/outer/outer_flow.hpp"
+#include "sloshing_vessel_sim/core/outer/slow_position.hpp"
 #include "sloshing_vessel_sim/core/waves/incident_wave_field.hpp"
 
 namespace svs {
