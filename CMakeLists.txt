@@ -52,6 +52,7 @@ add_library(svs_core
   src/core/body/planar_motion.cpp
   src/core/body/rigid_body.cpp
   src/core/common/config_error.cpp
+  src/core/common/step_recovery.cpp
   src/core/coupling/coupled_simulation.cpp
   src/core/diagnostics/record_statistics.cpp
   src/core/geometry/bspline_curve.cpp
@@ -63,18 +64,20 @@ add_library(svs_core
   src/core/outer/hull_hydrodynamics.cpp
   src/core/outer/hydrodynamic_coefficients.cpp
   src/core/outer/outer_flow.cpp
+  src/core/outer/outer_flow_config.cpp
   src/core/outer/slow_position.cpp
   src/core/simulation/ballast_control.cpp
   src/core/simulation/scenario_config.cpp
   src/core/simulation/vessel_params.cpp
   src/core/simulation/vessel_simulation.cpp
+  src/core/tank/damping_calibration.cpp
   src/core/tank/linear_sloshing.cpp
   src/core/tank/prescribed_tank_simulation.cpp
   src/core/tank/reduced_tank_model.cpp
   src/core/tank/tank_config.cpp
   src/core/tank/tank_fallback.cpp
   src/core/tank/tank_flow.cpp
-  src/core/tank/tank_flow_state.cpp
+  src/core/tank/tank_flow_stage.cpp
   src/core/waves/incident_wave_field.cpp
   src/core/waves/sea_state.cpp
   src/core/waves/sea_state_params.cpp

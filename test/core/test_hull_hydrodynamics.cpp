@@ -1194,7 +1194,9 @@ TEST(HullHydrodynamics, StepMustMatchTheOuterFlowTimeStep) {
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("outer_flow.memory_length_s"), std::string::npos) << what;
+    EXPECT_NE(what.find("outer_flow.memory_length"), std::string::npos) << what;
+    // Scenario keys, not field names with their units.
+    EXPECT_EQ(what.find("memory_length_s"), std::string::npos) << what;
     EXPECT_NE(what.find("body.hull.draught"), std::string::npos) << what;
   }
 }

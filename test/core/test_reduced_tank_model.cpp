@@ -85,7 +85,7 @@ TEST(ReducedTankModel, StaticHeelGivesTheQuasiStaticMoment) {
     x[i] = -kG * std::sin(alpha) / (m.frequency(i) * m.frequency(i));
   PlanarMotion pose;
   pose.q[2] = alpha;
-  const TankLoads l = m.loads(x, pose);
+  const AffineLoad l = m.loads(x, pose);
   const RectangularTank t = analytic(c);
   const double ref = quasiStaticRollMoment(t, alpha), ref0 = quasiStaticRollMoment(t, 0.0);
   std::printf("[ MEASURED ] heel 0.02 rad: moment change %.4f N m/m, quasi-static %.4f\n",

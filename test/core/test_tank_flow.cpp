@@ -316,7 +316,7 @@ TEST(TankFlow, WallPressureForceEqualsMomentumRateNonlinear) {
   std::vector<double> t, py, pz, fy, fz;
   for (int i = 0; i <= 5 * spp; ++i) {
     if (i >= 3 * spp) {
-      const TankLoads ld = sim.loads();
+      const AffineLoad ld = sim.loads();
       const Eigen::Vector3d f = ld.at(motion.at(sim.time()).a);
       const TankDiagnostics d = sim.diagnostics();
       t.push_back(sim.time());

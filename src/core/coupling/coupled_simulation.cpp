@@ -81,11 +81,11 @@ void CoupledSimulation::setState(const Eigen::Vector3d& q, const Eigen::Vector3d
 
 Eigen::Vector3d CoupledSimulation::solveModeDecomposition(const PlanarMotion& m,
                                                           const Eigen::Vector3d& rhs,
-                                                          std::vector<TankLoads>* affine) {
+                                                          std::vector<AffineLoad>* affine) {
   // (M − Σ D_k) a = rhs + Σ f0_k.
   Eigen::Matrix3d A = body_.massMatrix(m.q[2]);
   Eigen::Vector3d b = rhs;
-  for (const TankLoads& l : *affine) {
+  for (const AffineLoad& l : *affine) {
     A -= l.df_da;
     b += l.f0;
   }
@@ -165,7 +165,7 @@ void CoupledSimulation::evaluate(double t, const Eigen::Vector3d& q, const Eigen
 
   const bool md = coupling_.method == CouplingMethod::kModeDecomposition || coupling_.cross_check;
   const bool it = coupling_.method == CouplingMethod::kIsitimfb || coupling_.cross_check;
-  std::vector<TankLoads> affine;
+  std::vector<AffineLoad> affine;
   Eigen::Vector3d a_md = Eigen::Vector3d::Zero(), a_it = Eigen::Vector3d::Zero();
   if (md) {
     for (std::size_t k = 0; k < tanks_.size(); ++k)

@@ -194,33 +194,6 @@ OuterPanels panelsAtPose(const HullSection& hull, const OuterPanels& mean,
   return panelsFromNodes(nodes_E, q.head<2>());
 }
 
-void HullHydrodynamicsConfig::validate(const std::string& p, ConfigErrors& e) const {
-  hull.validate("body.hull", e);
-  outer.validate(p, e);
-  e.requireIntInRange(p + ".froude_krylov_gauss_points", froude_krylov_gauss_points, 1, 16);
-  if (slow_position_period_s)
-    e.requireInRange(p + ".slow_position_period", *slow_position_period_s, 0.0, 1e5, "s");
-  validateSecondOrderLoads(p, e);
-}
-
-void HullHydrodynamicsConfig::validateSecondOrderLoads(const std::string& p,
-                                                       ConfigErrors& e) const {
-  if (second_order_loads) {
-    if (memory_mode == OuterMemoryMode::kExact)
-      e.add(p + ".second_order_loads",
-            "true needs memory: mean_position (the exact memory mode integrates its own "
-            "quadratic pressure on S(t))");
-    if (outer.hull_elements != HullElements::kConstant)
-      e.add(p + ".second_order_loads",
-            "true needs hull_elements: constant (the loads use panel values of phi_S)");
-    if (slow_position_period_s && *slow_position_period_s == 0.0)
-      e.add(p + ".second_order_loads",
-            "true needs slow_position_period > 0 (they expand the pressure about S_0 at the "
-            "slow position, valid for wave-frequency displacements from it; held at the start "
-            "a drifting body leaves that range)");
-  }
-}
-
 HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
                                      const IncidentWaveField* waves)
     : HullHydrodynamics(config, waves, nullptr) {}
@@ -374,16 +347,16 @@ Eigen::Vector3d HullHydrodynamics::loadAt(double t, const PlanarMotion& m) {
   return f;
 }
 
-TankLoads HullHydrodynamics::affineLoad(double t, const PlanarMotion& m) {
+AffineLoad HullHydrodynamics::affineLoad(double t, const PlanarMotion& m) {
   const double theta = fraction(t);
   startSlowPosition(m);
   const OuterStepSystem* system = systemAt(m.q);
   const OuterForceSplit s = stepper_.stageSplit(theta, normalData(t, system), system);
-  TankLoads l;
+  AffineLoad l;
   l.f0 = s.memory_force + exact_correction_ + second_order_;
   l.df_da = -s.added_mass;
   if (carried_on_) {
-    const TankLoads c = carriedAffine(t, m);
+    const AffineLoad c = carriedAffine(t, m);
     l.f0 += c.f0;
     l.df_da += c.df_da;
   }
@@ -551,8 +524,8 @@ Eigen::Vector3d HullHydrodynamics::carriedLoad(const Eigen::VectorXd& x, const E
   return f;
 }
 
-TankLoads HullHydrodynamics::carriedAffine(double t, const PlanarMotion& m) {
-  TankLoads l;
+AffineLoad HullHydrodynamics::carriedAffine(double t, const PlanarMotion& m) {
+  AffineLoad l;
   l.f0.setZero();
   l.df_da.setZero();
   if (!carried_on_) return l;

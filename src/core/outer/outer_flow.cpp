@@ -25,47 +25,6 @@ constexpr double kLidPanelFactor = 1.5;
 
 }  // namespace
 
-void OuterFlowConfig::validate(const std::string& p, ConfigErrors& e) const {
-  e.requireAboveAtMost(p + ".time_step_s", time_step_s, 0.0, 10.0, "s");
-  if (std::isfinite(time_step_s) && time_step_s > 0.0)
-    e.requireInRange(p + ".memory_length_s", memory_length_s, time_step_s, 1e5, "s");
-  else
-    e.requireInRange(p + ".memory_length_s", memory_length_s, 0.0, 1e5, "s");
-  e.requireAboveAtMost(p + ".max_panel_length_m", max_panel_length_m, 0.0, 1e3, "m");
-  e.requireInRange(p + ".panel_clustering", panel_clustering, 0.0, 1.0, "");
-  e.requireInRange(p + ".max_panel_turn_rad", max_panel_turn_rad, 0.0, 0.3, "rad");
-  e.requireIntInRange(p + ".space_gauss_points", space_gauss_points, 1, 16);
-  e.requireIntInRange(p + ".time_gauss_points", time_gauss_points, 1, 8);
-  e.requireIntInRange(p + ".lid_time_gauss_points", lid_time_gauss_points, 1, 8);
-  e.requireInRange(p + ".fine_kernel_time_s", fine_kernel_time_s, 0.0, 1e5, "s");
-  e.requireInRange(p + ".density_kgpm3", density_kgpm3, 1.0, 20000.0, "kg/m^3");
-  e.requireInRange(p + ".gravity_mps2", gravity_mps2, 0.1, 100.0, "m/s^2");
-  if (std::isfinite(time_step_s) && time_step_s > 0.0 && std::isfinite(memory_length_s) &&
-      memory_length_s / time_step_s > 2e5)
-    e.add(p + ".memory_length_s",
-          "more than 200000 memory steps (" + formatValue(memory_length_s / time_step_s) + ")");
-  if (memory_window != MemoryWindow::kNone && memory_window != MemoryWindow::kBohman)
-    e.add(p + ".memory_window", "value " + std::to_string(static_cast<int>(memory_window)) +
-                                    " is not one of none | bohman");
-  if (hull_elements != HullElements::kConstant && hull_elements != HullElements::kQuadraticBspline)
-    e.add(p + ".hull_elements", "value " + std::to_string(static_cast<int>(hull_elements)) +
-                                    " is not one of constant | quadratic_bspline");
-  switch (irregular_frequency_removal) {
-    case IrregularFrequencyRemoval::kNone:
-      break;
-    case IrregularFrequencyRemoval::kExtendedLid:
-      if (lid_panels != 0) e.requireIntInRange(p + ".lid_panels", lid_panels, 2, 1000);
-      e.requireAboveAtMost(p + ".lid_fraction", lid_fraction, 0.0, 1.0, "");
-      e.requireInRange(p + ".lid_point_depth_factor", lid_point_depth_factor, 0.25, 10.0, "");
-      e.requireAboveAtMost(p + ".lid_frequency_factor", lid_frequency_factor, 0.0, 100.0, "");
-      break;
-    default:
-      e.add(p + ".irregular_frequency_removal",
-            "value " + std::to_string(static_cast<int>(irregular_frequency_removal)) +
-                " is not one of none | extended_lid");
-  }
-}
-
 OuterPanels makeOuterPanels(const std::vector<Eigen::Vector2d>& c, const OuterFlowConfig& cfg) {
   ConfigErrors e;
   const std::string key = "outer.mean_contour";

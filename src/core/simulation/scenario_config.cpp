@@ -20,9 +20,6 @@ void ScenarioConfig::validate(ConfigErrors& errors) const {
                                            " entries; at most 64 are allowed");
   if (std::isfinite(time_step_s) && time_step_s > 0) {
     errors.requireInRange("output.interval", output_interval_s, time_step_s, 1e4, "s");
-    if (vessel.outer_flow_enabled)
-      errors.requireInRange("outer_flow.memory_length", vessel.sea.outer.memory_length_s,
-                            time_step_s, 1e5, "s (at least simulation.time_step)");
     // The outer flow's step and memory relative to the hull (√(B_wp/g)): within
     // kMaxOuterTimeStepScale and kMaxMemoryLengthScale every case measured decays
     // (docs/stability_matrix.md); beyond the step the lid's own step grows. A hull that cannot be
@@ -66,8 +63,7 @@ ScenarioConfig loadScenarioConfig(ParamSource& p) {
   SeaStateConfig wave_defaults;
   wave_defaults.gravity_m_s2 = c.gravity_m_s2;
   c.waves = loadSeaStateConfig(p, "waves", wave_defaults, errors);
-  c.vessel = loadVesselScenario(p, c.gravity_m_s2, errors);
-  c.vessel.sea.outer.time_step_s = c.time_step_s;  // the outer flow steps with the coupler
+  c.vessel = loadVesselScenario(p, c.gravity_m_s2, c.time_step_s, errors);
   c.validate(errors);
   for (const auto& key : p.unusedKeys())
     errors.add(key, "unknown key (misspelt, or not used by this version)");

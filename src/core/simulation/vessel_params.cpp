@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "sloshing_vessel_sim/core/common/constants.hpp"
+#include "sloshing_vessel_sim/core/hull/hydrostatics.hpp"
+#include "sloshing_vessel_sim/core/outer/hull_hydrodynamics.hpp"
 
 namespace svs {
 namespace {
@@ -231,7 +233,8 @@ Eigen::Vector3d MooringConfig::load(const Eigen::Vector3d& q, const Eigen::Vecto
                          -roll_stiffness * q[2] - roll_damping * v[2]);
 }
 
-VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors) {
+VesselScenario loadVesselScenario(ParamSource& p, double g, double time_step_s,
+                                  ConfigErrors& errors) {
   VesselScenario s;
   BodyScenario& b = s.body;
   const std::string motion = p.getString("body.motion", "prescribed");
@@ -328,6 +331,7 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
              &of.memory_precision, errors);
   of.density_kgpm3 = p.getDouble("outer_flow.density", of.density_kgpm3);
   of.gravity_mps2 = g;
+  of.time_step_s = time_step_s;  // the outer flow steps with the coupler
   if (p.has("outer_flow.slow_position_period"))
     s.sea.slow_position_period_s = p.getDouble("outer_flow.slow_position_period", 0.0);
   s.sea.second_order_loads = p.getBool("outer_flow.second_order_loads", false);
@@ -361,20 +365,8 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, ConfigErrors& errors
       errors.add("outer_flow.enabled",
                  "true needs body.motion: free (prescribed-motion runs are tank-only in this "
                  "version)");
-    // The time step is checked against simulation.time_step by the scenario (same value).
-    // Scenario keys (the struct's own validate() names its fields, not these keys).
-    if (has_hull) s.sea.hull.validate("body.hull", errors);
-    errors.requireAboveAtMost("outer_flow.max_panel_length", of.max_panel_length_m, 0.0, 1e3,
-                              "m");
-    errors.requireInRange("outer_flow.panel_clustering", of.panel_clustering, 0.0, 1.0, "");
-    errors.requireInRange("outer_flow.max_panel_turn", of.max_panel_turn_rad, 0.0, 0.3, "rad");
-    errors.requireInRange("outer_flow.density", of.density_kgpm3, 1.0, 20000.0, "kg/m^3");
-    errors.requireInRange("outer_flow.fine_kernel_time", of.fine_kernel_time_s, 0.0, 1e5, "s");
-    errors.requireAboveAtMost("outer_flow.lid_fraction", of.lid_fraction, 0.0, 1.0, "");
-    if (s.sea.slow_position_period_s)
-      errors.requireInRange("outer_flow.slow_position_period", *s.sea.slow_position_period_s, 0.0,
-                            1e5, "s");
-    s.sea.validateSecondOrderLoads("outer_flow", errors);
+    // Every outer_flow key's range (the step and gravity are the scenario's own keys).
+    if (has_hull) s.sea.validateSettings("outer_flow", errors);
   }
   if (b.motion == BodyMotionMode::kFree && !s.outer_flow_enabled && s.mooring.heave_stiffness <= 0)
     errors.add("body.motion",

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sloshing_vessel_sim/core/common/step_recovery.hpp"
+
 namespace svs {
 
 PrescribedTankSimulation::PrescribedTankSimulation(const TankConfig& config, double gravity,
@@ -113,13 +115,13 @@ void PrescribedTankSimulation::tryStep(double dt) {
   if (steps_ % flow_.config().numerics.regrid_interval == 0) flow_.regrid(&state_);
 }
 
-TankLoads PrescribedTankSimulation::loads() {
+AffineLoad PrescribedTankSimulation::loads() {
   if (fallback_.active()) return fallback_.model().loads(fallback_.state(), motion_.at(t_));
   const PlanarMotion m = motion_.at(t_);
   const TankFrame frame(m, flow_.config().position_B);
   TankStateRate r;
   flow_.evaluate(state_, frame, &r);
-  const TankLoads loads = flow_.loads(frame);
+  const AffineLoad loads = flow_.loads(frame);
   flow_.checkLiquidLoad(frame, m.a, loads.at(m.a));  // as every stage: the row shows no garbage
   return loads;
 }

@@ -139,14 +139,14 @@ TankState ReducedTankModel::surface(const State& x, const PlanarMotion& m, int n
   return s;
 }
 
-TankLoads ReducedTankModel::loads(const State& x, const PlanarMotion& m) const {
+AffineLoad ReducedTankModel::loads(const State& x, const PlanarMotion& m) const {
   const double alpha = m.q[2], rate = m.v[2];
   const double ca = std::cos(alpha), sa = std::sin(alpha);
   const auto toEarth = [ca, sa](const Eigen::Vector2d& b) {
     return Eigen::Vector2d(ca * b.x() - sa * b.y(), sa * b.x() + ca * b.y());
   };
   const Eigen::Vector2d e_t(ca, sa);
-  TankLoads out;
+  AffineLoad out;
   const Eigen::Matrix3d t = poseTransform(alpha);
   out.df_da = t * d_body_ * t.transpose();
   // The whole liquid's weight at its centroid, and its centripetal reaction.

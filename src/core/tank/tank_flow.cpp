@@ -1,536 +1,558 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
-// Tank flow: one BEM stage (geometry → assembly → factorisation → Φ solve → rates) and the
-// Φ_t problems for the loads. Equations (T·) are those of docs/tank_flow.md.
-#include "sloshing_vessel_sim/core/tank/tank_flow.hpp"
-
+// TankFlow's public interface: initial states, diagnostics, stability limits, regridding,
+// constraint repair, recovery, checkpoints and energy accounts (the BEM stage itself is in
+// tank_flow_stage.cpp).
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 #include <stdexcept>
 
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/tank/linear_sloshing.hpp"
+#include "sloshing_vessel_sim/core/tank/tank_flow.hpp"
 #include "tank_flow_impl.hpp"
 
 namespace svs {
 
 namespace {
-
-// Outward normal of a curve at node k: the curve normal (t_z, −t_y).
-Eigen::Vector2d nodeNormal(const BsplineCurve& c, int k) {
-  return c.outwardNormal(c.nodeParameters()[k]);
+// Area under the free-surface polygon, ∫ z dy by the trapezoid rule over the markers [m²].
+double areaUnder(const Eigen::Matrix2Xd& x) {
+  double a = 0;
+  for (int i = 1; i < x.cols(); ++i) a += 0.5 * (x(1, i) + x(1, i - 1)) * (x(0, i) - x(0, i - 1));
+  return a;
 }
-
-int nodesFor(double length, double spacing, int minimum) {
-  return std::max(minimum, static_cast<int>(std::lround(length / spacing)) + 1);
-}
-
 }  // namespace
 
-// ---------------------------------------------------------------------------------------------
-// Construction: topology and node counts
-// ---------------------------------------------------------------------------------------------
+TankFlow::TankFlow(const TankConfig& config, double gravity)
+    : impl_(std::make_unique<TankFlowImpl>(config, gravity)) {}
+TankFlow::TankFlow(TankFlow&&) noexcept = default;
+TankFlow& TankFlow::operator=(TankFlow&&) noexcept = default;
+TankFlow::~TankFlow() = default;
 
-std::vector<BoundarySegmentSpec> TankFlowImpl::buildSegments(const TankConfig& c,
-                                                             TankSegments* ids) {
-  const TankNumerics& num = c.numerics;
-  const double l = c.breadth_m;
-  const double ds = l / (num.free_surface_nodes - 1) * num.wall_spacing_factor;
-  const ChamferConfig& ch = c.lower_chamfer;
-  std::vector<BoundarySegmentSpec> segs;
-  const auto add = [&segs](int n, BoundaryCondition bc, const char* name) {
-    segs.push_back({n, bc, name});
-    return static_cast<int>(segs.size()) - 1;
-  };
-  const int wall_nodes = nodesFor(c.fill_depth_m - c.sideWallBottom(), ds, num.min_wall_nodes);
-  const double chamfer_len = std::hypot(ch.width_m, ch.height_m);
-  ids->bottom = add(nodesFor(l - 2 * ch.width_m, ds, num.min_wall_nodes),
-                    BoundaryCondition::kNeumann, "bottom");
-  ids->chamfer_pos = ch.present() ? add(nodesFor(chamfer_len, ds, 3), BoundaryCondition::kNeumann,
-                                        "lower chamfer +y")
-                                  : -1;
-  ids->wall_pos = add(wall_nodes, BoundaryCondition::kNeumann, "wall +y");
-  ids->free_surface = add(num.free_surface_nodes, BoundaryCondition::kDirichlet, "free surface");
-  ids->wall_neg = add(wall_nodes, BoundaryCondition::kNeumann, "wall -y");
-  ids->chamfer_neg = ch.present() ? add(nodesFor(chamfer_len, ds, 3), BoundaryCondition::kNeumann,
-                                        "lower chamfer -y")
-                                  : -1;
-  ids->walls.clear();
-  for (int s = 0; s < static_cast<int>(segs.size()); ++s)
-    if (s != ids->free_surface) ids->walls.push_back(s);
-  return segs;
+const TankConfig& TankFlow::config() const { return impl_->cfg; }
+int TankFlow::numMarkers() const { return impl_->n_fs; }
+double TankFlow::dissipationMu() const { return impl_->mu; }
+double TankFlow::gravity() const { return impl_->g; }
+const TankEvents& TankFlow::events() const { return impl_->events; }
+const std::vector<TankModelSwitch>& TankFlow::modelSwitches() const { return impl_->switches; }
+void TankFlow::recordModelSwitch(const TankModelSwitch& s) {
+  impl_->switches.push_back(s);
+  ++impl_->events.model_switches;
+  if (impl_->events.first_event_time_s < 0) impl_->events.first_event_time_s = s.time_s;
+}
+void TankFlow::accountReducedModel(double dt, double impact_energy) {
+  impl_->events.reduced_model_time_s += dt;
+  impl_->events.impact_energy_J_m += impact_energy;
+}
+const Eigen::VectorXd& TankFlow::wallPressure() const { return impl_->pressure; }
+const Eigen::Matrix2Xd& TankFlow::wallNodes() const { return impl_->x_wall; }
+
+void TankFlow::evaluate(const TankState& state, const TankFrame& frame, TankStateRate* rate) {
+  impl_->evaluate(state, frame, rate);
+}
+AffineLoad TankFlow::loads(const TankFrame& frame) { return impl_->loads(frame); }
+
+double TankFlow::setInflow(double q_m2_s, double dt) {
+  const double depth = impl_->liquidVolume() / impl_->cfg.breadth_m;
+  return applyInflow(q_m2_s, depth, depth, dt);
 }
 
-static LaplaceBemConfig bemConfigFor(const TankConfig& c) {
-  LaplaceBemConfig b;
-  b.curve.order = c.numerics.bspline_order;
-  b.compute_residual = false;  // hot path: the residual costs O(N²) per solve
-  return b;
+double TankFlow::setInflow(double q_m2_s, const TankState& state, double dt) {
+  const double depth = impl_->liquidVolume() / impl_->cfg.breadth_m;
+  const Eigen::Index n = state.markers.cols();
+  const double za = state.markers(1, 0), zb = state.markers(1, n - 1);
+  return applyInflow(q_m2_s, std::min({depth, za, zb}), std::max({depth, za, zb}), dt);
 }
 
-static const TankConfig& validated(const TankConfig& c, double g) {
-  ConfigErrors e;
-  c.validate("tank", e);
-  e.requireInRange("gravity", g, 1.0, 30.0, "m/s^2");
-  e.throwIfAny();
+double TankFlow::applyInflow(double q_m2_s, double lowest, double highest, double dt) {
+  // Overfill / empty limits: no inflow if the liquid (calm-equivalent depth, and with a state
+  // its contact points), raised by the step's volume over the breadth, would end within 2 % of
+  // the wall height of the top (or bottom) of the vertical side walls.
+  TankFlowImpl& m = *impl_;
+  const double lo = m.cfg.sideWallBottom(), hi = m.cfg.sideWallTop();
+  const double margin = 0.02 * (hi - lo);
+  double q = q_m2_s;
+  const double rise = std::isfinite(q) ? q * std::max(dt, 0.0) / m.cfg.breadth_m : 0.0;
+  if ((q > 0 && highest + rise >= hi - margin) || (q < 0 && lowest + rise <= lo + margin)) {
+    if (!m.ballast_limited) ++m.events.ballast_limit;
+    m.ballast_limited = true;
+    q = 0.0;
+  } else {
+    m.ballast_limited = false;
+  }
+  m.inflow_m2_s = q;
+  m.inflow_dt_s = std::max(dt, 0.0);
+  return q;
+}
+
+void TankFlow::accountInflow(double dt_s) { impl_->pumped_volume_m2 += impl_->inflow_m2_s * dt_s; }
+double TankFlow::pumpedVolume() const { return impl_->pumped_volume_m2; }
+double TankFlow::liquidVolume() const {
+  return impl_->liquidVolume();
+}
+Eigen::Vector3d TankFlow::loadsAt(const TankFrame& frame) { return impl_->loadsAt(frame); }
+void TankFlow::commitAcceleration(const TankFrame& frame, const Eigen::Vector3d& a) {
+  impl_->commitAcceleration(frame, a);
+}
+
+double TankFlowImpl::shortestWavenumber(const TankState& s) const {
+  const double even = cfg.breadth_m / (n_fs - 1);
+  double ds = even;
+  for (Eigen::Index i = 1; i < s.markers.cols(); ++i)
+    ds = std::min(ds, (s.markers.col(i) - s.markers.col(i - 1)).norm());
+  return kPi / std::max(ds, 0.25 * even);
+}
+
+double TankFlow::stableTimeStep(const TankState& s, double gravity_scale) const {
+  const TankFlowImpl& m = *impl_;
+  const double k = m.shortestWavenumber(s);
+  const double depth = std::max(m.cfg.fill_depth_m, kPi / k);
+  const double omega = std::sqrt(std::max(gravity_scale, 0.1) * m.g * k * std::tanh(k * depth));
+  double limit = 0.9 * 2.0 * std::sqrt(2.0) / omega;
+  // The breaking absorber adds the real rate −ν k to the shortest wave: ω Δt ≤ 0.9·2√2 together
+  // with ν k Δt ≤ 2.5 keeps both roots inside RK4's region (docs/tank_flow.md §Breaking absorber).
+  Eigen::VectorXd nu;
+  if (m.absorberFor(s, &nu)) limit = std::min(limit, 2.5 / (nu.maxCoeff() * k));
+  return limit;
+}
+
+double TankFlow::stableTimeStep() const { return stableTimeStep(calmState()); }
+
+int TankFlow::stabilitySubsteps(double dt, const TankState& s, double gravity_scale) {
+  const double limit = stableTimeStep(s, gravity_scale);
+  const int n = static_cast<int>(std::min(1024.0, std::ceil(dt / limit * (1.0 - 1e-12))));
+  if (n > 1) ++impl_->events.stability_substeps;
+  return std::max(1, n);
+}
+
+TankState TankFlow::initialState(const std::function<double(double)>& eta,
+                                 const std::function<double(double)>& phi) const {
+  const int n = impl_->n_fs;
+  const double half = 0.5 * impl_->cfg.breadth_m, h = impl_->cfg.fill_depth_m;
+  TankState s;
+  s.markers.resize(2, n);
+  s.phi.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const double y = -half + impl_->cfg.breadth_m * i / (n - 1);
+    s.markers.col(i) = Eigen::Vector2d(y, h + eta(y));
+    s.phi[i] = phi(y);
+  }
+  return s;
+}
+
+TankState TankFlow::calmState() const {
+  return initialState([](double) { return 0.0; }, [](double) { return 0.0; });
+}
+
+double TankFlow::elevationAt(const TankState& s, double y) const {
+  const int n = impl_->n_fs;
+  const double h = impl_->cfg.fill_depth_m;
+  if (y <= s.markers(0, 0)) return s.markers(1, 0) - h;
+  for (int i = 1; i < n; ++i) {
+    if (y <= s.markers(0, i)) {
+      const double u = (y - s.markers(0, i - 1)) / (s.markers(0, i) - s.markers(0, i - 1));
+      return (1 - u) * s.markers(1, i - 1) + u * s.markers(1, i) - h;
+    }
+  }
+  return s.markers(1, n - 1) - h;
+}
+
+TankDiagnostics TankFlow::diagnostics(const TankState& s, const TankFrame& frame) const {
+  const TankFlowImpl& m = *impl_;
+  TankDiagnostics d;
+  const QuadratureRule& gl = gaussLegendre(6);
+  const double rho = m.cfg.liquid_density;
+  ScalarBspline fphi, fq;
+  Eigen::VectorXd vphi, vq;
+  for (int sg = 0; sg < m.model.numSegments(); ++sg) {
+    const BsplineCurve& c = m.mesh.curve(sg);
+    const int n = c.numNodes();
+    vphi.resize(n);
+    vq.resize(n);
+    for (int k = 0; k < n; ++k) {
+      vphi[k] = m.phi[m.model.phiIndex(sg, k)];
+      vq[k] = m.q[m.model.qIndex(sg, k)];
+    }
+    fphi.fit(c, vphi);
+    fq.fit(c, vq);
+    for (int e = 0; e < c.numSpans(); ++e) {
+      const double u0 = c.spanBegin(e), u1 = c.spanEnd(e);
+      for (int g = 0; g < gl.size(); ++g) {
+        const double u = u0 + (u1 - u0) * gl.nodes[g];
+        const double jw = gl.weights[g] * (u1 - u0) * c.derivative(u).norm();
+        const Eigen::Vector2d x = c.point(u), nrm = c.outwardNormal(u);
+        const double z = frame.earthHeight(x);
+        d.volume_m2 += jw * x.x() * nrm.x();                                   // ∮ y n_y dS
+        d.kinetic_energy_J_m += 0.5 * rho * jw * fphi.value(u) * fq.value(u);  // ½ρ∮Φ Φ_n
+        d.momentum_B += rho * jw * fphi.value(u) * nrm;                        // ρ∮Φ n
+        d.potential_energy_J_m += rho * m.g * jw * 0.5 * z * z * frame.up().dot(nrm);
+      }
+    }
+  }
+  // Against the reference plus what the pump delivered (ballast), so the error stays the
+  // discretisation's own.
+  const double expected = m.liquidVolume();
+  d.volume_error = expected > 0 ? d.volume_m2 / expected - 1.0 : 0.0;
+  const int n = m.n_fs;
+  d.eta_wall_neg_m = s.markers(1, 0) - m.cfg.fill_depth_m;
+  d.eta_wall_pos_m = s.markers(1, n - 1) - m.cfg.fill_depth_m;
+  double smin = 1e300, smax = 0;
+  for (int i = 1; i < n; ++i) {
+    const Eigen::Vector2d dx = s.markers.col(i) - s.markers.col(i - 1);
+    smin = std::min(smin, dx.norm());
+    smax = std::max(smax, dx.norm());
+    if (std::abs(dx.x()) > 0) d.max_slope = std::max(d.max_slope, std::abs(dx.y() / dx.x()));
+  }
+  d.spacing_ratio = smax / smin;
+  return d;
+}
+
+void TankFlow::setReferenceVolume(const TankState& s) {
+  impl_->layout(s);
+  const QuadratureRule& gl = gaussLegendre(6);
+  double v = 0;
+  for (int sg = 0; sg < impl_->model.numSegments(); ++sg) {
+    const BsplineCurve& c = impl_->mesh.curve(sg);
+    for (int e = 0; e < c.numSpans(); ++e) {
+      const double u0 = c.spanBegin(e), u1 = c.spanEnd(e);
+      for (int g = 0; g < gl.size(); ++g) {
+        const double u = u0 + (u1 - u0) * gl.nodes[g];
+        v += gl.weights[g] * (u1 - u0) * c.derivative(u).norm() * c.point(u).x() *
+             c.outwardNormal(u).x();
+      }
+    }
+  }
+  impl_->initial_volume = v;
+  impl_->pumped_volume_m2 = 0.0;
+  impl_->reference_fs_area = areaUnder(s.markers);
+}
+
+namespace {
+// Even arc-length redistribution along the marker polyline (linear in x and Φ): no overshoot,
+// the fallback for repaired or badly spaced states.
+void regridPolyline(TankState* s) {
+  const int n = static_cast<int>(s->markers.cols());
+  std::vector<double> arc(static_cast<std::size_t>(n), 0.0);
+  for (int i = 1; i < n; ++i)
+    arc[static_cast<std::size_t>(i)] =
+        arc[static_cast<std::size_t>(i - 1)] + (s->markers.col(i) - s->markers.col(i - 1)).norm();
+  const double total = arc.back();
+  if (!(total > 0)) return;
+  Eigen::Matrix2Xd x = s->markers;
+  Eigen::VectorXd p = s->phi;
+  int j = 1;
+  for (int i = 1; i < n - 1; ++i) {
+    const double target = total * i / (n - 1);
+    while (j < n - 1 && arc[static_cast<std::size_t>(j)] < target) ++j;
+    const double a0 = arc[static_cast<std::size_t>(j - 1)], a1 = arc[static_cast<std::size_t>(j)];
+    const double u = a1 > a0 ? (target - a0) / (a1 - a0) : 0.0;
+    x.col(i) = (1 - u) * s->markers.col(j - 1) + u * s->markers.col(j);
+    p[i] = (1 - u) * s->phi[j - 1] + u * s->phi[j];
+  }
+  s->markers = x;
+  s->phi = p;
+}
+
+// True if the markers lie inside the tank box and strictly increase in y.
+bool wellFormed(const TankState& s, const TankConfig& c) {
+  const double half = 0.5 * c.breadth_m;
+  for (int i = 0; i < s.markers.cols(); ++i) {
+    const double y = s.markers(0, i), z = s.markers(1, i);
+    if (!std::isfinite(y) || !std::isfinite(z) || !std::isfinite(s.phi[i])) return false;
+    if (y < -half || y > half || z < 0.0 || z > c.height_m) return false;
+    if (i > 0 && !(y > s.markers(0, i - 1))) return false;
+  }
+  return true;
+}
+}  // namespace
+
+void TankFlow::regrid(TankState* s) const {
+  const TankState before = *s;
+  try {
+    regridSpline(s);
+  } catch (const std::exception&) {
+    *s = before;
+  }
+  // A spline through a folded or clustered surface can overshoot: fall back to the polyline.
+  if (!wellFormed(*s, impl_->cfg)) {
+    *s = before;
+    regridPolyline(s);
+  }
+}
+
+void TankFlow::regridSpline(TankState* s) const {
+  const int n = impl_->n_fs;
+  // Fit through the distinct markers only: a repaired state may hold (near-)coincident ones.
+  const double tiny = 1e-9 * impl_->cfg.breadth_m;
+  Eigen::Matrix2Xd pts(2, n);
+  Eigen::VectorXd vals(n);
+  int m = 0;
+  for (int i = 0; i < n; ++i) {
+    if (m > 0 && (s->markers.col(i) - pts.col(m - 1)).norm() <= tiny) {
+      if (i == n - 1) pts.col(m - 1) = s->markers.col(i), vals[m - 1] = s->phi[i];
+      continue;
+    }
+    pts.col(m) = s->markers.col(i);
+    vals[m++] = s->phi[i];
+  }
+  BsplineCurve curve(impl_->mesh.curve(impl_->seg.free_surface).config());
+  curve.interpolate(pts.leftCols(m));
+  ScalarBspline f;
+  f.fit(curve, vals.head(m));
+  const double total = curve.totalArcLength();
+  const double u_begin = curve.parameterBegin(), u_end = curve.parameterEnd();
+  Eigen::Matrix2Xd x(2, n);
+  Eigen::VectorXd p(n);
+  x.col(0) = s->markers.col(0);
+  p[0] = s->phi[0];
+  x.col(n - 1) = s->markers.col(n - 1);
+  p[n - 1] = s->phi[n - 1];
+  double u = u_begin;
+  for (int i = 1; i < n - 1; ++i) {
+    const double target = total * i / (n - 1);
+    // Newton on arcLength(u_begin, u) = target, from the previous solution.
+    u = std::max(u, u_begin + (u_end - u_begin) * target / total);
+    for (int it = 0; it < 20; ++it) {
+      const double err = curve.arcLength(u_begin, u) - target;
+      u -= err / curve.derivative(u).norm();
+      u = std::clamp(u, u_begin, u_end);
+      if (std::abs(err) < 1e-13 * total) break;
+    }
+    x.col(i) = curve.point(u);
+    p[i] = f.value(u);
+  }
+  s->markers = x;
+  s->phi = p;
+}
+
+bool TankFlow::enforceConstraints(TankState* s, double t) {
+  TankFlowImpl& m = *impl_;
+  TankEvents& ev = m.events;
+  const int n = m.n_fs;
+  const double half = 0.5 * m.cfg.breadth_m;
+  const double top = m.cfg.sideWallTop(), bottom = m.cfg.sideWallBottom();
+  // Clipping margins: a contact stays 0.1 % of the tank height below the top of its wall; an
+  // interior marker pushed through a wall goes back to 30 % of a nominal spacing inside it
+  // (the regrid below restores even spacing).
+  const double margin = 1e-3 * m.cfg.height_m;
+  const double inset = 0.3 * m.cfg.breadth_m / (n - 1);
+  const int before = ev.total();
+  // A step that threw markers far outside the tank (or to non-finite values) has diverged:
+  // that is not repairable here; the caller redoes the step after recover().
+  for (int i = 0; i < n; ++i) {
+    const double y = s->markers(0, i), z = s->markers(1, i);
+    if (!std::isfinite(y) || !std::isfinite(z) || !std::isfinite(s->phi[i]) ||
+        std::abs(y) > 1.5 * half || z < -0.5 * m.cfg.height_m || z > 1.5 * m.cfg.height_m)
+      throw std::runtime_error("tank '" + m.cfg.name +
+                               "': free surface diverged at t = " + std::to_string(t) + " s");
+  }
+  std::vector<bool> clipped(static_cast<std::size_t>(n), false);
+  // Contact points stay on the vertical side walls (drift to round-off only).
+  s->markers(0, 0) = -half;
+  s->markers(0, n - 1) = half;
+  for (int i : {0, n - 1}) {
+    if (s->markers(1, i) > top - margin) {
+      s->markers(1, i) = top - margin;
+      clipped[static_cast<std::size_t>(i)] = true;
+      ++ev.roof_contact;
+    } else if (s->markers(1, i) < bottom + margin) {
+      s->markers(1, i) = bottom + margin;
+      clipped[static_cast<std::size_t>(i)] = true;
+      ++ev.wall_crossing;
+    }
+  }
+  for (int i = 1; i < n - 1; ++i) {
+    double& y = s->markers(0, i);
+    if (y <= -half + inset || y >= half - inset) {
+      if (y <= -half || y >= half) ++ev.wall_crossing;
+      y = std::clamp(y, -half + inset, half - inset);
+    }
+    if (s->markers(1, i) > m.cfg.height_m - margin) {
+      s->markers(1, i) = m.cfg.height_m - margin;
+      clipped[static_cast<std::size_t>(i)] = true;
+      ++ev.roof_contact;
+    }
+  }
+  // Overturning (markers out of order in y): potential flow cannot continue through it. Smooth
+  // locally (three passes of a 1-2-1 average of y, z and Φ around the fold), which keeps the
+  // run alive; the event is counted and reported.
+  for (int i = 1; i < n; ++i) {
+    if (s->markers(0, i) <= s->markers(0, i - 1)) {
+      ++ev.overturning;
+      const int lo = std::max(1, i - 4), hi = std::min(n - 2, i + 3);
+      for (int pass = 0; pass < 3; ++pass)
+        for (int j = lo; j <= hi; ++j) {
+          s->markers.col(j) =
+              0.25 * s->markers.col(j - 1) + 0.5 * s->markers.col(j) + 0.25 * s->markers.col(j + 1);
+          s->phi[j] = 0.25 * s->phi[j - 1] + 0.5 * s->phi[j] + 0.25 * s->phi[j + 1];
+        }
+      break;
+    }
+  }
+  // Steep crest: slope beyond 60° (|dz/dy| > √3); counted once per step, left alone.
+  for (int i = 1; i < n; ++i) {
+    const Eigen::Vector2d dx = s->markers.col(i) - s->markers.col(i - 1);
+    if (std::abs(dx.y()) > std::sqrt(3.0) * std::abs(dx.x())) {
+      ++ev.steep_crest;
+      break;
+    }
+  }
+  const bool repaired = ev.total() > before;
+  // Around a clipped marker (roof or wall impact) the surface folds into the corner within a
+  // few steps; two local 1-2-1 passes on z and Φ over ±4 markers keep it single-valued.
+  for (int pass = 0; pass < 2; ++pass) {
+    const Eigen::Matrix2Xd x = s->markers;
+    const Eigen::VectorXd p = s->phi;
+    for (int i = 0; i < n; ++i) {
+      if (!clipped[static_cast<std::size_t>(i)]) continue;
+      for (int j = std::max(1, i - 4); j <= std::min(n - 2, i + 4); ++j) {
+        s->markers(1, j) = 0.25 * x(1, j - 1) + 0.5 * x(1, j) + 0.25 * x(1, j + 1);
+        s->phi[j] = 0.25 * p[j - 1] + 0.5 * p[j] + 0.25 * p[j + 1];
+      }
+      // The contact itself follows its neighbour's Φ trend (one-sided 1-2-1 without the wall).
+      if (i == 0 || i == n - 1) {
+        const int j = i == 0 ? 1 : n - 2;
+        s->phi[i] = 0.5 * (p[i] + p[j]);
+      }
+    }
+  }
+  if (repaired) {
+    // Keep the volume: spread the clipped area as a uniform rise of the markers that were not
+    // clipped, then even out the spacing.
+    int free_markers = 0;
+    for (int i = 0; i < n; ++i) free_markers += clipped[static_cast<std::size_t>(i)] ? 0 : 1;
+    if (free_markers > 0) {
+      const double dz = (m.reference_fs_area + m.pumped_volume_m2 - areaUnder(s->markers)) /
+                        (2.0 * half) * n / free_markers;
+      for (int i = 0; i < n; ++i)
+        if (!clipped[static_cast<std::size_t>(i)]) s->markers(1, i) += dz;
+    }
+    regridPolyline(s);  // no spline overshoot right after a repair
+    if (ev.first_event_time_s < 0) ev.first_event_time_s = t;
+  }
+  return repaired;
+}
+
+TankFlow::AttemptState TankFlow::attemptState() const {
+  return {impl_->p_d, impl_->absorber_nu, impl_->absorbed_energy_J_m, impl_->wall_work_J_m};
+}
+
+void TankFlow::restoreAttemptState(const AttemptState& a) {
+  TankFlowImpl& m = *impl_;
+  if (a.wall_dynamic_pressure.size() != m.p_d.size() || a.absorber_nu.size() != m.n_fs)
+    throw std::invalid_argument("tank attempt state of a different tank mesh");
+  m.p_d = a.wall_dynamic_pressure;
+  m.absorber_nu = a.absorber_nu;
+  m.absorbed_energy_J_m = a.absorbed_energy_J_m;
+  m.wall_work_J_m = a.wall_work_J_m;
+}
+
+void TankFlow::resetWallDynamicPressure() { impl_->p_d.setZero(); }
+
+TankFlow::Checkpoint TankFlow::checkpoint() const {
+  const TankFlowImpl& m = *impl_;
+  Checkpoint c;
+  c.events = m.events;
+  c.switches = m.switches;
+  c.initial_volume = m.initial_volume;
+  c.pumped_volume_m2 = m.pumped_volume_m2;
+  c.inflow_m2_s = m.inflow_m2_s;
+  c.reference_fs_area = m.reference_fs_area;
+  c.ballast_limited = m.ballast_limited;
+  c.attempt = attemptState();
   return c;
 }
 
-TankFlowImpl::TankFlowImpl(const TankConfig& c, double gravity)
-    : cfg(validated(c, gravity)),
-      g(gravity),
-      model(bemConfigFor(cfg), buildSegments(cfg, &seg)),
-      mesh(makeBoundaryMesh(model)),
-      data(model) {
-  n_fs = cfg.numerics.free_surface_nodes;
-  // Bernoulli constant: heights are measured from the calm free surface at rest, so Φ has no
-  // secular drift −g Z t (the pressure is unchanged: p = 0 on the free surface either way).
-  z_ref = cfg.position_B.y() + cfg.fill_depth_m;
-  bottom_length_m = cfg.breadth_m - 2.0 * cfg.lower_chamfer.width_m;
-  const int np = model.numPhi(), nq = model.numQ();
-  phi.setZero(np);
-  q.setZero(nq);
-  phit.setZero(np);
-  qt.setZero(nq);
-  for (int k = 0; k < 3; ++k) {
-    phit_mode[k].setZero(np);
-    qt_mode[k].setZero(nq);
+void TankFlow::restore(const Checkpoint& c) {
+  TankFlowImpl& m = *impl_;
+  restoreAttemptState(c.attempt);
+  m.events = c.events;
+  m.switches = c.switches;
+  m.initial_volume = c.initial_volume;
+  m.pumped_volume_m2 = c.pumped_volume_m2;
+  m.inflow_m2_s = c.inflow_m2_s;
+  m.reference_fs_area = c.reference_fs_area;
+  m.ballast_limited = c.ballast_limited;
+  m.evaluated = false;
+}
+
+double TankFlow::absorbedEnergy() const { return impl_->absorbed_energy_J_m; }
+double TankFlow::wallWork() const { return impl_->wall_work_J_m; }
+double TankFlow::wallPower() const { return impl_->wall_power_W_m; }
+void TankFlow::accountStageEnergies(double dt, const TankStateRate& k1, const TankStateRate& k2,
+                                    const TankStateRate& k3, const TankStateRate& k4) {
+  impl_->absorbed_energy_J_m +=
+      dt / 6.0 * (k1.absorbed_power + 2 * k2.absorbed_power + 2 * k3.absorbed_power +
+                  k4.absorbed_power);
+  impl_->wall_work_J_m +=
+      dt / 6.0 * (k1.wall_power + 2 * k2.wall_power + 2 * k3.wall_power + k4.wall_power);
+}
+
+bool TankFlowImpl::absorberFor(const TankState& s, Eigen::VectorXd* nu_out) const {
+  // Under-resolved breaking (docs/tank_flow.md §Breaking absorber): the turning angle θ_i of the
+  // marker polyline at marker i. A resolved wave of slope ka with M markers per wavelength turns
+  // by about 2π ka / M per marker (0.1 rad at ka = 0.3, M = 20); a crest sharpening into a
+  // break, a bore or a wall jet turns by more within a marker or two. The severity
+  // (θ − θ_c)/θ_c, clamped to [0, 1], acts on the marker and, tapered, on two neighbours each
+  // side (the contact points included: a wall jet is damped at its root).
+  const int n = n_fs;
+  Eigen::VectorXd& nu = *nu_out;
+  nu.setZero(n);
+  const double c_b = cfg.numerics.breaking_absorber, theta_c = cfg.numerics.breaking_angle;
+  if (!(c_b > 0.0) || s.markers.cols() != n) return false;
+  const double nu_b = c_b * std::sqrt(g * cfg.breadth_m / (n - 1) / kPi);
+  const double taper[3] = {1.0, 0.6, 0.2};
+  bool any = false;
+  for (int i = 1; i < n - 1; ++i) {
+    const Eigen::Vector2d a = s.markers.col(i) - s.markers.col(i - 1),
+                          b = s.markers.col(i + 1) - s.markers.col(i);
+    const double theta = std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b)));
+    const double severity = std::clamp((theta - theta_c) / theta_c, 0.0, 1.0);
+    if (!(severity > 0.0)) continue;
+    any = true;
+    for (int j = std::max(0, i - 2); j <= std::min(n - 1, i + 2); ++j)
+      nu[j] = std::max(nu[j], nu_b * severity * taper[std::abs(j - i)]);
   }
-  grad_fs.setZero(2, n_fs);
-  grad_wall.setZero(2, nq);
-  x_wall.setZero(2, nq);
-  n_wall.setZero(2, nq);
-  w_area.setZero(nq);
-  w_fy.setZero(nq);
-  w_fz.setZero(nq);
-  w_mx.setZero(nq);
-  p_d.setZero(nq);
-  q_d.setZero(nq);
-  pressure.setZero(nq);
-  p0_wall.setZero(nq);
-  p_work.setZero(nq);
-  for (int m = 0; m < 3; ++m) pm_wall[m].setZero(nq);
-  const int nmax = model.maxNodesPerSegment();
-  dphids.setZero(nmax);
-  nodal.setZero(nmax);
-  coef.setZero(4, nmax);
-  line_nodes.setZero(2, nmax);
-  fs_nodes.setZero(2, n_fs);
-  absorber_nu.setZero(n_fs);
-  absorber_phit.setZero(n_fs);
-  switch (cfg.dissipation) {
-    case DissipationMode::kNone:
-      mu = 0.0;
-      break;
-    case DissipationMode::kMu:
-      mu = cfg.mu_s_m;
-      break;
-    case DissipationMode::kDampingRatio:
-      mu = porousWallCoefficientForDampingRatio(cfg.damping_ratio, cfg.breadth_m, cfg.fill_depth_m,
-                                                g);
-      // The formula is exact for a rectangle only: calibrate a chamfered tank by free decay.
-      if ((cfg.lower_chamfer.present() || cfg.upper_chamfer.present()) && cfg.damping_ratio > 0)
-        mu = calibratePorousCoefficient(cfg, g, mu);
-      break;
+  return any;
+}
+
+int TankFlow::setBreakingAbsorber(const TankState& s, double t, double dt) {
+  TankFlowImpl& m = *impl_;
+  if (!m.absorberFor(s, &m.absorber_nu)) return 0;
+  // Within the stability limit whatever the driver's sub-steps (stableTimeStep includes the
+  // absorber of the step's first state; a later sub-step may flag more).
+  if (dt > 0.0) {
+    const double cap = 2.5 / (m.shortestWavenumber(s) * dt);
+    m.absorber_nu = m.absorber_nu.cwiseMin(cap);
   }
+  ++m.events.breaking_absorber;
+  if (m.events.first_event_time_s < 0) m.events.first_event_time_s = t;
+  return static_cast<int>((m.absorber_nu.array() > 0.0).count());
 }
 
-// ---------------------------------------------------------------------------------------------
-// Geometry stage
-// ---------------------------------------------------------------------------------------------
-
-void TankFlowImpl::setLine(int s, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const int n = model.numNodes(s);
-  auto nodes = line_nodes.leftCols(n);  // preallocated for the largest segment
-  for (int k = 0; k < n; ++k) nodes.col(k) = a + (b - a) * (static_cast<double>(k) / (n - 1));
-  mesh.setSegmentNodes(s, nodes);
-}
-
-void TankFlowImpl::layout(const TankState& st) {
-  const double l = cfg.breadth_m, half = 0.5 * l;
-  const ChamferConfig& ch = cfg.lower_chamfer;
-  const double zb = cfg.sideWallBottom();
-  const Eigen::Vector2d bl(-half + ch.width_m, 0.0), br(half - ch.width_m, 0.0);
-  const Eigen::Vector2d wr(half, zb), wl(-half, zb);
-  for (int k = 0; k < n_fs; ++k) fs_nodes.col(k) = st.markers.col(n_fs - 1 - k);
-  fs_nodes.col(0).x() = half;  // contact points exactly on the walls
-  fs_nodes.col(n_fs - 1).x() = -half;
-  if (sanitiseFreeSurface()) ++events.stage_clip;
-  const Eigen::Vector2d cr = fs_nodes.col(0), cl = fs_nodes.col(n_fs - 1);
-  setLine(seg.bottom, bl, br);
-  if (seg.chamfer_pos >= 0) setLine(seg.chamfer_pos, br, wr);
-  setLine(seg.wall_pos, wr, cr);
-  mesh.setSegmentNodes(seg.free_surface, fs_nodes);
-  setLine(seg.wall_neg, cl, wl);
-  if (seg.chamfer_neg >= 0) setLine(seg.chamfer_neg, wl, bl);
-}
-
-bool TankFlowImpl::sanitiseFreeSurface() {
-  // An RK stage may carry markers slightly outside the tank or out of order in violent flow
-  // (beyond potential flow; the step's constraint repair counts and fixes the state). The
-  // boundary given to the BEM must stay a simple closed curve, so the stage geometry — not
-  // the state — is clipped into the tank: inside the walls, below the roof, above the
-  // bottom, and strictly decreasing in y (BEM order runs from +y to −y).
-  const double half = 0.5 * cfg.breadth_m;
-  const double inset = 0.3 * cfg.breadth_m / (n_fs - 1), min_gap = 1e-3 * inset;
-  const double margin = 1e-3 * cfg.height_m;
-  const double z_lo = cfg.sideWallBottom() + margin, z_hi = cfg.height_m - margin;
-  bool clipped = false;
-  for (int k = 0; k < n_fs; ++k) {
-    double& y = fs_nodes(0, k);
-    double& z = fs_nodes(1, k);
-    const double z_top = (k == 0 || k == n_fs - 1) ? cfg.sideWallTop() - margin : z_hi;
-    if (k > 0 && k < n_fs - 1) {
-      // Room is always left for the remaining nodes: y_k >= −l/2 + (n−1−k)·min_gap.
-      const double y_max = std::min(half - inset, fs_nodes(0, k - 1) - min_gap);
-      const double y_min = std::min(-half + inset, y_max);
-      const double y_floor = -half + (n_fs - 1 - k) * min_gap;
-      if (y > y_max || y < y_min) {
-        y = std::max(std::clamp(y, y_min, y_max), y_floor);
-        clipped = true;
-      }
-    }
-    if (z > z_top || z < z_lo) {
-      z = std::clamp(z, z_lo, z_top);
-      clipped = true;
-    }
+void TankFlow::recover(TankState* s, double t, bool dissipate) {
+  const int n = impl_->n_fs;
+  if (dissipate) {
+    // Last resort, a crude breaking model: halve the free-surface deviation from its mean
+    // level and Φ's deviation from its mean (energy removed, volume kept); counted.
+    const double zm = s->markers.row(1).mean(), pm = s->phi.mean();
+    s->markers.row(1).array() = zm + 0.5 * (s->markers.row(1).array() - zm);
+    s->phi.array() = pm + 0.5 * (s->phi.array() - pm);
+    ++impl_->events.breaking_dissipation;
   }
-  return clipped;
-}
-
-void TankFlowImpl::wallWeights(const TankFrame& frame) {
-  // Per wall node i: ∫ L_i ds, ∫ L_i n_y ds, ∫ L_i n_z ds, ∫ L_i (r_B × n) ds, with L_i the
-  // cardinal functions of the segment's B-spline (the same representation the BEM uses).
-  const QuadratureRule& gl = gaussLegendre(6);
-  BsplineBasisValues b;
-  for (int s : seg.walls) {
-    const BsplineCurve& c = mesh.curve(s);
-    const int n = c.numNodes(), off = model.qOffset(s);
-    coef.setZero();
-    for (int e = 0; e < c.numSpans(); ++e) {
-      const double u0 = c.spanBegin(e), u1 = c.spanEnd(e);
-      for (int gp = 0; gp < gl.size(); ++gp) {
-        const double u = u0 + (u1 - u0) * gl.nodes[gp];
-        c.basisInSpan(e, u, 0, &b);
-        const Eigen::Vector2d x = c.point(u), nrm = c.outwardNormal(u);
-        const double jw = gl.weights[gp] * (u1 - u0) * c.derivative(u).norm();
-        const Eigen::Vector2d rb = frame.bodyPoint(x);
-        const double f[4] = {1.0, nrm.x(), nrm.y(), rb.x() * nrm.y() - rb.y() * nrm.x()};
-        for (int j = 0; j < b.count; ++j)
-          for (int r = 0; r < 4; ++r) coef(r, b.first + j) += jw * f[r] * b.d[0][j];
-      }
-    }
-    // Node weights = Cᵀ (coefficient weights).
-    const Eigen::MatrixXd& C = c.cardinalMatrix();
-    for (int i = 0; i < n; ++i) {
-      w_area[off + i] = coef.row(0).head(n).dot(C.col(i));
-      w_fy[off + i] = coef.row(1).head(n).dot(C.col(i));
-      w_fz[off + i] = coef.row(2).head(n).dot(C.col(i));
-      w_mx[off + i] = coef.row(3).head(n).dot(C.col(i));
-      x_wall.col(off + i) = c.nodes().col(i);
-      n_wall.col(off + i) = nodeNormal(c, i);
-    }
+  const Eigen::Matrix2Xd x = s->markers;
+  const Eigen::VectorXd p = s->phi;
+  for (int i = 1; i < n - 1; ++i) {
+    s->markers.col(i) = 0.25 * x.col(i - 1) + 0.5 * x.col(i) + 0.25 * x.col(i + 1);
+    s->phi[i] = 0.25 * p[i - 1] + 0.5 * p[i] + 0.25 * p[i + 1];
   }
-}
-
-// ---------------------------------------------------------------------------------------------
-// Φ problem and rates (T5)–(T7)
-// ---------------------------------------------------------------------------------------------
-
-void TankFlowImpl::evaluate(const TankState& st, const TankFrame& frame, TankStateRate* rate) {
-  layout(st);
-  assembleInfluenceMatrices(model, mesh, &data);
-  const BemFactorisationReport fr = factoriseSystem(model, &data);
-  if (!fr.ok) throw std::runtime_error(std::string("tank BEM factorisation failed: ") + fr.message);
-  wallWeights(frame);
-
-  // Porous-wall leakage q_d = (μ/ρ)(p_d − p̄_d) from the last stage's p_d (lagged one stage,
-  // docs/tank_flow.md §Dissipation); the mean uses this geometry's weights, so ∫ q_d dS = 0.
-  // A failed attempt may have left a non-finite p_d behind (its last stage's pressure): the
-  // redone step starts without leakage for one stage rather than fail on it again.
-  if (mu > 0.0 && !p_d.allFinite()) p_d.setZero();
-  if (mu > 0.0) {
-    double area = 0.0, mean = 0.0;
-    for (int s : seg.walls)
-      for (int k = 0; k < model.numNodes(s); ++k) {
-        const int i = model.qIndex(s, k);
-        area += w_area[i];
-        mean += w_area[i] * p_d[i];
-      }
-    mean /= area;
-    for (int s : seg.walls)
-      for (int k = 0; k < model.numNodes(s); ++k) {
-        const int i = model.qIndex(s, k);
-        q_d[i] = mu / cfg.liquid_density * (p_d[i] - mean);
-      }
-  }
-
-  for (int k = 0; k < n_fs; ++k) phi[model.phiIndex(seg.free_surface, k)] = st.phi[n_fs - 1 - k];
-  for (int s : seg.walls)
-    for (int k = 0; k < model.numNodes(s); ++k) {
-      const int i = model.qIndex(s, k);
-      q[i] = frame.velocity(x_wall.col(i)).dot(n_wall.col(i)) + q_d[i];  // (T5)
-      // Ballast pump: a uniform inflow through the bottom, ∫ q dS = −Q over the bottom.
-      if (s == seg.bottom && inflow_m2_s != 0.0) q[i] -= inflow_m2_s / bottom_length_m;
-    }
-  const BemSolveReport sr = solveBoundaryValues(model, &data, phi, q);
-  if (!sr.ok) throw std::runtime_error(std::string("tank BEM solve failed: ") + sr.message);
-
-  // Free-surface gradient ∇Φ = Φ_s t + Φ_n n at the nodes (BEM order: +y wall → −y wall).
-  const BsplineCurve& fc = mesh.curve(seg.free_surface);
-  for (int k = 0; k < n_fs; ++k) nodal[k] = phi[model.phiIndex(seg.free_surface, k)];
-  dphids.head(n_fs).noalias() = fc.nodeArcDerivativeMatrix() * nodal.head(n_fs);
-  rate->markers.resize(2, n_fs);
-  rate->phi.resize(n_fs);
-  rate->absorbed_power = 0.0;
-  for (int k = 0; k < n_fs; ++k) {
-    const double u = fc.nodeParameters()[k];
-    const Eigen::Vector2d t = fc.unitTangent(u), nrm(t.y(), -t.x());
-    const Eigen::Vector2d grad = dphids[k] * t + q[model.qIndex(seg.free_surface, k)] * nrm;
-    const int i = n_fs - 1 - k;
-    const Eigen::Vector2d x = fs_nodes.col(k), ve = frame.velocity(x);
-    Eigen::Vector2d w = grad - ve;             // (T6)
-    if (i == 0 || i == n_fs - 1) w.x() = 0.0;  // contact points slide on the walls
-    // Impact on the roof / top of a side wall (beyond potential flow): a marker at the
-    // ceiling cannot move further up, nor an interior one at a wall further into it (an
-    // inelastic, local clip of the Lagrangian velocity; the state repair counts the contact).
-    const bool contact = i == 0 || i == n_fs - 1;
-    const double ceiling = contact ? cfg.sideWallTop() : cfg.height_m;
-    if (x.y() >= ceiling - 2e-3 * cfg.height_m && w.y() > 0.0) w.y() = 0.0;
-    if (!contact && std::abs(x.x()) >= 0.5 * cfg.breadth_m - 0.3 * cfg.breadth_m / (n_fs - 1) &&
-        w.x() * x.x() > 0.0)
-      w.x() = 0.0;
-    rate->markers.col(i) = w;
-    // Breaking absorber: the surface pressure p_a = ρ ν φ_n enters (T7) as −p_a/ρ and removes
-    // ρ ν φ_n² per unit surface (lumped node weights: half the adjacent node spacings).
-    const double phin = q[model.qIndex(seg.free_surface, k)];
-    absorber_phit[i] = -absorber_nu[i] * phin;
-    if (absorber_nu[i] > 0.0) {
-      const double ds = 0.5 * ((k > 0 ? (fs_nodes.col(k) - fs_nodes.col(k - 1)).norm() : 0.0) +
-                               (k + 1 < n_fs ? (fs_nodes.col(k + 1) - fs_nodes.col(k)).norm() : 0.0));
-      rate->absorbed_power += cfg.liquid_density * absorber_nu[i] * phin * phin * ds;
-    }
-    rate->phi[i] = ve.dot(grad) - 0.5 * grad.squaredNorm() - g * (frame.earthHeight(x) - z_ref) +
-                   absorber_phit[i] + w.dot(grad);  // (T7)
-    grad_fs.col(i) = grad;
-  }
-
-  // Wall gradients (for the pressure): tangential derivative of the wall Φ + the normal flux.
-  for (int s : seg.walls) {
-    const BsplineCurve& c = mesh.curve(s);
-    const int n = c.numNodes();
-    for (int k = 0; k < n; ++k) nodal[k] = phi[model.phiIndex(s, k)];
-    dphids.head(n).noalias() = c.nodeArcDerivativeMatrix() * nodal.head(n);
-    for (int k = 0; k < n; ++k) {
-      const int i = model.qIndex(s, k);
-      const Eigen::Vector2d t = c.unitTangent(c.nodeParameters()[k]);
-      grad_wall.col(i) = dphids[k] * t + q[i] * n_wall.col(i);
-    }
-  }
-  checkStageEnergy(frame);
-  checkStageVolume();
-  evaluated = true;
-}
-
-void TankFlowImpl::checkStageEnergy(const TankFrame& frame) const {
-  // A stage can solve and still be unphysical (a diverging step accepted with 10⁴–10⁶ J/m and
-  // 10⁶ N/m on the hull, issue 13): its kinetic energy relative to the tank, ½ρ∮ΦΦ_n − ½m|V_e|²
-  // (node trapezoid, O(N), ample for a factor-2 test), must stay below 2 m g H, twice what the
-  // liquid gains falling the whole tank height. Beyond it the stage fails like a BEM failure.
-  double ke = 0.0;
-  for (int s = 0; s < model.numSegments(); ++s) {
-    const Eigen::Matrix2Xd& x = mesh.curve(s).nodes();
-    for (int k = 0; k + 1 < model.numNodes(s); ++k) {
-      const double ds = (x.col(k + 1) - x.col(k)).norm();
-      ke += 0.25 * ds *
-            (phi[model.phiIndex(s, k)] * q[model.qIndex(s, k)] +
-             phi[model.phiIndex(s, k + 1)] * q[model.qIndex(s, k + 1)]);
-    }
-  }
-  const double mass = cfg.liquid_density * liquidVolume();
-  const double relative =
-      cfg.liquid_density * ke - 0.5 * mass * frame.velocity(Eigen::Vector2d::Zero()).squaredNorm();
-  const double limit = 2.0 * mass * g * cfg.height_m;
-  if (!(relative <= limit) && initial_volume > 0.0) {
-    std::ostringstream msg;
-    msg << std::setprecision(4) << "tank '" << cfg.name
-        << "': the liquid's kinetic energy relative to the tank, " << relative
-        << " J/m, is above twice its weight times the tank height (" << limit
-        << " J/m): not a physical solution";
-    throw std::runtime_error(msg.str());
-  }
-}
-
-void TankFlowImpl::checkStageVolume() const {
-  // The kinematic condition keeps the volume to the discretisation's error (below 1e-3 of the
-  // liquid in every run that needs no repair, docs/robustness.md); a stage that solves on a
-  // folding surface can still enclose a few per cent more or less liquid (3.8 % one stage before
-  // a failure in the issue-13 fill runs), and its pressure then loads the hull with liquid that
-  // is not there. The area of the node polygon (exact for the straight walls, within ~1e-3 of
-  // the B-spline area for the steepest resolved wave) against initial + pumped, which a stage of
-  // a pumped step may exceed by what the pump delivers within the step (up to Q·dt).
-  const double expected = liquidVolume();
-  if (!(expected > 0.0)) return;
-  double twice_area = 0.0;
-  for (int s = 0; s < model.numSegments(); ++s) {
-    const Eigen::Matrix2Xd& x = mesh.curve(s).nodes();
-    for (int k = 0; k + 1 < x.cols(); ++k)
-      twice_area += x(0, k) * x(1, k + 1) - x(0, k + 1) * x(1, k);
-  }
-  const double in_step = inflow_m2_s * inflow_dt_s;
-  const double area = 0.5 * std::abs(twice_area);
-  const double nearest = std::clamp(area, expected + std::min(0.0, in_step),
-                                    expected + std::max(0.0, in_step));
-  const double error = (area - nearest) / expected;
-  if (std::abs(error) <= cfg.numerics.volume_tolerance) return;
-  std::ostringstream msg;
-  msg << std::setprecision(4) << "tank '" << cfg.name << "': the stage's liquid volume, "
-      << area << " m^2/m, is " << 100.0 * error << " % off the liquid's " << nearest
-      << " m^2/m (numerics.volume_tolerance "
-      << 100.0 * cfg.numerics.volume_tolerance << " %): not a physical solution";
-  throw std::runtime_error(msg.str());
-}
-
-void TankFlow::checkLiquidLoad(const TankFrame& frame, const Eigen::Vector3d& a,
-                               const Eigen::Vector3d& f) const {
-  // A stage can pass the kinetic-energy and volume checks and still hand the body an
-  // unphysical load: in the violent runs of issue 13 a step whose stages stayed below 2 m g H
-  // gave the hull 14 rad/s, and a forced tank recovered past its volume check gave 2.4e6 N/m
-  // (interFoam's largest, slams included: 6592). The bound g + |a_T| + |α̈| R (R the farthest
-  // tank corner from the body origin): the violent forced cases of docs/openfoam_comparison.md
-  // peak at 0.62 of it in interFoam and 0.2-0.3 in the BEM's smooth flow (one roof-clip spike at
-  // 0.92 in the 4 cm case); the garbage states carried 3 to 30 times it.
-  const TankConfig& c = impl_->cfg;
-  const double g = impl_->g, m = c.liquid_density * liquidVolume();
-  const double radius = c.position_B.norm() + std::hypot(0.5 * c.breadth_m, c.height_m);
-  const double acc =
-      g + frame.acceleration(Eigen::Vector2d::Zero()).norm() + std::abs(a[2]) * radius;
-  const double force = std::hypot(f[0], f[1] + m * g), force_limit = m * std::min(acc, 2.0 * g);
-  const double moment_limit = force_limit * radius;
-  if (force <= force_limit && std::abs(f[2]) <= moment_limit) return;
-  std::ostringstream msg;
-  msg << std::setprecision(4) << "tank '" << c.name << "': the liquid's load beyond its weight, "
-      << force << " N/m and " << std::abs(f[2]) << " N m/m, is above its mass times g + the "
-      << "tank's acceleration (" << force_limit << " N/m, " << moment_limit
-      << " N m/m): not a physical solution";
-  throw std::runtime_error(msg.str());
-}
-
-// ---------------------------------------------------------------------------------------------
-// Φ_t problems and loads (T4), (T8)
-// ---------------------------------------------------------------------------------------------
-
-void TankFlowImpl::freeSurfacePhiT(const TankFrame& frame, Eigen::VectorXd* phit_out) const {
-  // Dirichlet data of every Φ_t problem, from p = p_a (the breaking absorber's pressure, 0
-  // elsewhere) in (T4); independent of the body accelerations.
-  for (int k = 0; k < n_fs; ++k) {
-    const int i = n_fs - 1 - k;
-    const Eigen::Vector2d x = fs_nodes.col(k), grad = grad_fs.col(i);
-    (*phit_out)[model.phiIndex(seg.free_surface, k)] =
-        frame.velocity(x).dot(grad) - 0.5 * grad.squaredNorm() -
-        g * (frame.earthHeight(x) - z_ref) + absorber_phit[i];
-  }
-}
-
-void TankFlowImpl::wallPressureFromPhiT(const TankFrame& frame, const Eigen::VectorXd& phit_in,
-                                        Eigen::VectorXd* p_out) const {
-  const double rho = cfg.liquid_density;
-  for (int s : seg.walls)
-    for (int k = 0; k < model.numNodes(s); ++k) {
-      const int i = model.qIndex(s, k);
-      const Eigen::Vector2d x = x_wall.col(i), grad = grad_wall.col(i);
-      (*p_out)[i] = -rho * (phit_in[model.phiIndex(s, k)] - frame.velocity(x).dot(grad) +
-                            0.5 * grad.squaredNorm() + g * (frame.earthHeight(x) - z_ref));  // (T4)
-    }
-}
-
-Eigen::Vector3d TankFlowImpl::integrateWallPressure(const TankFrame& frame,
-                                                    const Eigen::VectorXd& p_nodes) const {
-  // (T8) in body axes, then the force to earth axes (the moment about o is frame-free).
-  Eigen::Vector3d fb = Eigen::Vector3d::Zero();
-  for (int s : seg.walls)
-    for (int k = 0; k < model.numNodes(s); ++k) {
-      const int i = model.qIndex(s, k);
-      fb += p_nodes[i] * Eigen::Vector3d(w_fy[i], w_fz[i], w_mx[i]);
-    }
-  const Eigen::Vector2d fe = frame.toEarth(fb.head<2>());
-  return Eigen::Vector3d(fe.x(), fe.y(), fb.z());
-}
-
-void TankFlowImpl::storePressure(const TankFrame& frame, const Eigen::VectorXd& p_nodes) {
-  const double rho = cfg.liquid_density;
-  // The power of the walls on the liquid (docs/tank_flow.md §Energy budget), with the nodes'
-  // area weights: the pressure's work −∫ p ∂Φ/∂n dS (n out of the liquid) and, where liquid
-  // crosses the wall (porous leakage q_d, pump inflow: ∂Φ/∂n − V_e·n), the energy it carries,
-  // −ρ∫ (½|∇Φ|² + g Z)(∂Φ/∂n − V_e·n) dS.
-  wall_power_W_m = 0.0;
-  for (int s : seg.walls)
-    for (int k = 0; k < model.numNodes(s); ++k) {
-      const int i = model.qIndex(s, k);
-      const Eigen::Vector2d x = x_wall.col(i);
-      pressure[i] = p_nodes[i];
-      const double crossing = q[i] - frame.velocity(x).dot(n_wall.col(i));
-      wall_power_W_m -=
-          (p_nodes[i] * q[i] +
-           rho * (0.5 * grad_wall.col(i).squaredNorm() + g * frame.earthHeight(x)) * crossing) *
-          w_area[i];
-      // Hydrodynamic part, for the next stage's porous leakage.
-      p_d[i] = p_nodes[i] + rho * g * (frame.earthHeight(x_wall.col(i)) - z_ref);
-    }
-}
-
-TankLoads TankFlowImpl::loads(const TankFrame& frame) {
-  if (!evaluated) throw std::logic_error("TankFlow::loads called before evaluate");
-  // Mode decomposition: Φ_t = Φ_t⁽⁰⁾ + Σ a_m Φ_t⁽ᵐ⁾. Φ_t⁽⁰⁾: Dirichlet from p = 0, Neumann from
-  // (T2) at zero body acceleration; Φ_t⁽ᵐ⁾: zero Dirichlet, Neumann ∂(dV_e/dt)/∂a_m · n. The
-  // rate of the porous leakage, ∂q_d/∂t, is neglected (docs/tank_flow.md §Dissipation).
-  freeSurfacePhiT(frame, &phit);
-  for (int m = 0; m < 3; ++m)
-    for (int k = 0; k < n_fs; ++k) phit_mode[m][model.phiIndex(seg.free_surface, k)] = 0.0;
-  const Eigen::Vector2d a_vel = frame.accelerationAtZeroBodyAcceleration();
-  for (int s : seg.walls)
-    for (int k = 0; k < model.numNodes(s); ++k) {
-      const int i = model.qIndex(s, k);
-      qt[i] = a_vel.dot(n_wall.col(i));
-      for (int m = 0; m < 3; ++m)
-        qt_mode[m][i] = frame.accelerationMode(m, x_wall.col(i)).dot(n_wall.col(i));
-    }
-  solveBoundaryValues(model, &data, phit, qt);
-  for (int m = 0; m < 3; ++m) solveBoundaryValues(model, &data, phit_mode[m], qt_mode[m]);
-
-  TankLoads out;
-  wallPressureFromPhiT(frame, phit, &p0_wall);
-  out.f0 = integrateWallPressure(frame, p0_wall);
-  for (int m = 0; m < 3; ++m) {
-    for (int s : seg.walls)
-      for (int k = 0; k < model.numNodes(s); ++k)
-        pm_wall[m][model.qIndex(s, k)] = -cfg.liquid_density * phit_mode[m][model.phiIndex(s, k)];
-    out.df_da.col(m) = integrateWallPressure(frame, pm_wall[m]);
-  }
-  commitAcceleration(frame, frame.bodyAccelerations());
-  return out;
-}
-
-void TankFlowImpl::commitAcceleration(const TankFrame& frame, const Eigen::Vector3d& a) {
-  p_work = p0_wall + a[0] * pm_wall[0] + a[1] * pm_wall[1] + a[2] * pm_wall[2];
-  storePressure(frame, p_work);
-}
-
-Eigen::Vector3d TankFlowImpl::loadsAt(const TankFrame& frame) {
-  if (!evaluated) throw std::logic_error("TankFlow::loadsAt called before evaluate");
-  // One Φ_t problem with the full wall acceleration (T2) at the frame's body accelerations:
-  // the ISITIMFB iteration's solve.
-  freeSurfacePhiT(frame, &phit);
-  for (int s : seg.walls)
-    for (int k = 0; k < model.numNodes(s); ++k) {
-      const int i = model.qIndex(s, k);
-      qt[i] = frame.acceleration(x_wall.col(i)).dot(n_wall.col(i));
-    }
-  solveBoundaryValues(model, &data, phit, qt);
-  wallPressureFromPhiT(frame, phit, &p_work);
-  storePressure(frame, p_work);
-  return integrateWallPressure(frame, p_work);
+  s->markers.row(1).array() +=
+      (impl_->reference_fs_area + impl_->pumped_volume_m2 - areaUnder(s->markers)) /
+      impl_->cfg.breadth_m;
+  ++impl_->events.recoveries;
+  if (impl_->events.first_event_time_s < 0) impl_->events.first_event_time_s = t;
+  enforceConstraints(s, t);
+  regridPolyline(s);
 }
 
 }  // namespace svs

@@ -20,7 +20,7 @@ struct TankSegments {
 
 /// μ giving the target first-mode damping ratio `config.damping_ratio` for a non-rectangular
 /// tank: a free decay of the first mode (5 periods) with the trial μ0, whose measured ζ scales μ
-/// (ζ is linear in μ to first order). Defined in tank_flow_state.cpp.
+/// (ζ is linear in μ to first order). Defined in damping_calibration.cpp.
 double calibratePorousCoefficient(const TankConfig& config, double gravity, double mu0);
 
 struct TankFlowImpl {
@@ -37,11 +37,11 @@ struct TankFlowImpl {
   /// π / (smallest marker spacing, at least a quarter of the even one): the shortest wave.
   double shortestWavenumber(const TankState& state) const;
   /// The breaking absorber's ν per marker for `state` (TankFlow::setBreakingAbsorber); false
-  /// if it acts nowhere. Defined in tank_flow_state.cpp.
+  /// if it acts nowhere. Defined in tank_flow.cpp.
   bool absorberFor(const TankState& state, Eigen::VectorXd* nu) const;
   /// The liquid area the tank holds: the reference volume plus the pumped one [m²].
   double liquidVolume() const { return initial_volume + pumped_volume_m2; }
-  TankLoads loads(const TankFrame& frame);
+  AffineLoad loads(const TankFrame& frame);
   Eigen::Vector3d loadsAt(const TankFrame& frame);
   void commitAcceleration(const TankFrame& frame, const Eigen::Vector3d& a);
   void freeSurfacePhiT(const TankFrame& frame, Eigen::VectorXd* phit_out) const;

@@ -17,27 +17,18 @@
 #include <vector>
 
 #include "sloshing_vessel_sim/core/body/rigid_body.hpp"
+#include "sloshing_vessel_sim/core/common/step_recovery.hpp"
+#include "sloshing_vessel_sim/core/coupling/accelerated_load.hpp"
+#include "sloshing_vessel_sim/core/coupling/coupling_config.hpp"
 #include "sloshing_vessel_sim/core/tank/tank_fallback.hpp"
 #include "sloshing_vessel_sim/core/tank/tank_flow.hpp"
 
 namespace svs {
 
-enum class CouplingMethod { kIsitimfb, kModeDecomposition };
-
 /// A stage whose ISITIMFB iteration did not converge (reported, never silently accepted).
 class CouplingError : public NonRecoverableStepError {
  public:
   using NonRecoverableStepError::NonRecoverableStepError;
-};
-bool parseCouplingMethod(const std::string& name, CouplingMethod* out);
-
-struct CouplingConfig {
-  CouplingMethod method = CouplingMethod::kModeDecomposition;
-  double tolerance = 1e-10;         ///< ISITIMFB: |Δa| ≤ tol·(|a| + g) [-], (0, 1e-2]
-  int max_iterations = 100;         ///< ISITIMFB iteration cap, [1, 10000]
-  double initial_relaxation = 0.5;  ///< ISITIMFB first Aitken factor [-], (0, 1]
-  bool cross_check = false;         ///< also solve by the other method, record the difference
-  void validate(const std::string& prefix, ConfigErrors& errors) const;
 };
 
 /// ISITIMFB / cross-check statistics since the start (or the last reset).
@@ -53,27 +44,6 @@ struct CouplingStatistics {
 /// A load on the body that does not depend on its acceleration: (F_y, F_z, M_o), earth axes,
 /// moment about the body origin, from time [s] and pose/velocity (motion.a is zero).
 using BodyLoad = std::function<Eigen::Vector3d(double t_s, const PlanarMotion& motion)>;
-
-/// A flow whose load on the body is affine in the body acceleration and which carries state
-/// from one time step to the next: the outer (sea-side) flow with its memory integral. The
-/// coupler treats it like a tank: at every stage ISITIMFB calls loadAt() (one φ_t solve at the
-/// trial acceleration), mode decomposition calls affineLoad(). A step is bracketed by
-/// beginStep() and endStep(); stages (and recovery sub-steps) fall in between, at times in
-/// [t0, t0 + dt].
-class AcceleratedLoad {
- public:
-  virtual ~AcceleratedLoad() = default;
-  /// @throws std::invalid_argument if dt does not suit the flow (e.g. not its model time step).
-  virtual void beginStep(double t0_s, double dt_s) = 0;
-  /// Load at stage time t for the pose, velocity and (trial) acceleration in m.
-  virtual Eigen::Vector3d loadAt(double t_s, const PlanarMotion& m) = 0;
-  /// The same load as f0 + df_da · a (m.a ignored).
-  virtual TankLoads affineLoad(double t_s, const PlanarMotion& m) = 0;
-  /// Completes the step at t0 + dt with the state and acceleration found there.
-  virtual void endStep(double t1_s, const PlanarMotion& m) = 0;
-  /// Back to rest (no memory) at time t.
-  virtual void reset(double t_s) = 0;
-};
 
 class CoupledSimulation {
  public:
@@ -147,7 +117,7 @@ class CoupledSimulation {
   ReducedStates reducedStates() const;
   PlanarMotion motion() const;  // pose, velocity and the last stage's acceleration
   Eigen::Vector3d solveModeDecomposition(const PlanarMotion& m, const Eigen::Vector3d& rhs,
-                                         std::vector<TankLoads>* affine);
+                                         std::vector<AffineLoad>* affine);
   Eigen::Vector3d solveIsitimfb(double t, const PlanarMotion& m, const Eigen::Vector3d& rhs,
                                 const Eigen::Vector3d& guess);
   void tryStep(double dt);
@@ -163,7 +133,7 @@ class CoupledSimulation {
   std::vector<TankState> tank_states_;
   std::vector<TankFallback> fallback_;
   int failed_tank_ = -1;  // the tank whose BEM failed in the last attempt, −1 if none
-  std::vector<TankLoads> reduced_affine_;  // the reduced tanks' loads at the current stage
+  std::vector<AffineLoad> reduced_affine_;  // the reduced tanks' loads at the current stage
   double t_ = 0.0;
   double time_base_ = 0.0, dt_base_ = 0.0;  // t_ after a step = time_base_ + n · dt_base_
   long steps_since_base_ = 0;

@@ -47,81 +47,11 @@
 #include "sloshing_vessel_sim/core/hull/hydrostatics.hpp"
 #include "sloshing_vessel_sim/core/outer/exact_outer_flow.hpp"
 #include "sloshing_vessel_sim/core/outer/outer_flow.hpp"
+#include "sloshing_vessel_sim/core/outer/outer_flow_config.hpp"
 #include "sloshing_vessel_sim/core/outer/slow_position.hpp"
 #include "sloshing_vessel_sim/core/waves/incident_wave_field.hpp"
 
 namespace svs {
-
-/// Outer-flow settings for a coupled vessel: OuterFlowConfig with two defaults changed from
-/// the bare solver's, both measured in docs/outer_flow.md: the irregular frequencies removed
-/// by the extended lid (§5.4: otherwise they ring undamped, inside the wave band at ship
-/// scale), and the product (Gauss-against-the-hat) lag rule over the whole memory
-/// (fine_kernel_time_s = 1e5): with the sampled weights beyond 1 s (the previous default, cheaper
-/// to set up) the extended system grew at coarse time steps on small panels (§10: the 0.3 m box
-/// at Δt 0.05 s, 50 panels, ×1.5e3; 100 panels at 0.03 / 0.04 s, ×1.6e6 / ×2e12), with the
-/// product rule it decays up to 0.08 s. a and b do not depend on the choice (§5.5: 2e-5); the
-/// set-up costs 2.5–4× more (default scenario 0.5 → 1.8 s, LNG section 1.1 → 4.1 s). And the
-/// memory ends in the Bohman window (§4.1): cut off, memories under 15–25 √(B_wp/g) grew on
-/// every hull and long ones with the lid at full scale (docs/stability_matrix.md). Its longer
-/// default (70 √(B_wp/g)) is summed in single precision: half the memory traffic, on the default
-/// scenario 21 → 32× real time, forces within 1.2e-6 of the peak of the double sum (§7).
-/// The memory's quadrature is finer than the bare solver's: 5 Gauss points per panel in space
-/// and 6 per half hat in time for the lid's columns (the bare 4 and 3). With the bare ones long
-/// memories (70–200 √(B_wp/g)) grew at coarse steps: the lid's columns on the 46 m section at
-/// 0.2–0.3 √(B_wp/g) (×15 to ×6e4), the space rule on the 0.3 m box at 0.3 (×3 to ×110);
-/// with these every case measured within the schema decays (docs/stability_matrix.md). Only the
-/// set-up costs more (`vessel_sim check` of the default scenario 4.6 → 6.7 s).
-/// The hull elements stay constant panels here; the scenario loader picks them
-/// (defaultHullElements(): B-splines unless the second-order loads are on).
-inline OuterFlowConfig vesselOuterFlowDefaults() {
-  OuterFlowConfig c;
-  c.irregular_frequency_removal = IrregularFrequencyRemoval::kExtendedLid;
-  c.fine_kernel_time_s = 1e5;
-  c.memory_window = MemoryWindow::kBohman;
-  c.memory_precision = MemoryPrecision::kSingle;
-  c.space_gauss_points = 5;
-  c.lid_time_gauss_points = 6;
-  return c;
-}
-
-/// Where the instantaneous part of the scattered + radiated flow is solved.
-enum class InstantaneousSurface {
-  kMean,       ///< `mean`: on S_0 (precomputed; the default)
-  kBodyExact,  ///< `body_exact`: on the wetted surface at the pose, assembled per stage
-};
-
-/// `outer_flow.memory`.
-enum class OuterMemoryMode { kMeanPosition, kExact };
-
-struct HullHydrodynamicsConfig {
-  HullConfig hull;
-  /// kExact: ExactOuterFlow as a lagged correction to the mean mode (with either lid setting
-  /// and either hull_elements).
-  OuterMemoryMode memory_mode = OuterMemoryMode::kMeanPosition;
-  /// `outer_flow.instantaneous_surface`.
-  InstantaneousSurface instantaneous_surface = InstantaneousSurface::kMean;
-  /// Outer flow numerics and sea-water properties; density_kgpm3 and gravity_mps2 are also
-  /// used for the hydrostatic and Froude–Krylov pressures.
-  OuterFlowConfig outer = vesselOuterFlowDefaults();
-  /// Gauss points per Froude–Krylov sub-panel [-], [1, 16]; 4 integrate e^{kz}cos(ky) over a
-  /// sub-panel of k L <= 0.8 to ~1e-8 (the automatic sub-panel is 1/32 of the contour).
-  int froude_krylov_gauss_points = 4;
-  /// `outer_flow.slow_position_period`: T_c [s] of the slow position ξ(t) that S_0, its memory
-  /// and the diffraction data follow (SlowPosition, docs/outer_flow.md §11), [0, 1e5]; 0 keeps
-  /// them at the start position; unset: 40 √(B_wp/g) (B_wp the upright waterplane breadth).
-  std::optional<double> slow_position_period_s;
-  /// `outer_flow.second_order_loads`: add the second-order (mean drift and sum-frequency) loads
-  /// of the scattered + radiated flow that the linear f_S on S_0 leaves out (secondOrderLoad(),
-  /// docs/outer_flow.md §12). Off by default: in violent motion (roll of 20° and more on the
-  /// default barge) the expansion about S_0 breaks down and the run diverges (measured, §12).
-  /// true needs `mean_position` memory, constant hull elements and a slow position that moves
-  /// (slow_position_period ≠ 0), otherwise it is a ConfigError.
-  bool second_order_loads = false;
-  /// The second_order_loads combinations refused (part of validate(); the scenario loader
-  /// calls it with prefix "outer_flow").
-  void validateSecondOrderLoads(const std::string& prefix, ConfigErrors& errors) const;
-  void validate(const std::string& prefix, ConfigErrors& errors) const;
-};
 
 /// The calm upright wetted contour of `hull` resampled for the outer-flow panels (nodes from
 /// the +y waterline point round to the −y one, ends exactly on z = 0): what the
@@ -132,56 +62,6 @@ std::vector<Eigen::Vector2d> meanContour(const HullSection& hull, const OuterFlo
 /// Length of the calm upright wetted contour of `hull` [m] (B + 2T for a box).
 /// @throws ConfigError as meanContour.
 double uprightWettedLength(const HullSection& hull);
-
-/// The default `outer_flow.max_panel_length` of a hull: its upright wetted contour over 40. With
-/// the default elements (defaultHullElements) and turning limit (kDefaultMaxPanelTurnRad) that
-/// gives every added mass, damping and excitation coefficient within 0.8 % of the peak of a
-/// converged run on the 0.3 m and 3 m boxes and the 46 m LNG section (docs/outer_flow.md §10).
-constexpr int kDefaultHullPanels = 40;
-
-/// The default `outer_flow.max_panel_turn` of a scenario [rad]: at most 0.175 rad (10°) of a
-/// curved outline per panel. The 46 m LNG section's 2.5 m bilges then get 8 panels each instead
-/// of 4 (70 in all instead of 62), no panel joint turns past the B-splines' 20° corner rule, and
-/// roll damping is within 0.7 % with B-splines (+5.9 % before, the bilge nodes taken for
-/// corners), within 1.7 % with constant panels (+3.9 % before; docs/outer_flow.md §10).
-constexpr double kDefaultMaxPanelTurnRad = 0.175;
-
-/// The default `outer_flow.hull_elements` of a scenario (docs/outer_flow.md §10): quadratic
-/// B-splines, where 40 cosine-clustered spans give every a, b and |F| within 0.8 % of the peak
-/// of a converged run on the three hulls measured and 40 constant panels miss roll by up to
-/// 4.7 % on sharp boxes (the corner singularity) and 1.7 % on the LNG section; constant panels
-/// when the second-order loads are on (they use panel values of φ_S).
-inline HullElements defaultHullElements(bool second_order_loads) {
-  return second_order_loads ? HullElements::kConstant : HullElements::kQuadraticBspline;
-}
-
-/// The default `outer_flow.panel_clustering` for the elements: 1 (cosine) for the B-splines,
-/// which converge at ≈ h^2.6 with it and ≈ h^1.5 at 0.5 (§9b); 0.5 for constant panels.
-inline double defaultPanelClustering(HullElements elements) {
-  return elements == HullElements::kQuadraticBspline ? 1.0 : 0.5;
-}
-
-/// The longest time step a scenario with the outer flow may take, in units of √(B_wp/g): 0.3.
-/// Up to it every windowed memory of 10–200 √(B_wp/g) measured decayed, with and without the
-/// lid, on the three hull sizes (with the vessel quadrature, vesselOuterFlowDefaults). With the
-/// lid, the 46 m section grew at 0.4 from 70 √(B_wp/g) on (×7e5 to ×3e16) and at 0.45 whatever
-/// the memory; the boxes decayed to 0.5 and grew from 0.6 (docs/stability_matrix.md): the lid's
-/// own step, which more quadrature does not remove. `simulation.time_step` is refused beyond
-/// it; the start-up refusal and `vessel_sim check` name it.
-constexpr double kMaxOuterTimeStepScale = 0.3;
-
-/// The longest `outer_flow.memory_length` of a scenario, in units of √(B_wp/g): 200, the longest
-/// memory the stability matrix measured (every windowed one decayed up to it within the step
-/// limit; docs/stability_matrix.md). The window's bias there is ≈ 0.1 % of a, b (it falls as
-/// T_mem⁻², 0.81 % at the default 70; docs/outer_flow.md §4.1), so longer memories buy nothing.
-constexpr double kMaxMemoryLengthScale = 200.0;
-
-/// The default `outer_flow.memory_length` of a hull, in units of √(B_wp/g) (B_wp its upright
-/// waterplane breadth): 70. With the Bohman window (the vessel default) the memory is passive at
-/// any length and its bias falls as T_mem⁻²: at 70 every a, b and |F| of the 3 m barge and the
-/// 46 m LNG section is within 0.81 % of the peak of its curve of an untruncated run (25: 5.2 %,
-/// 60: 1.1 %; docs/outer_flow.md §4.1).
-constexpr double kDefaultMemoryLengthScale = 70.0;
 
 /// The mean panels carried to the body-exact wetted surface at pose q (a building block of the
 /// body-exact instantaneous part and the `exact` memory mode, docs/outer_flow.md §8, §9): the same
@@ -226,7 +106,7 @@ class HullHydrodynamics : public AcceleratedLoad {
   // AcceleratedLoad: the scattered + radiated load f_S.
   void beginStep(double t0_s, double dt_s) override;
   Eigen::Vector3d loadAt(double t_s, const PlanarMotion& m) override;
-  TankLoads affineLoad(double t_s, const PlanarMotion& m) override;
+  AffineLoad affineLoad(double t_s, const PlanarMotion& m) override;
   void endStep(double t1_s, const PlanarMotion& m) override;
   void reset(double t_s) override;
 
@@ -342,7 +222,7 @@ class HullHydrodynamics : public AcceleratedLoad {
   Eigen::Vector3d carriedLoad(const Eigen::VectorXd& x, const Eigen::VectorXd& xn,
                               const Eigen::Vector3d& q, double xi) const;
   /// The carried group at a stage as f0 + df_da · a.
-  TankLoads carriedAffine(double t, const PlanarMotion& m);
+  AffineLoad carriedAffine(double t, const PlanarMotion& m);
   double arcSlope(const Eigen::VectorXd& f, int i) const;   ///< ∂f/∂s at collocation point i
   double waterlineValue(const Eigen::VectorXd& f, int end) const;  ///< f at waterline end
 };

@@ -35,108 +35,11 @@
 
 #include "sloshing_vessel_sim/core/bem/transient_green_function.hpp"
 #include "sloshing_vessel_sim/core/common/config_error.hpp"
+#include "sloshing_vessel_sim/core/outer/outer_flow_config.hpp"
 
 namespace svs {
 
 struct BsplineHullBasis;  // bspline_hull_rankine.hpp
-
-/// How the irregular frequencies of the Green's-identity equation on S_0 are treated
-/// (docs/outer_flow.md §5.3, §5.4).
-enum class IrregularFrequencyRemoval {
-  kNone,  ///< `none`: equation on S_0 only; the interior eigenfrequencies ring undamped (§5.3)
-  /// `extended_lid`: extended integral equation. Extra unknowns x' (a layer with the kernel
-  /// (∂/∂η + β∂/∂t + α) G) on lid panels on z = 0 inside the waterplane, and as many extra
-  /// collocation points strictly inside the body where the extended representation must
-  /// vanish. Square system, uniquely solvable at every real frequency (and for Re s ≥ 0);
-  /// the exact solution has x' = 0 (§5.4).
-  kExtendedLid,
-};
-
-/// Numerical and physical parameters of the outer (sea-side) flow.
-/// Floating-point storage of the memory sum (OuterFlowConfig::memory_precision).
-enum class MemoryPrecision { kDouble, kSingle };
-
-/// Representation of φ on the hull (OuterFlowConfig::hull_elements).
-enum class HullElements {
-  kConstant,          ///< `constant`: one value per panel, collocation at the midpoints
-  kQuadraticBspline,  ///< `quadratic_bspline`: bspline_hull_rankine.hpp, per smooth segment
-};
-
-/// How the memory ends at T_mem (docs/outer_flow.md §4.1).
-enum class MemoryWindow {
-  kNone,    ///< `none`: the lag weights cut off after lag K (not passive: short memories grow)
-  kBohman,  ///< `bohman`: the part beyond the uniform tail tapered by the Bohman window
-};
-
-struct OuterFlowConfig {
-  double time_step_s = 0.05;        ///< Δt [s], (0, 10]; the model's kernels are for this Δt
-  double memory_length_s = 20.0;    ///< T_mem [s], [Δt, 1e5]: lags k Δt ≤ T_mem kept exactly
-  double max_panel_length_m = 0.1;  ///< contour segments split into panels ≤ this [m], (0, 1e3]
-  /// Blend of uniform (0) and cosine (1) node spacing on each contour segment, [0, 1]:
-  /// clusters panels towards corners and the waterline.
-  double panel_clustering = 0.5;
-  /// The mean wetted contour's largest turning across one panel [rad], [0, 0.3]; 0 = no limit.
-  /// A resampled curved outline (bilge arcs, offsets) gets extra nodes on its curved parts
-  /// (WettedMeshOptions::max_turn_rad); a polygon of corners (a sharp box) is unaffected.
-  double max_panel_turn_rad = 0.0;
-  int space_gauss_points = 4;  ///< Gauss–Legendre points per panel for F, [1, 16]
-  /// Gauss points per half hat-interval in the lag integral for lags ≤ fine_kernel_time_s,
-  /// [1, 8]; beyond, the hat-weighted integral from samples at the lag and its neighbours
-  /// with the hat's second moment, Δt [K_k + (K_{k+1} − 2K_k + K_{k−1})/12] (docs §5.5).
-  int time_gauss_points = 3;
-  /// The same for the extended lid's columns, at every lag, [1, 8]. Their kernel from sources on
-  /// z = 0 chirps ever faster with the lag; with 3 points long memories grew at coarse steps
-  /// (the 46 m section at Δt 0.25–0.3 √(B_wp/g) from T_mem 70 √(B_wp/g)); 4 were enough at 100,
-  /// 5 at 150 (docs/stability_matrix.md). The vessel default is 6 (vesselOuterFlowDefaults).
-  int lid_time_gauss_points = 3;
-  double fine_kernel_time_s = 2.0;  ///< [s], [0, 1e5]
-  /// Carry the spatially uniform −4/t part of F beyond T_mem exactly (one scalar per past
-  /// step; docs/outer_flow.md §4). Without it heave loses the slowly decaying net-source
-  /// memory (the 1/t tail of F).
-  bool uniform_tail = true;
-  /// The end of the memory: kBohman multiplies lag k's weights, less their uniform −4/t part
-  /// (which the tail carries on), by the Bohman window w(k/(K+1)), a positive-definite window
-  /// (Fourier transform ≥ 0): the damping the kept memory represents is the untruncated one
-  /// smoothed by a non-negative kernel, so the truncation adds no negative damping. Its bias is
-  /// −(π²/2)(t/T_mem)² on the kernel at lag t (docs/outer_flow.md §4.1).
-  MemoryWindow memory_window = MemoryWindow::kNone;
-  /// Irregular-frequency treatment (`none` | `extended_lid`), docs/outer_flow.md §5.4.
-  IrregularFrequencyRemoval irregular_frequency_removal = IrregularFrequencyRemoval::kNone;
-  /// kExtendedLid: the lid covers the middle `lid_fraction` of the waterplane breadth B_w,
-  /// (0, 1], and keeps at least the longest hull panel h_max from the hull. Wider lids damp
-  /// more interior modes faster but move a, b more (docs §5.4 table).
-  double lid_fraction = 0.5;
-  /// kExtendedLid: number M of lid panels (uniform) and of interior points; 0 = automatic,
-  /// ⌊lid width / (1.5 h_max)⌋, at least 2. Otherwise [2, 1000]; lid panels shorter than
-  /// h_max are rejected (the extended step is then unstable, §5.4).
-  int lid_panels = 0;
-  /// kExtendedLid: depth of the interior points (one under each lid panel midpoint) as a
-  /// multiple of the lid panel length, [0.25, 10]. Deeper points see the interior modes
-  /// through the lid's smoothing e^{−kd} and condition the system worse.
-  double lid_point_depth_factor = 0.5;
-  /// kExtendedLid: the lid layer's kernel is (∂/∂η + β ∂/∂t + α) G with gα = −ω₀²,
-  /// gβ = −2ω₀ and ω₀ = lid_frequency_factor · √(gπ/B_w) (B_w the waterplane breadth),
-  /// (0, 100]. On z = 0, G_η = −G_tt/g, so the lid acts through (s + ω₀)²/g · G (Laplace
-  /// variable s): never zero for Re s ≥ 0, and a pure dipole at high frequency. A pure
-  /// dipole lid (s²/g · G) would be blind to slow lid motion and its step unstable near
-  /// ω = 0; a constant α alone has the growing root s = √(gα) (docs §5.4).
-  double lid_frequency_factor = 1.0;
-  /// Storage of the lag weights W_k, k ≥ 1, and of the histories they multiply in the memory
-  /// sum, the bandwidth-bound part of a step (docs §7): kDouble, or kSingle (half the memory
-  /// traffic; each term rounded to ~6e-8 relative, the sum accumulated in single precision).
-  /// The lag-0 step matrices, the factorisation and the uniform tail stay double.
-  MemoryPrecision memory_precision = MemoryPrecision::kDouble;
-  /// kQuadraticBspline: φ_S,t as quadratic B-splines on the panels (n spans → n + 2 unknowns per
-  /// segment between corners), collocation at Greville points, exact span integrals of the
-  /// Rankine part, the memory kernels weighted by the basis at the Gauss points (docs §9b).
-  /// Converges at ≈ h^2.6 with panel_clustering 1 (≈ h^1.5 at 0.5, the corner singularity).
-  HullElements hull_elements = HullElements::kConstant;
-  double density_kgpm3 = 1025.0;                                   ///< ρ [kg/m³], [1, 20000]
-  double gravity_mps2 = TransientGreenFunction::kStandardGravity;  ///< g [m/s²], [0.1, 100]
-
-  /// Appends one message per bad field, keys `prefix`.field.
-  void validate(const std::string& prefix, ConfigErrors& errors) const;
-};
 
 /// Straight panels on the mean wetted contour, earth frame. The contour runs from one
 /// waterline point to the other with the fluid on the LEFT of the travel direction (y right,

@@ -1,7 +1,7 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
-/// Scenario sections for the vessel: body, moorings, control, coupling, tanks (issue 5's
-/// schema; keys documented in README and config/default.yaml). Read through ParamSource.
+/// Scenario sections for the vessel: body, moorings, control, coupling, tanks (keys in
+/// docs/configuration.md). Read through ParamSource.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,8 +11,8 @@
 #include "sloshing_vessel_sim/core/body/planar_motion.hpp"
 #include "sloshing_vessel_sim/core/body/rigid_body.hpp"
 #include "sloshing_vessel_sim/core/common/param_source.hpp"
-#include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
-#include "sloshing_vessel_sim/core/outer/hull_hydrodynamics.hpp"
+#include "sloshing_vessel_sim/core/coupling/coupling_config.hpp"
+#include "sloshing_vessel_sim/core/outer/outer_flow_config.hpp"
 #include "sloshing_vessel_sim/core/tank/tank_config.hpp"
 
 namespace svs {
@@ -91,7 +91,9 @@ struct VesselScenario {
   std::vector<BallastTransfer> transfers;  ///< `control.transfer[]`
 };
 
-/// Reads the vessel sections; every problem is appended to `errors`.
-VesselScenario loadVesselScenario(ParamSource& params, double gravity_m_s2, ConfigErrors& errors);
+/// Reads the vessel sections; every problem is appended to `errors`. The scenario's gravity and
+/// time step (validated by the scenario) are the outer flow's.
+VesselScenario loadVesselScenario(ParamSource& params, double gravity_m_s2, double time_step_s,
+                                  ConfigErrors& errors);
 
 }  // namespace svs

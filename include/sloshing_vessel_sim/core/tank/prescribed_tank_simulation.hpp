@@ -28,7 +28,7 @@ class PrescribedTankSimulation {
   const TankFlow& flow() const { return flow_; }
   /// Loads and diagnostics at the current state and time (one extra BEM stage). loads() throws
   /// like a stage when the load at the prescribed accelerations fails the liquid-load check.
-  TankLoads loads();
+  AffineLoad loads();
   TankDiagnostics diagnostics();
 
   /// True while the tank runs on its reduced model (docs/tank_flow.md §Reduced model).

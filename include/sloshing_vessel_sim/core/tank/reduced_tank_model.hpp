@@ -79,7 +79,7 @@ class ReducedTankModel {
   double elevation(const State& x, double y_m) const;
 
   /// The load f(a) = f0 + df_da · a at pose/velocity m (m.a ignored).
-  TankLoads loads(const State& x, const PlanarMotion& m) const;
+  AffineLoad loads(const State& x, const PlanarMotion& m) const;
   /// dx/dt at the motion m (with its acceleration).
   State rate(const State& x, const PlanarMotion& m) const;
   /// Relative sloshing energy Σ ½ m_n ξ̇_n² + ½ m_n ω_n² ξ_n² [J/m].

@@ -23,31 +23,13 @@
 #include <vector>
 
 #include "sloshing_vessel_sim/core/bem/laplace_bem.hpp"
+#include "sloshing_vessel_sim/core/body/affine_load.hpp"
 #include "sloshing_vessel_sim/core/tank/tank_config.hpp"
 #include "sloshing_vessel_sim/core/tank/tank_frame.hpp"
 
 namespace svs {
 
 struct TankFlowImpl;  // private data (src/core/tank/tank_flow_impl.hpp)
-
-/// A step failure that smoothing and sub-stepping cannot cure (e.g. a non-converged ISITIMFB
-/// iteration): stepWithRecovery() restores the state and rethrows it at once.
-class NonRecoverableStepError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// The recovery policy of every tank driver. `sub_step(h)` advances by h [s]; the step of
-/// dt [s] is first taken as `base` equal sub-steps (the stability limit's split); on a failure
-/// (BEM geometry or solve, divergence) `restore()` puts the state back to the step's start and
-/// `recover(dissipate)` smooths the free surfaces, and the step is redone with 2, 4, 8, 8 times
-/// as many sub-steps, the last after a dissipating recovery. After 4 recoveries it throws
-/// std::runtime_error naming `what` (e.g. "tank 'a'") and the time t [s]. With no `recover`
-/// (nothing to smooth) a failure is rethrown after restore().
-void stepWithRecovery(double dt_s, int base, const std::function<void(double)>& sub_step,
-                      const std::function<void()>& restore,
-                      const std::function<void(bool)>& recover, const std::string& what,
-                      double t_s);
 
 /// Free-surface state: marker positions (tank frame, 2 × N) and Φ at the markers.
 struct TankState {
@@ -64,15 +46,6 @@ struct TankStateRate {
   /// Power of the wall pressure on the liquid, −∫_walls p ∂Φ/∂n dS [W/m], at the stage's
   /// accepted body accelerations: set by the driver from TankFlow::wallPower() after the loads.
   double wall_power = 0;
-};
-
-/// Liquid load on the tank, earth frame, about the body origin, affine in the body
-/// accelerations a = (ÿ_o, z̈_o, α̈): f(a) = f0 + df_da · a, f = (F_y [N/m], F_z [N/m],
-/// M_x [N·m/m]). Includes the liquid's weight and inertia.
-struct TankLoads {
-  Eigen::Vector3d f0 = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d df_da = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d at(const Eigen::Vector3d& a) const { return f0 + df_da * a; }
 };
 
 /// Monitored every step (docs/method.md §3).
@@ -169,7 +142,7 @@ class TankFlow {
   /// Liquid loads for the last evaluate() (same state and frame): the Φ_t problems with the
   /// same factorisation. Also stores the wall pressure at `frame`'s accelerations (used for
   /// the next stage's porous-wall leakage and for output).
-  TankLoads loads(const TankFrame& frame);
+  AffineLoad loads(const TankFrame& frame);
 
   /// The coupler's choice of body accelerations for the last loads(): stores the wall
   /// pressure at `a` (porous leakage of the next stage, output).
