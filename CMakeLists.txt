@@ -28,6 +28,9 @@ find_package(catkin REQUIRED COMPONENTS
   diagnostic_updater visualization_msgs message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
 find_path(CERF_INCLUDE_DIR cerf.h REQUIRED)
 find_library(CERF_LIBRARY cerf REQUIRED)
 
@@ -85,7 +88,7 @@ add_library(svs_core
 target_include_directories(svs_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_include_directories(svs_core SYSTEM PUBLIC ${CERF_INCLUDE_DIR})
-target_link_libraries(svs_core PUBLIC Eigen3::Eigen ${CERF_LIBRARY})
+target_link_libraries(svs_core PUBLIC Eigen3::Eigen TBB::tbb ${CERF_LIBRARY})
 target_compile_options(svs_core PRIVATE ${SVS_WARNINGS})
 set_target_properties(svs_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The wave-kinematics loop calls glibc's vector sin/exp (libmvec), which math.h declares only
@@ -99,9 +102,11 @@ add_library(svs_tools
   src/tools/hydro_table.cpp
   src/tools/scenario_run.cpp
   src/tools/sweep.cpp
+  src/tools/time_series.cpp
   src/tools/yaml_param_source.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(svs_tools PUBLIC svs_core yaml-cpp Threads::Threads)
+target_link_libraries(svs_tools PUBLIC svs_core yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11
+  Threads::Threads)
 target_compile_options(svs_tools PRIVATE ${SVS_WARNINGS})
 
 add_executable(vessel_sim src/tools/vessel_sim_main.cpp)

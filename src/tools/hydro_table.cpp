@@ -2,7 +2,6 @@
 #include "sloshing_vessel_sim/tools/hydro_table.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <complex>
 #include <filesystem>
@@ -11,9 +10,9 @@
 #include <memory>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "sloshing_vessel_sim/core/common/config_error.hpp"
+#include "sloshing_vessel_sim/core/common/parallel_for.hpp"
 #include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/outer/hydrodynamic_coefficients.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
@@ -80,7 +79,7 @@ int runHydroTable(const HydroTableRequest& r, std::ostream& out, std::ostream& s
   const HullHydrodynamicsConfig& config = scenario.vessel.sea;
   const int direction = scenario.waves.direction;
 
-  // 2. One model, the periods on a small pool of threads (the model is read-only).
+  // 2. One model, the periods in parallel (the model is read-only).
   const HullHydrodynamics sea(config, nullptr);
   const auto model = sea.sharedOuterModel();
   status << "hydro: model of " << model->panelCount() << " hull panels ("
@@ -90,12 +89,10 @@ int runHydroTable(const HydroTableRequest& r, std::ostream& out, std::ostream& s
          << "\n";
   std::vector<HydrodynamicCoefficients> rows(periods.size());
   std::vector<std::string> failures(periods.size());
-  const int jobs = r.jobs > 0 ? r.jobs : std::max(1u, std::thread::hardware_concurrency());
-  std::atomic<std::size_t> next{0};
-  std::atomic<int> done{0};
+  const int jobs = parallelJobs(r.jobs, periods.size());
+  int done = 0;
   std::mutex io;
-  const auto worker = [&]() {
-    for (std::size_t i = next++; i < periods.size(); i = next++) {
+  parallelFor(periods.size(), jobs, [&](std::size_t i) {
       try {
         const double w = 2 * kPi / periods[i];
         if (exact) {
@@ -117,12 +114,7 @@ int runHydroTable(const HydroTableRequest& r, std::ostream& out, std::ostream& s
       std::lock_guard<std::mutex> lock(io);
       status << "  period " << ++done << "/" << periods.size() << ": " << r.periods[i] << " s"
              << (failures[i].empty() ? "" : "  FAILED: " + failures[i]) << "\n";
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::min<int>(jobs, static_cast<int>(periods.size())); ++j)
-    pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  });
 
   // 3. The table, written atomically.
   std::filesystem::create_directories(r.out_dir);

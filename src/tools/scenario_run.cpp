@@ -12,17 +12,20 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
-#include "sloshing_vessel_sim/core/simulation/vessel_simulation.hpp"
 #include "sloshing_vessel_sim/core/diagnostics/record_statistics.hpp"
+#include "sloshing_vessel_sim/core/simulation/vessel_simulation.hpp"
 #include "sloshing_vessel_sim/core/waves/incident_wave_field.hpp"
 #include "sloshing_vessel_sim/core/waves/wave_spectrum.hpp"
 
 namespace svs {
 namespace {
+
+using Json = nlohmann::ordered_json;  // keys in insertion order
 
 void makeDirectory(const std::string& dir) {
   std::error_code ec;
@@ -33,16 +36,6 @@ void makeDirectory(const std::string& dir) {
 void commitFile(const std::string& tmp, const std::string& final_path) {
   if (std::rename(tmp.c_str(), final_path.c_str()) != 0)
     throw std::runtime_error("cannot rename '" + tmp + "' to '" + final_path + "'");
-}
-
-std::string jsonEscape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) continue;  // messages are one line
-    out += c;
-  }
-  return out;
 }
 
 std::string describeSeaState(const SeaStateConfig& w) {
@@ -89,47 +82,38 @@ std::string describeBallastEvent(const BallastControl& ballast, const BallastLim
 }
 
 /// summary.json: a tank's `switch_log` (TankFlow::modelSwitches).
-std::string switchLogJson(const std::vector<TankModelSwitch>& log) {
-  std::ostringstream j;
-  j << std::setprecision(10) << "[";
-  for (std::size_t i = 0; i < log.size(); ++i)
-    j << (i ? ", " : "") << "{\"time_s\": " << log[i].time_s << ", \"to\": \""
-      << (log[i].to_reduced ? "reduced" : "bem") << "\", \"reason\": \""
-      << jsonEscape(log[i].reason) << "\"}";
-  j << "]";
-  return j.str();
+Json switchLogJson(const std::vector<TankModelSwitch>& log) {
+  Json j = Json::array();
+  for (const TankModelSwitch& sw : log)
+    j.push_back({{"time_s", sw.time_s}, {"to", sw.to_reduced ? "reduced" : "bem"},
+                 {"reason", sw.reason}});
+  return j;
 }
 
 /// summary.json: tank k's `ballast_limit_events`.
-std::string tankEventsJson(const BallastControl& ballast, int k) {
-  std::ostringstream j;
-  j << std::setprecision(10) << "[";
-  bool first = true;
+Json tankEventsJson(const BallastControl& ballast, int k) {
+  Json j = Json::array();
   for (const BallastLimitEvent& e : ballast.events())
-    if (e.tank == k) {
-      j << (first ? "" : ", ") << "{\"time_s\": " << e.time_s << ", \"limit\": \"" << e.limit
-        << "\", \"pump\": \"" << e.pump << "\", \"action\": \""
-        << (e.resumed ? "resumed" : "stopped") << "\"}";
-      first = false;
-    }
-  j << "]";
-  return j.str();
+    if (e.tank == k)
+      j.push_back({{"time_s", e.time_s},
+                   {"limit", e.limit},
+                   {"pump", e.pump},
+                   {"action", e.resumed ? "resumed" : "stopped"}});
+  return j;
 }
 
 /// summary.json: `ballast`, one entry per scheduled pump.
-std::string pumpsJson(const BallastControl& ballast, double run_end_s) {
-  std::ostringstream j;
-  j << std::setprecision(10) << "[";
+Json pumpsJson(const BallastControl& ballast, double run_end_s) {
+  Json j = Json::array();
   for (int i = 0; i < ballast.numScheduled(); ++i) {
     const BallastPumpState& p = ballast.pumps()[static_cast<std::size_t>(i)];
-    j << (i ? ", " : "") << "{\"pump\": \"" << p.label
-      << "\", \"scheduled_volume_m2\": " << p.schedule.volume()
-      << ", \"delivered_volume_m2\": " << p.delivered_m2 << ", \"stopped_by_limit\": " << p.stops
-      << ", \"schedule_within_run\": " << (p.schedule.end() <= run_end_s ? "true" : "false")
-      << "}";
+    j.push_back({{"pump", p.label},
+                 {"scheduled_volume_m2", p.schedule.volume()},
+                 {"delivered_volume_m2", p.delivered_m2},
+                 {"stopped_by_limit", p.stops},
+                 {"schedule_within_run", p.schedule.end() <= run_end_s}});
   }
-  j << "]";
-  return j.str();
+  return j;
 }
 
 /// One line per scheduled pump for the text report.
@@ -147,7 +131,7 @@ void reportPumps(const BallastControl& ballast, std::ostream& out, double run_en
 }  // namespace
 
 int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostream& out,
-                std::ostream& status, bool interactive) {
+                std::ostream& status, bool interactive, TimeSeries* record_out) {
   using Clock = std::chrono::steady_clock;
   // Built first: a scenario refused here (e.g. by the outer flow's growth test) leaves no
   // output behind.
@@ -171,36 +155,43 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
   const auto& tanks = sc.vessel.tanks;
   const bool has_vessel = !tanks.empty() || vessel.coupled();
 
-  // Header. SI units, radians (issue 5's fixed interface).
-  csv << "t,sway,heave,roll";
-  for (std::size_t i = 0; i < sc.wave_probes_y_m.size(); ++i) csv << ",wave.probe" << i << ".eta";
+  // The columns (docs/outputs.md). SI units, radians.
+  std::vector<std::string> columns{"t", "sway", "heave", "roll"};
+  for (std::size_t i = 0; i < sc.wave_probes_y_m.size(); ++i)
+    columns.push_back("wave.probe" + std::to_string(i) + ".eta");
   std::vector<std::string> load_names;
   if (has_vessel)
     for (const auto& l : vessel.loads()) {
       load_names.push_back(l.first);
-      csv << ",force." << l.first << ".fy,force." << l.first << ".fz,force." << l.first << ".mx";
+      for (const char* c : {".fy", ".fz", ".mx"}) columns.push_back("force." + l.first + c);
     }
   for (const TankConfig& t : tanks) {
-    csv << ",tank." << t.name << ".eta_wall_neg,tank." << t.name << ".eta_wall_pos";
+    const std::string tank = "tank." + t.name + ".";
+    columns.push_back(tank + "eta_wall_neg");
+    columns.push_back(tank + "eta_wall_pos");
     for (std::size_t i = 0; i < t.probes_y_m.size(); ++i)
-      csv << ",tank." << t.name << ".probe" << i << ".eta";
-    csv << ",tank." << t.name << ".volume_error,tank." << t.name << ".kinetic_energy,tank."
-        << t.name << ".spacing_ratio,tank." << t.name << ".pumped_volume,tank." << t.name
-        << ".absorbed_energy,tank." << t.name << ".model,tank." << t.name << ".energy,tank."
-        << t.name << ".wall_work,tank." << t.name << ".energy_residual";
+      columns.push_back(tank + "probe" + std::to_string(i) + ".eta");
+    for (const char* c : {"volume_error", "kinetic_energy", "spacing_ratio", "pumped_volume",
+                          "absorbed_energy", "model", "energy", "wall_work", "energy_residual"})
+      columns.push_back(tank + c);
   }
-  // The slow position the outer flow's calm surface follows (docs/outer_flow.md §11).
+  // The slow position the outer flow's calm surface follows (docs/outer_flow.md §11)
   // and its second-order load (part of force.radiation_diffraction; docs/outer_flow.md §12).
   if (vessel.hull())
-    csv << ",outer.slow_sway,outer.second_order.fy,outer.second_order.fz,outer.second_order.mx";
-  csv << "\n" << std::setprecision(10);
+    for (const char* c : {"outer.slow_sway", "outer.second_order.fy", "outer.second_order.fz",
+                          "outer.second_order.mx"})
+      columns.push_back(c);
+  TimeSeries own_record;
+  TimeSeries& rows = record_out ? *record_out : own_record;
+  rows.setColumns(columns);
+  rows.writeCsvHeader(csv);
 
   Eigen::VectorXd probes_y = Eigen::Map<const Eigen::VectorXd>(
       sc.wave_probes_y_m.data(), static_cast<Eigen::Index>(sc.wave_probes_y_m.size()));
   Eigen::VectorXd eta;
   const long steps = std::lround(sc.duration_s / sc.time_step_s);
   const long every = std::max(1L, std::lround(sc.output_interval_s / sc.time_step_s));
-  std::vector<double> record, sway, heave, roll;
+  std::vector<double> record;
   std::vector<double> max_wall(tanks.size(), 0.0);
   std::vector<double> volume_error(tanks.size(), 0.0);  // of the last row written
   // Each tank's energy budget on its BEM (docs/tank_flow.md §Energy budget): the liquid's
@@ -223,8 +214,8 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
     if (n % every == 0 || n == steps) {
       field.elevation(probes_y, t, &eta);
       const Eigen::Vector3d q = vessel.pose();
-      csv << t << "," << q[0] << "," << q[1] << "," << q[2];
-      for (Eigen::Index i = 0; i < eta.size(); ++i) csv << "," << eta[i];
+      std::vector<double> row{t, q[0], q[1], q[2]};
+      row.insert(row.end(), eta.data(), eta.data() + eta.size());
       // The loads and tank diagnostics solve the tanks once more at this state. A state whose
       // solution is not physical gives them as nan here (and a status line); the next step
       // then recovers from it or fails.
@@ -246,7 +237,7 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
         for (std::size_t i = 0; i < load_names.size(); ++i) {
           const Eigen::Vector3d f = i < loads.size() ? loads[i].second
                                                      : Eigen::Vector3d::Constant(nan);
-          csv << "," << f[0] << "," << f[1] << "," << f[2];
+          row.insert(row.end(), {f[0], f[1], f[2]});
         }
       for (int k = 0; k < vessel.numTanks(); ++k) {
         const TankState& s = vessel.tankState(k);
@@ -254,24 +245,24 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
         const double en = s.markers(1, 0) - h, ep = s.markers(1, s.markers.cols() - 1) - h;
         max_wall[static_cast<std::size_t>(k)] =
             std::max({max_wall[static_cast<std::size_t>(k)], std::abs(en), std::abs(ep)});
-        csv << "," << en << "," << ep;
+        row.insert(row.end(), {en, ep});
         for (double y : tanks[static_cast<std::size_t>(k)].probes_y_m)
-          csv << "," << vessel.tank(k).elevationAt(s, y);
+          row.push_back(vessel.tank(k).elevationAt(s, y));
         // Monitored every output row (docs/method.md §3): volume, energy, node quality.
         if (diagnostics.empty()) {
-          csv << "," << nan << "," << nan << "," << nan;
+          row.insert(row.end(), {nan, nan, nan});
         } else {
           const TankDiagnostics& d = diagnostics[static_cast<std::size_t>(k)];
           volume_error[static_cast<std::size_t>(k)] = d.volume_error;
-          csv << "," << d.volume_error << "," << d.kinetic_energy_J_m << "," << d.spacing_ratio;
+          row.insert(row.end(), {d.volume_error, d.kinetic_energy_J_m, d.spacing_ratio});
         }
         const TankFlow& tk = vessel.tank(k);
-        csv << "," << tk.pumpedVolume() << "," << tk.absorbedEnergy() << ","
-            << (vessel.onReducedModel(k) ? 1 : 0);
+        row.insert(row.end(), {tk.pumpedVolume(), tk.absorbedEnergy(),
+                               vessel.onReducedModel(k) ? 1.0 : 0.0});
         Budget& b = budget[static_cast<std::size_t>(k)];
         if (diagnostics.empty() || vessel.onReducedModel(k)) {
           if (vessel.onReducedModel(k)) b.started = false;
-          csv << "," << nan << "," << tk.wallWork() << "," << nan;
+          row.insert(row.end(), {nan, tk.wallWork(), nan});
         } else {
           const TankDiagnostics& d = diagnostics[static_cast<std::size_t>(k)];
           const double e = d.kinetic_energy_J_m + d.potential_energy_J_m;
@@ -279,19 +270,17 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
           b.last = (e - b.e0) - (tk.wallWork() - b.w0) + (tk.absorbedEnergy() - b.d0);
           b.max_abs = std::max(b.max_abs, std::abs(b.last));
           ++b.rows;
-          csv << "," << e << "," << tk.wallWork() << "," << b.last;
+          row.insert(row.end(), {e, tk.wallWork(), b.last});
         }
       }
       if (const HullHydrodynamics* h = vessel.hull()) {
         const Eigen::Vector3d& f2 = h->secondOrderLoad();
-        csv << "," << (h->slowPosition().started() ? h->slowPosition().position() : q[0]) << ","
-            << f2[0] << "," << f2[1] << "," << f2[2];
+        row.insert(row.end(), {h->slowPosition().started() ? h->slowPosition().position() : q[0],
+                               f2[0], f2[1], f2[2]});
       }
-      csv << "\n";
+      rows.append(row);
+      rows.writeCsvRow(csv, rows.rows() - 1);
       if (eta.size() > 0 && t >= sc.waves.ramp_time_s) record.push_back(eta[0]);
-      sway.push_back(q[0]);
-      heave.push_back(q[1]);
-      roll.push_back(q[2]);
     }
     const auto now = Clock::now();
     const auto interval = std::chrono::milliseconds(interactive ? 250 : 5000);
@@ -335,9 +324,8 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
   const RecordStatistics rs = computeRecordStatistics(record, sc.output_interval_s);
   out << std::setprecision(5);
   out << "sea state: " << describeSeaState(sc.waves) << "\n";
-  std::ostringstream json;
-  json << std::setprecision(10) << "{\n  \"sea_state\": \"" << describeSeaState(sc.waves)
-       << "\",\n";
+  Json json;  // summary.json, keys in this order
+  json["sea_state"] = describeSeaState(sc.waves);
   if (sc.waves.type == SeaStateType::kIrregular) {
     const WaveSpectrum spectrum(sc.waves.spectrum, sc.waves.gravity_m_s2);
     const SpectralMoments full = spectrum.moments();
@@ -349,9 +337,10 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
     out << "band:      [" << sc.waves.omega_min_factor << ", " << sc.waves.omega_max_factor
         << "] wp holds " << 100.0 * band.m0 / full.m0 << " % of m0: Hm0 = " << band.hm0()
         << " m, Tz = " << band.tz() << " s\n";
-    json << "  \"spectrum_hm0_m\": " << full.hm0() << ",\n  \"spectrum_tz_s\": " << full.tz()
-         << ",\n  \"band_m0_fraction\": " << band.m0 / full.m0
-         << ",\n  \"band_tz_s\": " << band.tz() << ",\n";
+    json["spectrum_hm0_m"] = full.hm0();
+    json["spectrum_tz_s"] = full.tz();
+    json["band_m0_fraction"] = band.m0 / full.m0;
+    json["band_tz_s"] = band.tz();
   } else if (sc.waves.type == SeaStateType::kRegular) {
     out << "target:    amplitude = " << 0.5 * sc.waves.height_m
         << " m, period = " << sc.waves.period_s << " s\n";
@@ -361,20 +350,20 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
       << " s after the ramp: Hs = 4 sigma = " << rs.significant_height()
       << " m, Tz = " << rs.zero_upcrossing_period_s << " s (" << rs.upcrossings
       << " up-crossings), max = " << rs.max << " m, min = " << rs.min << " m\n";
-  json << "  \"record_hs_m\": " << rs.significant_height()
-       << ",\n  \"record_tz_s\": " << rs.zero_upcrossing_period_s << ",\n";
+  json["record_hs_m"] = rs.significant_height();
+  json["record_tz_s"] = rs.zero_upcrossing_period_s;
   const char* dof[3] = {"sway", "heave", "roll"};
-  const std::vector<double>* series[3] = {&sway, &heave, &roll};
+  const std::vector<double>* series[3] = {&rows.column(1), &rows.column(2), &rows.column(3)};
   for (int d = 0; d < 3; ++d) {
     const RecordStatistics s = computeRecordStatistics(*series[d], sc.output_interval_s);
     const double amp = 0.5 * (s.max - s.min);
-    json << "  \"" << dof[d] << "_rms\": " << std::sqrt(s.variance) << ",\n  \"" << dof[d]
-         << "_amplitude\": " << amp << ",\n";
+    json[std::string(dof[d]) + "_rms"] = std::sqrt(s.variance);
+    json[std::string(dof[d]) + "_amplitude"] = amp;
     if (has_vessel)
       out << "body:      " << dof[d] << " rms " << std::sqrt(s.variance) << (d == 2 ? " rad" : " m")
           << ", half range " << amp << (d == 2 ? " rad" : " m") << "\n";
   }
-  json << "  \"tanks\": [";
+  json["tanks"] = Json::array();
   for (int k = 0; k < vessel.numTanks(); ++k) {
     // The last row's figures: a failed run's state may not solve again.
     const double verr = volume_error[static_cast<std::size_t>(k)];
@@ -402,57 +391,59 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
           << " model switch(es), " << ev.reduced_model_time_s
           << " s on the reduced model, impact energy " << ev.impact_energy_J_m << " J/m"
           << (vessel.onReducedModel(k) ? " (on the reduced model at the end)" : "") << "\n";
-    json << (k ? ", " : "") << "{\"name\": \"" << tanks[static_cast<std::size_t>(k)].name
-         << "\", \"max_wall_elevation_m\": " << max_wall[static_cast<std::size_t>(k)]
-         << ", \"volume_error\": " << verr << ", \"events\": " << ev.total()
-         << ", \"roof_contact\": " << ev.roof_contact << ", \"recoveries\": " << ev.recoveries
-         << ", \"breaking_absorber\": " << ev.breaking_absorber
-         << ", \"absorbed_energy_J_m\": " << vessel.tank(k).absorbedEnergy()
-         << ", \"model_switches\": " << ev.model_switches
-         << ", \"reduced_model_time_s\": " << ev.reduced_model_time_s
-         << ", \"impact_energy_J_m\": " << ev.impact_energy_J_m
-         << ", \"energy_budget\": {\"wall_work_J_m\": " << vessel.tank(k).wallWork()
-         << ", \"max_residual_J_m\": " << b.max_abs << ", \"final_residual_J_m\": " << b.last
-         << ", \"max_residual_per_mgH\": " << b.max_abs / mgh << ", \"rows\": " << b.rows << "}"
-         << ", \"on_reduced_model\": " << (vessel.onReducedModel(k) ? "true" : "false")
-         << ", \"switch_log\": " << switchLogJson(vessel.tank(k).modelSwitches())
-         << ", \"first_event_time_s\": " << ev.first_event_time_s
-         << ", \"pumped_volume_m2\": " << vessel.tank(k).pumpedVolume()
-         << ", \"ballast_limit\": " << ev.ballast_limit
-         << ", \"ballast_limit_events\": " << tankEventsJson(ballast, k) << "}";
+    json["tanks"].push_back(
+        {{"name", tc.name},
+         {"max_wall_elevation_m", max_wall[static_cast<std::size_t>(k)]},
+         {"volume_error", verr},
+         {"events", ev.total()},
+         {"roof_contact", ev.roof_contact},
+         {"recoveries", ev.recoveries},
+         {"breaking_absorber", ev.breaking_absorber},
+         {"absorbed_energy_J_m", vessel.tank(k).absorbedEnergy()},
+         {"model_switches", ev.model_switches},
+         {"reduced_model_time_s", ev.reduced_model_time_s},
+         {"impact_energy_J_m", ev.impact_energy_J_m},
+         {"energy_budget",
+          {{"wall_work_J_m", vessel.tank(k).wallWork()},
+           {"max_residual_J_m", b.max_abs},
+           {"final_residual_J_m", b.last},
+           {"max_residual_per_mgH", b.max_abs / mgh},
+           {"rows", b.rows}}},
+         {"on_reduced_model", vessel.onReducedModel(k)},
+         {"switch_log", switchLogJson(vessel.tank(k).modelSwitches())},
+         {"first_event_time_s", ev.first_event_time_s},
+         {"pumped_volume_m2", vessel.tank(k).pumpedVolume()},
+         {"ballast_limit", ev.ballast_limit},
+         {"ballast_limit_events", tankEventsJson(ballast, k)}});
   }
-  json << "],\n";
   reportPumps(ballast, out, run_end);
-  json << "  \"ballast\": " << pumpsJson(ballast, run_end) << ",\n";
+  json["ballast"] = pumpsJson(ballast, run_end);
   if (const CoupledSimulation* c = vessel.coupled()) {
     const CouplingStatistics& st = c->statistics();
-    json << "  \"isitimfb\": {\"stages\": " << st.stages
-         << ", \"mean_iterations\": " << st.meanIterations()
-         << ", \"max_iterations\": " << st.max_iterations
-         << ", \"max_residual\": " << st.max_residual
-         << ", \"max_cross_check_difference\": " << st.max_cross_check_difference << "},\n";
+    json["isitimfb"] = {{"stages", st.stages},
+                        {"mean_iterations", st.meanIterations()},
+                        {"max_iterations", st.max_iterations},
+                        {"max_residual", st.max_residual},
+                        {"max_cross_check_difference", st.max_cross_check_difference}};
   }
   if (const HullHydrodynamics* h = vessel.hull()) {
     // Stages whose pose could not carry the wetted surface (body_exact; the calm one was used).
     const OuterMemoryStability& st = vessel.outerStability();
-    json << "  \"outer_flow\": {\"body_exact_fallbacks\": " << h->bodyExactFallbacks()
-         << ", \"stability_ratio\": " << st.ratio
-         << ", \"stability_duration\": " << st.duration_s
-         << ", \"memory_length\": " << h->outerModel().config().memory_length_s
-         << ", \"memory_window\": \""
-         << (h->outerModel().config().memory_window == MemoryWindow::kBohman ? "bohman" : "none")
-         << "\", \"memory_precision\": \""
-         << (h->outerModel().config().memory_precision == MemoryPrecision::kSingle ? "single"
-                                                                                 : "double")
-         << "\", \"hull_elements\": \""
-         << (h->outerModel().config().hull_elements == HullElements::kQuadraticBspline
-                 ? "quadratic_bspline"
-                 : "constant")
-         << "\", \"panel_clustering\": " << h->outerModel().config().panel_clustering
-         << ", \"panels\": " << h->outerModel().panels().size()
-         << ", \"slow_position_period\": " << h->slowPosition().period()
-         << ", \"slow_position_final\": " << h->slowPosition().position()
-         << ", \"second_order_loads\": " << (h->secondOrderLoadsOn() ? "true" : "false") << "},\n";
+    const OuterFlowConfig& of = h->outerModel().config();
+    json["outer_flow"] = {
+        {"body_exact_fallbacks", h->bodyExactFallbacks()},
+        {"stability_ratio", st.ratio},
+        {"stability_duration", st.duration_s},
+        {"memory_length", of.memory_length_s},
+        {"memory_window", of.memory_window == MemoryWindow::kBohman ? "bohman" : "none"},
+        {"memory_precision", of.memory_precision == MemoryPrecision::kSingle ? "single" : "double"},
+        {"hull_elements",
+         of.hull_elements == HullElements::kQuadraticBspline ? "quadratic_bspline" : "constant"},
+        {"panel_clustering", of.panel_clustering},
+        {"panels", h->outerModel().panels().size()},
+        {"slow_position_period", h->slowPosition().period()},
+        {"slow_position_final", h->slowPosition().position()},
+        {"second_order_loads", h->secondOrderLoadsOn()}};
     if (st.duration_s > 0)
       out << "outer flow: free response over " << st.duration_s << " s decays (ratio "
           << st.ratio << ", stability check)\n";
@@ -469,19 +460,19 @@ int runScenario(const ScenarioConfig& sc, const std::string& out_dir, std::ostre
       << " s wall time, real-time factor " << rtf << "\n";
   if (!failure.empty())
     out << "FAILED:    the step from t = " << failure_time << " s: " << failure << "\n";
-  json << "  \"status\": \"" << (failure.empty() ? "completed" : "failed") << "\",\n";
-  if (!failure.empty())
-    json << "  \"failure\": {\"time_s\": " << failure_time << ", \"message\": \""
-         << jsonEscape(failure) << "\"},\n";
+  json["status"] = failure.empty() ? "completed" : "failed";
+  if (!failure.empty()) json["failure"] = {{"time_s", failure_time}, {"message", failure}};
   if (unsolved_rows > 0)
     out << "rows:      " << unsolved_rows
         << " output row(s) without loads (nan): their state's solution was not physical\n";
-  json << "  \"unsolved_output_rows\": " << unsolved_rows << ",\n";
-  json << "  \"simulated_time_s\": " << run_end << ",\n  \"steps\": " << steps_done
-       << ",\n  \"wall_time_s\": " << wall << ",\n  \"real_time_factor\": " << rtf << "\n}\n";
+  json["unsolved_output_rows"] = unsolved_rows;
+  json["simulated_time_s"] = run_end;
+  json["steps"] = steps_done;
+  json["wall_time_s"] = wall;
+  json["real_time_factor"] = rtf;
   {
     std::ofstream js(json_path + ".tmp");
-    js << json.str();
+    js << json.dump(2) << "\n";
     if (!js) throw std::runtime_error("error writing '" + json_path + ".tmp'");
   }
   commitFile(csv_path + ".tmp", csv_path);

@@ -3,7 +3,6 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -14,9 +13,10 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "sloshing_vessel_sim/core/common/config_error.hpp"
+#include "sloshing_vessel_sim/core/common/constants.hpp"
+#include "sloshing_vessel_sim/core/common/parallel_for.hpp"
 #include "sloshing_vessel_sim/core/diagnostics/record_statistics.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
 #include "sloshing_vessel_sim/tools/scenario_run.hpp"
@@ -25,7 +25,7 @@
 namespace svs {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586476925286766559;
+constexpr double kTwoPi = 2.0 * kPi;
 
 ScenarioConfig loadCase(const SweepRequest& r, const std::string& value) {
   auto params = YamlParamSource::fromFile(r.scenario_path);
@@ -45,29 +45,6 @@ double forcingOmega(const SweepRequest& r, const std::string& value, const Scena
   if (sc.waves.type == SeaStateType::kRegular) return kTwoPi / sc.waves.period_s;
   return 0.0;
 }
-
-struct Csv {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> columns;
-};
-
-Csv readCsv(const std::string& path) {
-  Csv c;
-  std::ifstream in(path);
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error("empty " + path);
-  std::stringstream hs(line);
-  for (std::string name; std::getline(hs, name, ',');) c.names.push_back(name);
-  c.columns.resize(c.names.size());
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::size_t k = 0;
-    for (std::string v; std::getline(ls, v, ',') && k < c.columns.size(); ++k)
-      c.columns[k].push_back(std::stod(v));
-  }
-  return c;
-}
-
 
 // Columns whose response spectra an irregular sweep reports: the motions, wave probe 0 and
 // every tank wall elevation, in the CSV's order.
@@ -92,9 +69,8 @@ void writeCommitted(const std::string& path, const std::string& text) {
 // case_<i>/spectra.csv, and its row of response.csv (header too if `header` is empty).
 // Returns an error message, empty on success.
 std::string irregularResponse(const SweepRequest& r, std::size_t i, const ScenarioConfig& sc,
-                              std::string* header, std::ostream& table) {
+                              const TimeSeries& c, std::string* header, std::ostream& table) {
   const std::string dir = r.out_dir + "/case_" + std::to_string(i);
-  const Csv c = readCsv(dir + "/timeseries.csv");
   // The rows the run wrote at multiples of the output interval, by their exact step times
   // (the last row of a run whose duration is not a whole number of intervals is off-grid).
   const long every = std::max(1L, std::lround(sc.output_interval_s / sc.time_step_s));
@@ -102,8 +78,8 @@ std::string irregularResponse(const SweepRequest& r, std::size_t i, const Scenar
   if (sc.vessel.body.motion == BodyMotionMode::kPrescribed)
     t_from = std::max(t_from, sc.vessel.body.prescribed.ramp_time_s);
   std::vector<std::size_t> rows;
-  for (std::size_t j = 0; j < c.columns[0].size(); ++j) {
-    const long n = std::lround(c.columns[0][j] / sc.time_step_s);
+  for (std::size_t j = 0; j < c.column(0).size(); ++j) {
+    const long n = std::lround(c.column(0)[j] / sc.time_step_s);
     if (n % every == 0 && static_cast<double>(n) * sc.time_step_s >= t_from) rows.push_back(j);
   }
   const double dt = static_cast<double>(every) * sc.time_step_s;
@@ -115,9 +91,9 @@ std::string irregularResponse(const SweepRequest& r, std::size_t i, const Scenar
   }
   std::vector<std::size_t> cols;
   std::size_t probe = 0;
-  for (std::size_t k = 1; k < c.names.size(); ++k)
-    if (isSpectrumColumn(c.names[k])) {
-      if (c.names[k] == "wave.probe0.eta") probe = cols.size() + 1;
+  for (std::size_t k = 1; k < c.names().size(); ++k)
+    if (isSpectrumColumn(c.names()[k])) {
+      if (c.names()[k] == "wave.probe0.eta") probe = cols.size() + 1;
       cols.push_back(k);
     }
   std::vector<WelchSpectrum> spectra;
@@ -125,13 +101,13 @@ std::string irregularResponse(const SweepRequest& r, std::size_t i, const Scenar
   for (std::size_t k : cols) {
     std::vector<double> x;
     x.reserve(rows.size());
-    for (std::size_t j : rows) x.push_back(c.columns[k][j]);
+    for (std::size_t j : rows) x.push_back(c.column(k)[j]);
     spectra.push_back(welchSpectrum(x, dt));
     sigma.push_back(std::sqrt(computeRecordStatistics(x, dt).variance));
   }
   std::ostringstream sp;
   sp << std::setprecision(10) << "omega";
-  for (std::size_t k : cols) sp << ",S_" << c.names[k];
+  for (std::size_t k : cols) sp << ",S_" << c.names()[k];
   sp << "\n";
   for (std::size_t b = 0; b < spectra.front().omega.size(); ++b) {
     sp << spectra.front().omega[b];
@@ -154,7 +130,7 @@ std::string irregularResponse(const SweepRequest& r, std::size_t i, const Scenar
     h << r.param;
     if (probe) h << ",omega_peak";
     for (std::size_t k : cols) {
-      const std::string& n = c.names[k];
+      const std::string& n = c.names()[k];
       h << "," << n << ".sig_amp," << n << ".tz," << n << ".rms";
       if (probe) h << "," << n << ".rao";
     }
@@ -236,17 +212,17 @@ int runSweep(const SweepRequest& r, std::ostream& out, std::ostream& status) {
   }
   std::filesystem::create_directories(r.out_dir);
 
-  // 2. Run the cases on a small pool of threads (each case owns all of its solver state).
-  const int jobs = r.jobs > 0 ? r.jobs : std::max(1u, std::thread::hardware_concurrency());
-  std::atomic<std::size_t> next{0};
-  std::atomic<int> done{0};
+  // 2. Run the cases in parallel (each case owns all of its solver state).
+  const int jobs = parallelJobs(r.jobs, cases.size());
+  int done = 0;
   std::mutex io;
   std::vector<std::string> failures(cases.size());
-  const auto worker = [&]() {
-    for (std::size_t i = next++; i < cases.size(); i = next++) {
+  std::vector<TimeSeries> records(cases.size());  // each case's rows, as in its timeseries.csv
+  parallelFor(cases.size(), jobs, [&](std::size_t i) {
       std::ostringstream sink, quiet;
       try {
-        runScenario(cases[i], r.out_dir + "/case_" + std::to_string(i), sink, quiet, false);
+        runScenario(cases[i], r.out_dir + "/case_" + std::to_string(i), sink, quiet, false,
+                    &records[i]);
       } catch (const std::exception& e) {
         failures[i] = e.what();
       }
@@ -260,12 +236,7 @@ int runSweep(const SweepRequest& r, std::ostream& out, std::ostream& status) {
       status << "  case " << ++done << "/" << cases.size() << ": " << r.param << " = "
              << r.values[i] << (failures[i].empty() ? "" : "  FAILED: " + failures[i]) << "\n"
              << reports;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::min<int>(jobs, static_cast<int>(cases.size())); ++j)
-    pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  });
 
   // 3a. Irregular sea: response spectra and their statistics instead of a harmonic fit.
   if (irregular) {
@@ -274,7 +245,7 @@ int runSweep(const SweepRequest& r, std::ostream& out, std::ostream& status) {
     int failed = 0;
     for (std::size_t i = 0; i < cases.size(); ++i) {
       if (failures[i].empty()) {
-        failures[i] = irregularResponse(r, i, cases[i], &header, table);
+        failures[i] = irregularResponse(r, i, cases[i], records[i], &header, table);
         if (!failures[i].empty())
           status << "case " << i << " (" << r.param << " = " << r.values[i]
                  << "): " << failures[i] << "\n";
@@ -298,16 +269,16 @@ int runSweep(const SweepRequest& r, std::ostream& out, std::ostream& status) {
       continue;
     }
     const double w = forcingOmega(r, r.values[i], cases[i]);
-    const Csv c = readCsv(r.out_dir + "/case_" + std::to_string(i) + "/timeseries.csv");
+    const TimeSeries& c = records[i];
     if (!header) {
       rao << r.param << ",omega";
-      for (std::size_t k = 1; k < c.names.size(); ++k)
-        rao << "," << c.names[k] << ".amp," << c.names[k] << ".phase";
+      for (std::size_t k = 1; k < c.names().size(); ++k)
+        rao << "," << c.names()[k] << ".amp," << c.names()[k] << ".phase";
       rao << "\n";
       header = true;
     }
     rao << std::setprecision(10) << r.values[i] << "," << w;
-    const std::vector<double>& t = c.columns[0];
+    const std::vector<double>& t = c.column(0);
     const double t_from = w > 0 ? t.back() - r.fit_periods * kTwoPi / w : t.front();
     // What drives the response: the prescribed motion, or (free body) the waves.
     const double ramp_end = cases[i].vessel.body.motion == BodyMotionMode::kPrescribed
@@ -325,9 +296,9 @@ int runSweep(const SweepRequest& r, std::ostream& out, std::ostream& status) {
     tw.assign(t.begin() + static_cast<std::ptrdiff_t>(first), t.end());
     std::optional<HarmonicAnalysis> h;
     if (w > 0 && tw.size() >= 3) h.emplace(tw, w, 0);
-    for (std::size_t k = 1; k < c.names.size(); ++k) {
-      const std::vector<double> y(c.columns[k].begin() + static_cast<std::ptrdiff_t>(first),
-                                  c.columns[k].end());
+    for (std::size_t k = 1; k < c.names().size(); ++k) {
+      const std::vector<double> y(c.column(k).begin() + static_cast<std::ptrdiff_t>(first),
+                                  c.column(k).end());
       const std::complex<double> a = h ? h->amplitude(y) : 0.0;
       rao << "," << std::abs(a) << "," << std::arg(a);
     }

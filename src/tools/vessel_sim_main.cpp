@@ -12,6 +12,8 @@
 // Exit codes: 0 success, 1 runtime failure, 2 bad usage or invalid scenario.
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -28,99 +30,137 @@
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage:\n"
-    "  vessel_sim run SCENARIO.yaml [--duration S] [--out DIR] [--set dotted.key=value]...\n"
-    "  vessel_sim check SCENARIO.yaml [--set dotted.key=value]...\n"
-    "  vessel_sim sweep SCENARIO.yaml --param dotted.key (--values a,b,c | --range "
-    "start:stop:count)\n"
-    "                   [--jobs N] [--out DIR] [--duration S] [--set dotted.key=value]...\n"
-    "  vessel_sim hydro SCENARIO.yaml (--values T1,T2,... | --range start:stop:count) [--jobs N]\n"
-    "                   [--amplitudes Y,Z,R] [--out DIR] [--set dotted.key=value]...\n"
-    "                   (wave periods [s]; --amplitudes [m, m, rad] of the forced sway, heave\n"
-    "                   and roll, required with outer_flow.memory: exact)\n";
-
-struct Args {
-  std::string command, scenario, out_dir = "out";
-  std::string param, values, range, amplitudes;
-  int jobs = 0;
+// The scenario's values after `--set` (and `--duration`, a shorthand for
+// --set simulation.duration=S, applied last).
+struct Common {
+  std::string scenario;
   std::vector<std::string> overrides;
-  bool ok = true;
-  std::string error;
+  std::string duration;
+  std::string out_dir;
+  std::vector<std::string> withDuration() const {
+    std::vector<std::string> o = overrides;
+    if (!duration.empty()) o.push_back("simulation.duration=" + duration);
+    return o;
+  }
 };
 
-Args parseArgs(int argc, char** argv) {
-  Args a;
-  if (argc < 3) {
-    a.ok = false;
-    a.error = "expected a command and a scenario file";
-    return a;
+void addScenario(CLI::App* c, Common* a) {
+  c->add_option("scenario", a->scenario, "scenario YAML file")->required();
+  c->add_option("--set", a->overrides, "override a scenario key: dotted.key=value (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+}
+
+// `vessel_sim check`: the scenario as built, with what the loader chose for the outer flow.
+void printCheck(const svs::VesselSimulation& sim, const std::string& path, std::ostream& out) {
+  out << path << ": OK";
+  if (sim.outerStability().duration_s > 0)
+    out << " (outer flow: free response decays, ratio " << sim.outerStability().ratio << " over "
+        << sim.outerStability().duration_s << " s)";
+  if (const svs::HullHydrodynamics* h = sim.hull()) {
+    const svs::OuterFlowModel& model = h->outerModel();
+    const svs::OuterFlowConfig& of = model.config();
+    out << "\n  outer_flow.max_panel_length: " << of.max_panel_length_m << " m ("
+        << model.panels().size() << " hull panels), max_panel_turn " << of.max_panel_turn_rad
+        << " rad";
+    out << "\n  outer_flow.hull_elements: "
+        << (of.hull_elements == svs::HullElements::kQuadraticBspline
+                ? "quadratic_bspline (" + std::to_string(model.unknownCount()) + " unknowns)"
+                : std::string("constant"))
+        << ", panel_clustering " << of.panel_clustering;
+    out << "\n  outer_flow.memory_length: " << of.memory_length_s << " s ("
+        << model.memorySteps() << " lags, "
+        << of.memory_length_s / h->upright().froudeTime(of.gravity_mps2) << " sqrt(B_wp/g))";
+    const int lid_panels = model.systemSize() - model.unknownCount();
+    out << "\n  outer_flow.irregular_frequency_removal: "
+        << (lid_panels > 0 ? "extended_lid (" + std::to_string(lid_panels) +
+                                 " lid panels; every step up to the allowed " +
+                                 svs::formatValue(svs::kMaxOuterTimeStepScale) +
+                                 " sqrt(B_wp/g) measured stable at memories of "
+                                 "10-200 sqrt(B_wp/g))"
+                           : std::string("none"));
+    out << "\n  outer_flow.memory_window: "
+        << (of.memory_window == svs::MemoryWindow::kBohman
+                ? "bohman (passive: the memory tapered to zero at memory_length)"
+                : "none (cut off at memory_length: short memories can grow)");
+    out << "\n  outer_flow.slow_position_period: " << h->slowPosition().period()
+        << " s (the calm surface follows the sway filtered over this period)";
+    out << "\n  outer_flow.second_order_loads: "
+        << (h->secondOrderLoadsOn() ? "true (mean drift and sum-frequency loads)"
+                                    : "false (linear scattered + radiated loads)");
   }
-  a.command = argv[1];
-  a.scenario = argv[2];
-  for (int i = 3; i < argc; ++i) {
-    const std::string flag = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (flag == "--set" && has_value) {
-      a.overrides.push_back(argv[++i]);
-    } else if (flag == "--duration" && has_value && a.command != "check" &&
-               a.command != "hydro") {
-      a.overrides.push_back(std::string("simulation.duration=") + argv[++i]);
-    } else if (flag == "--out" && has_value && a.command != "check") {
-      a.out_dir = argv[++i];
-    } else if (flag == "--param" && has_value && a.command == "sweep") {
-      a.param = argv[++i];
-    } else if (flag == "--values" && has_value && (a.command == "sweep" || a.command == "hydro")) {
-      a.values = argv[++i];
-    } else if (flag == "--range" && has_value && (a.command == "sweep" || a.command == "hydro")) {
-      a.range = argv[++i];
-    } else if (flag == "--amplitudes" && has_value && a.command == "hydro") {
-      a.amplitudes = argv[++i];
-    } else if (flag == "--jobs" && has_value && (a.command == "sweep" || a.command == "hydro")) {
-      const std::string v = argv[++i];
-      a.jobs = v.find_first_not_of("0123456789") == std::string::npos && !v.empty() && v.size() < 5
-                   ? std::stoi(v)
-                   : -1;
-      if (a.jobs < 1) {
-        a.ok = false;
-        a.error = "--jobs '" + v + "' must be a whole number in [1, 9999]";
-        return a;
-      }
-    } else {
-      a.ok = false;
-      a.error = "unexpected or incomplete argument '" + flag + "'";
-      return a;
-    }
-  }
-  if (a.command == "sweep" && a.param.empty()) {
-    a.ok = false;
-    a.error = "sweep needs --param dotted.key";
-  }
-  if (a.command != "run" && a.command != "check" && a.command != "sweep" && a.command != "hydro") {
-    a.ok = false;
-    a.error = "unknown command '" + a.command + "'";
-  }
-  return a;
+  out << "\n";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Args args = parseArgs(argc, argv);
-  if (!args.ok) {
-    std::cerr << "vessel_sim: " << args.error << "\n" << kUsage;
+  CLI::App app{"vessel_sim: the offline runner of sloshing_vessel_sim (no ROS master needed)."};
+  app.require_subcommand(1);
+  Common run_args, check_args, sweep_args, hydro_args;
+  std::string param, values, range, amplitudes;
+  int jobs = 0;
+
+  CLI::App* run = app.add_subcommand("run", "run a scenario: DIR/timeseries.csv, summary.json");
+  addScenario(run, &run_args);
+  run->add_option("--duration", run_args.duration, "simulated time [s]")->type_name("S");
+  run->add_option("--out", run_args.out_dir, "output directory")->type_name("DIR")
+      ->default_str("out");
+
+  CLI::App* check = app.add_subcommand("check", "validate and build a scenario, run nothing");
+  addScenario(check, &check_args);
+
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "run a scenario for each value of one key: DIR/rao.csv (or response.csv)");
+  addScenario(sweep, &sweep_args);
+  sweep->add_option("--param", param, "the dotted key swept")->required()->type_name("KEY");
+  sweep->add_option("--duration", sweep_args.duration, "simulated time [s]")->type_name("S");
+  sweep->add_option("--out", sweep_args.out_dir, "output directory")->type_name("DIR")
+      ->default_str("out/sweep");
+
+  CLI::App* hydro = app.add_subcommand(
+      "hydro", "added mass, damping and excitation per wave period: DIR/hydro.csv");
+  addScenario(hydro, &hydro_args);
+  hydro->add_option("--amplitudes", amplitudes,
+                    "forced sway, heave [m] and roll [rad] amplitudes, required with "
+                    "outer_flow.memory: exact")
+      ->type_name("Y,Z,R");
+  hydro->add_option("--out", hydro_args.out_dir, "output directory")->type_name("DIR")
+      ->default_str("out/hydro");
+
+  for (CLI::App* c : {sweep, hydro}) {
+    CLI::Option* v = c->add_option("--values", values,
+                                   c == hydro ? "wave periods [s]: T1,T2,..." : "values: a,b,c");
+    CLI::Option* r = c->add_option("--range", range, "start:stop:count, ends included")
+                         ->type_name("START:STOP:COUNT");
+    v->excludes(r);
+    c->add_option("--jobs", jobs, "threads (default: one per core)")
+        ->check(CLI::Range(1, 9999))
+        ->type_name("N");
+  }
+  const std::vector<std::string> commands{"run", "check", "sweep", "hydro"};
+  if (argc > 1 && argv[1][0] != '-' &&
+      std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) {
+    std::cerr << "vessel_sim: unknown command '" << argv[1] << "'\n" << app.help();
     return 2;
   }
-  if (args.command == "sweep") {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;  // --help: 0; a usage error: 2, as an invalid scenario
+  }
+
+  if (sweep->parsed()) {
     svs::SweepRequest req;
-    req.scenario_path = args.scenario;
-    req.overrides = args.overrides;
-    req.param = args.param;
-    req.jobs = args.jobs;
-    req.out_dir = args.out_dir == "out" ? "out/sweep" : args.out_dir;
+    req.scenario_path = sweep_args.scenario;
+    req.overrides = sweep_args.withDuration();
+    req.param = param;
+    req.jobs = jobs;
+    req.out_dir = sweep_args.out_dir.empty() ? "out/sweep" : sweep_args.out_dir;
     std::string error;
-    if (!svs::parseSweepValues(args.values, args.range, &req.values, &error)) {
-      std::cerr << "vessel_sim: " << error << "\n" << kUsage;
+    if (!svs::parseSweepValues(values, range, &req.values, &error)) {
+      std::cerr << "vessel_sim sweep: " << error << "\n" << sweep->help();
       return 2;
     }
     try {
@@ -130,16 +170,16 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (args.command == "hydro") {
+  if (hydro->parsed()) {
     svs::HydroTableRequest req;
-    req.scenario_path = args.scenario;
-    req.overrides = args.overrides;
-    req.jobs = args.jobs;
-    req.out_dir = args.out_dir == "out" ? "out/hydro" : args.out_dir;
-    req.amplitudes = args.amplitudes;
+    req.scenario_path = hydro_args.scenario;
+    req.overrides = hydro_args.overrides;
+    req.jobs = jobs;
+    req.out_dir = hydro_args.out_dir.empty() ? "out/hydro" : hydro_args.out_dir;
+    req.amplitudes = amplitudes;
     std::string error;
-    if (!svs::parseSweepValues(args.values, args.range, &req.periods, &error)) {
-      std::cerr << "vessel_sim: " << error << "\n" << kUsage;
+    if (!svs::parseSweepValues(values, range, &req.periods, &error)) {
+      std::cerr << "vessel_sim hydro: " << error << "\n" << hydro->help();
       return 2;
     }
     try {
@@ -149,10 +189,11 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
+  const Common& args = run->parsed() ? run_args : check_args;
   svs::ScenarioConfig scenario;
   try {
     auto params = svs::YamlParamSource::fromFile(args.scenario);
-    for (const auto& o : args.overrides) params.applyOverride(o);
+    for (const auto& o : args.withDuration()) params.applyOverride(o);
     scenario = svs::loadScenarioConfig(params);
   } catch (const svs::ConfigError& e) {
     std::cerr << args.scenario << ": " << e.what() << "\n";
@@ -162,51 +203,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   for (const auto& w : scenario.waves.warnings("waves")) std::cerr << "warning: " << w << "\n";
-  if (args.command == "check") {
+  if (check->parsed()) {
     // Also what only the built simulation can tell: the outer flow's growth test
     // (outer_flow.stability_check), the wetted surface and the tank meshes.
     try {
       const svs::VesselSimulation sim(scenario);
       for (const auto& w : sim.warnings()) std::cerr << "warning: " << w << "\n";
-      std::cout << args.scenario << ": OK";
-      if (sim.outerStability().duration_s > 0)
-        std::cout << " (outer flow: free response decays, ratio " << sim.outerStability().ratio
-                  << " over " << sim.outerStability().duration_s << " s)";
-      if (const svs::HullHydrodynamics* h = sim.hull()) {
-        const svs::OuterFlowConfig& of = h->outerModel().config();
-        std::cout << "\n  outer_flow.max_panel_length: " << of.max_panel_length_m << " m ("
-                  << h->outerModel().panels().size() << " hull panels), max_panel_turn "
-                  << of.max_panel_turn_rad << " rad";
-        std::cout << "\n  outer_flow.hull_elements: "
-                  << (of.hull_elements == svs::HullElements::kQuadraticBspline
-                          ? "quadratic_bspline (" + std::to_string(h->outerModel().unknownCount()) +
-                                " unknowns)"
-                          : std::string("constant"))
-                  << ", panel_clustering " << of.panel_clustering;
-        std::cout << "\n  outer_flow.memory_length: " << h->outerModel().config().memory_length_s
-                  << " s (" << h->outerModel().memorySteps() << " lags, "
-                  << h->outerModel().config().memory_length_s /
-                         h->upright().froudeTime(h->outerModel().config().gravity_mps2)
-                  << " sqrt(B_wp/g))";
-        const int lid_panels = h->outerModel().systemSize() - h->outerModel().unknownCount();
-        std::cout << "\n  outer_flow.irregular_frequency_removal: "
-                  << (lid_panels > 0 ? "extended_lid (" + std::to_string(lid_panels) +
-                                           " lid panels; every step up to the allowed " +
-                                           svs::formatValue(svs::kMaxOuterTimeStepScale) +
-                                           " sqrt(B_wp/g) measured stable at memories of "
-                                           "10-200 sqrt(B_wp/g))"
-                                     : std::string("none"));
-        std::cout << "\n  outer_flow.memory_window: "
-                  << (h->outerModel().config().memory_window == svs::MemoryWindow::kBohman
-                          ? "bohman (passive: the memory tapered to zero at memory_length)"
-                          : "none (cut off at memory_length: short memories can grow)");
-        std::cout << "\n  outer_flow.slow_position_period: " << h->slowPosition().period()
-                  << " s (the calm surface follows the sway filtered over this period)";
-        std::cout << "\n  outer_flow.second_order_loads: "
-                  << (h->secondOrderLoadsOn() ? "true (mean drift and sum-frequency loads)"
-                                              : "false (linear scattered + radiated loads)");
-      }
-      std::cout << "\n";
+      printCheck(sim, args.scenario, std::cout);
       return 0;
     } catch (const svs::ConfigError& e) {
       std::cerr << args.scenario << ": " << e.what() << "\n";
@@ -217,7 +220,8 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    return svs::runScenario(scenario, args.out_dir, std::cout, std::cerr, isatty(2) != 0);
+    return svs::runScenario(scenario, args.out_dir.empty() ? "out" : args.out_dir, std::cout,
+                            std::cerr, isatty(2) != 0);
   } catch (const svs::ConfigError& e) {
     std::cerr << args.scenario << ": " << e.what() << "\n";
     return 2;

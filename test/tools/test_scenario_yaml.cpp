@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +28,19 @@ std::string readFile(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+using Json = nlohmann::ordered_json;
+
+// A summary.json, parsed (a test fails on invalid JSON).
+Json readJson(const std::string& path) {
+  const std::string text = readFile(path);
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    ADD_FAILURE() << path << " is not valid JSON (" << e.what() << "):\n" << text;
+    return Json::object();
+  }
 }
 
 bool exists(const std::string& path) {
@@ -425,6 +440,34 @@ TEST(RunnerCli, BadScenarioFailsWithExitTwoAndWritesNothing) {
   EXPECT_FALSE(exists(dir + "/out"));
 }
 
+TEST(RunnerCli, BadArgumentsExitTwoNamingTheArgument) {
+  const std::string dir = tempDir("args");
+  // Exit status and stderr of `vessel_sim ARGS`.
+  const auto call = [&](const std::string& args) {
+    const int rc = std::system(
+        (std::string(SVS_VESSEL_SIM) + " " + args + " >/dev/null 2>" + dir + "/err.txt").c_str());
+    EXPECT_TRUE(WIFEXITED(rc)) << args;
+    return std::make_pair(WEXITSTATUS(rc), readFile(dir + "/err.txt"));
+  };
+  const std::string scenario = SVS_SOURCE_DIR "/config/default.yaml";
+  for (const auto& [args, names] : std::vector<std::pair<std::string, std::string>>{
+           {"frob " + scenario, "unknown command 'frob'"},
+           {"run", "scenario is required"},
+           {"sweep " + scenario + " --values 1,2", "--param is required"},
+           {"sweep " + scenario + " --param waves.period --values 1 --range 1:2:3",
+            "--values excludes --range"},
+           {"hydro " + scenario + " --values 2 --jobs 0", "--jobs: Value 0 not in range 1 to 9999"},
+           {"check " + scenario + " --out x", "not expected: x --out"},
+           {"check " + scenario + " --set", "--set: 1 required KEY=VALUE missing"},
+           // --set before the scenario takes one value; the key reaches the loader.
+           {"check --set no.such_key=1 " + scenario, "no.such_key: unknown key"}}) {
+    const auto [rc, err] = call(args);
+    EXPECT_EQ(rc, 2) << args << "\n" << err;
+    EXPECT_NE(err.find(names), std::string::npos) << args << "\n" << err;
+  }
+  EXPECT_EQ(call("--help").first, 0);
+}
+
 TEST(RunnerCli, AFailedRunKeepsItsRowsAndWritesASummaryWithTheReason) {
   // A failure that is not a tank's: ISITIMFB capped at one iteration cannot converge at the
   // first step (a non-recoverable step error). Exit 1, the time series up to the failure
@@ -443,18 +486,28 @@ TEST(RunnerCli, AFailedRunKeepsItsRowsAndWritesASummaryWithTheReason) {
   const std::string csv = readFile(dir + "/out/timeseries.csv");
   EXPECT_EQ(csv.rfind("t,sway,heave,roll", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2) << csv;  // header + the t = 0 row
-  const std::string json = readFile(dir + "/out/summary.json");
-  EXPECT_NE(json.find("\"status\": \"failed\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"failure\": {\"time_s\": 0, \"message\": \"ISITIMFB did not converge"),
-            std::string::npos)
-      << json;
-  EXPECT_NE(json.find("\"simulated_time_s\": 0,"), std::string::npos) << json;
+  const Json json = readJson(dir + "/out/summary.json");
+  EXPECT_EQ(json.value("status", ""), "failed") << json;
+  EXPECT_EQ(json["failure"].value("time_s", -1.0), 0.0) << json;
+  EXPECT_EQ(json["failure"].value("message", "").rfind("ISITIMFB did not converge", 0), 0u) << json;
+  EXPECT_EQ(json.value("simulated_time_s", -1.0), 0.0) << json;
 }
 
-// The number after `"key": ` in a summary.json (the first occurrence), NaN if absent.
-double summaryNumber(const std::string& json, const std::string& key) {
-  const std::size_t i = json.find("\"" + key + "\": ");
-  return i == std::string::npos ? std::nan("") : std::stod(json.substr(i + key.size() + 4));
+// The number under `key` in a summary.json, depth first in the file's order (so a tank field
+// is the first tank's), NaN if absent.
+double summaryNumber(const Json& json, const std::string& key) {
+  if (json.is_object())
+    for (const auto& [k, v] : json.items()) {
+      if (k == key && v.is_number()) return v.get<double>();
+      const double inner = summaryNumber(v, key);
+      if (!std::isnan(inner)) return inner;
+    }
+  if (json.is_array())
+    for (const auto& v : json) {
+      const double inner = summaryNumber(v, key);
+      if (!std::isnan(inner)) return inner;
+    }
+  return std::nan("");
 }
 
 TEST(RunnerCli, ATankWhoseBemCannotGoOnContinuesOnItsReducedModel) {
@@ -474,25 +527,23 @@ TEST(RunnerCli, ATankWhoseBemCannotGoOnContinuesOnItsReducedModel) {
                                       .c_str());
   ASSERT_TRUE(WIFEXITED(rc_stop));
   EXPECT_EQ(WEXITSTATUS(rc_stop), 1);
-  const std::string stop = readFile(dir + "/stop/summary.json");
-  EXPECT_NE(stop.find("\"status\": \"failed\""), std::string::npos) << stop;
+  const Json stop = readJson(dir + "/stop/summary.json");
+  EXPECT_EQ(stop.value("status", ""), "failed") << stop;
   const double failed_at = summaryNumber(stop, "simulated_time_s");
   EXPECT_GT(failed_at, 20.0);
   EXPECT_LT(failed_at, 45.0);
 
   ASSERT_EQ(std::system((base + "--out " + dir + "/reduced >/dev/null 2>&1").c_str()), 0);
-  const std::string json = readFile(dir + "/reduced/summary.json");
-  EXPECT_NE(json.find("\"status\": \"completed\""), std::string::npos) << json;
+  const Json json = readJson(dir + "/reduced/summary.json");
+  EXPECT_EQ(json.value("status", ""), "completed") << json;
   EXPECT_GE(summaryNumber(json, "model_switches"), 1.0) << json;
   EXPECT_GT(summaryNumber(json, "reduced_model_time_s"), 0.0) << json;
-  const std::string log_start = "\"switch_log\": [{\"time_s\": ";
-  const std::size_t log = json.find(log_start);
-  ASSERT_NE(log, std::string::npos) << json;
-  const double switched_at = std::stod(json.substr(log + log_start.size()));
+  const Json& log = json["tanks"][0]["switch_log"];
+  ASSERT_FALSE(log.empty()) << json;
+  const double switched_at = log[0].value("time_s", -1.0);
   EXPECT_NEAR(switched_at, failed_at, 0.5) << json;
-  EXPECT_NE(json.find("\"to\": \"reduced\", \"reason\": \"vessel: step at t = "),
-            std::string::npos)
-      << json;
+  EXPECT_EQ(log[0].value("to", ""), "reduced") << json;
+  EXPECT_EQ(log[0].value("reason", "").rfind("vessel: step at t = ", 0), 0u) << json;
   std::printf("[ MEASURED ] fallback, default barge H 0.2 m T 2.4 s, 50 s: BEM stops at %.2f s; "
               "on the reduced model from %.2f s: sway half range %.3f m, roll %.3f rad\n",
               failed_at, switched_at, summaryNumber(json, "sway_amplitude"),
@@ -621,10 +672,8 @@ TEST(RunnerCli, BodyExactInstantaneousSurfaceReportsItsFallbacks) {
                             "outer_flow.instantaneous_surface=body_exact --set body.initial.roll=" +
                             roll + " --out " + dir + "/" + out + " >" + dir + "/" + out + ".txt 2>&1";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << readFile(dir + "/" + out + ".txt");
-    const std::string json = readFile(dir + "/" + out + "/summary.json");
-    const std::size_t at = json.find("\"body_exact_fallbacks\": ");
-    EXPECT_NE(at, std::string::npos) << json;
-    return at == std::string::npos ? -1L : std::stol(json.substr(at + 24));
+    const Json json = readJson(dir + "/" + out + "/summary.json");
+    return json["outer_flow"].value("body_exact_fallbacks", -1L);
   };
   EXPECT_EQ(fallbacks("0.1", "small"), 0);
   EXPECT_GT(fallbacks("0.9", "deck_edge"), 0);
@@ -774,14 +823,11 @@ TEST(RunnerCli, IrregularSweepWritesResponseSpectraAndSignificantAmplitudes) {
     while (k < header.size() && header[k] != name) ++k;
     return k;
   };
-  const auto json = [](const std::string& text, const std::string& key) {
-    const std::size_t at = text.find("\"" + key + "\": ");
-    return at == std::string::npos ? std::nan("") : std::stod(text.substr(at + key.size() + 4));
-  };
   const std::size_t eta_amp = col("wave.probe0.eta.sig_amp"), eta_rms = col("wave.probe0.eta.rms");
   for (std::size_t i = 0; i < 2; ++i) {
-    const std::string summary = readFile(dir + "/case_" + std::to_string(i) + "/summary.json");
-    const double record_hs = json(summary, "record_hs_m"), band_tz = json(summary, "band_tz_s");
+    const Json summary = readJson(dir + "/case_" + std::to_string(i) + "/summary.json");
+    const double record_hs = summaryNumber(summary, "record_hs_m"),
+                 band_tz = summaryNumber(summary, "band_tz_s");
     // The time-domain significant height 4σ of the same record, and the spectral one 4√m0
     // (= 2 × the significant amplitude 2√m0): equal in expectation, not sample by sample.
     const double hs_sigma = 4 * rows[i][eta_rms], hs_m0 = 2 * rows[i][eta_amp];
@@ -907,10 +953,10 @@ TEST(RunnerCli, BallastTransferStopsBeforeTheHeeledTankDriesAtAWall) {
                      "2 % of the side-wall bottom): control.transfer[0]"),
             std::string::npos)
       << log;
-  const std::string summary = readFile(dir + "/out/summary.json");
+  const Json summary = readJson(dir + "/out/summary.json");
   // One stop (two with the limit from the state alone, before it counted the coming step's
   // volume).
-  EXPECT_NE(summary.find("\"ballast_limit\": 1"), std::string::npos) << summary;
+  EXPECT_EQ(summaryNumber(summary, "ballast_limit"), 1.0) << summary;
   // A sweep of the same case passes the case's ballast reports on (its progress it drops).
   const std::string sweep =
       std::string(SVS_VESSEL_SIM) + " sweep " SVS_SOURCE_DIR
@@ -1003,10 +1049,10 @@ TEST(RunnerCli, BallastTransferPumpsTheVolumeAndGivesTheStaticHeel) {
   EXPECT_NEAR(row[cstb] / V, 1.0, 1e-6);
   EXPECT_NEAR(-row[cport] / V, 1.0, 1e-6);
   EXPECT_NEAR(mean_roll / heel, 1.0, 0.02);
-  const std::string summary = readFile(dir + "/out/summary.json");
-  EXPECT_NE(summary.find("\"pumped_volume_m2\": "), std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"ballast_limit_events\": []"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"stopped_by_limit\": 0"), std::string::npos) << summary;
+  const Json summary = readJson(dir + "/out/summary.json");
+  EXPECT_FALSE(std::isnan(summaryNumber(summary, "pumped_volume_m2"))) << summary;
+  EXPECT_EQ(summary["tanks"][0]["ballast_limit_events"], Json::array()) << summary;
+  EXPECT_EQ(summaryNumber(summary, "stopped_by_limit"), 0.0) << summary;
 }
 
 }  // namespace

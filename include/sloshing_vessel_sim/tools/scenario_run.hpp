@@ -10,12 +10,14 @@
 #include <string>
 
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
+#include "sloshing_vessel_sim/tools/time_series.hpp"
 
 namespace svs {
 
 /// Returns the process exit code. `status` receives the live status line (rewritten in place
 /// with a carriage return when `interactive`, else a line every few seconds); `out` the report.
+/// With `record`, the rows written to timeseries.csv are also kept there (for `sweep`).
 int runScenario(const ScenarioConfig& scenario, const std::string& out_dir, std::ostream& out,
-                std::ostream& status, bool interactive);
+                std::ostream& status, bool interactive, TimeSeries* record = nullptr);
 
 }  // namespace svs

@@ -3,10 +3,12 @@
 
 #include <cmath>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
+
 namespace svs {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586476925286766559;
+constexpr double kTwoPi = 2.0 * kPi;
 
 void validateTerms(const std::vector<HarmonicTerm>& terms, const std::string& key,
                    ConfigErrors& errors) {

@@ -1,11 +1,15 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 #include "sloshing_vessel_sim/core/diagnostics/record_statistics.hpp"
 
+#include <Eigen/Cholesky>
+#include <unsupported/Eigen/FFT>
 #include <algorithm>
 #include <cmath>
-#include <Eigen/Cholesky>
+#include <complex>
 #include <stdexcept>
 #include <string>
+
+#include "sloshing_vessel_sim/core/common/constants.hpp"
 
 namespace svs {
 
@@ -76,39 +80,29 @@ WelchSpectrum welchSpectrum(const std::vector<double>& x, double dt_s,
   if (L < 4 || L % 2 != 0 || L > n)
     throw std::invalid_argument("welchSpectrum: segment length " + std::to_string(L) +
                                 " must be even and in [4, " + std::to_string(n) + "]");
-  constexpr double kTwoPi = 6.283185307179586476925286766559;
+  constexpr double kTwoPi = 2.0 * kPi;
   const std::size_t hop = L / 2, bins = L / 2 + 1;
   WelchSpectrum s;
   s.segment_length = L;
   s.segments = (n - L) / hop + 1;
   s.d_omega = kTwoPi / (static_cast<double>(L) * dt_s);
-  std::vector<double> w(L), c(L), sn(L), y(L), power(bins, 0.0);
+  std::vector<double> w(L), y(L), power(bins, 0.0);
   double w2 = 0;
   for (std::size_t j = 0; j < L; ++j) {
-    const double a = kTwoPi * static_cast<double>(j) / static_cast<double>(L);
-    c[j] = std::cos(a);
-    sn[j] = std::sin(a);
-    w[j] = 0.5 - 0.5 * c[j];
+    w[j] = 0.5 - 0.5 * std::cos(kTwoPi * static_cast<double>(j) / static_cast<double>(L));
     w2 += w[j] * w[j];
   }
+  Eigen::FFT<double> fft;
+  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);  // bins 0 … L/2 of the real segment
+  std::vector<std::complex<double>> spectrum;
   for (std::size_t seg = 0; seg < s.segments; ++seg) {
     const double* xs = x.data() + seg * hop;
     double mean = 0;
     for (std::size_t j = 0; j < L; ++j) mean += xs[j];
     mean /= static_cast<double>(L);
     for (std::size_t j = 0; j < L; ++j) y[j] = w[j] * (xs[j] - mean);
-    // Direct DFT of the real segment for k = 0 … L/2 (index k·j mod L into the tables).
-    for (std::size_t k = 0; k < bins; ++k) {
-      double re = 0, im = 0;
-      std::size_t idx = 0;
-      for (std::size_t j = 0; j < L; ++j) {
-        re += y[j] * c[idx];
-        im -= y[j] * sn[idx];
-        idx += k;
-        if (idx >= L) idx -= L;
-      }
-      power[k] += re * re + im * im;
-    }
+    fft.fwd(spectrum, y);
+    for (std::size_t k = 0; k < bins; ++k) power[k] += std::norm(spectrum[k]);
   }
   const double scale = dt_s / (0.5 * kTwoPi * w2 * static_cast<double>(s.segments));
   s.omega.resize(bins);

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <random>
 
+#include "sloshing_vessel_sim/core/common/constants.hpp"
+
 namespace svs {
 
 class PortableRandom {
@@ -22,7 +24,7 @@ class PortableRandom {
   double phase() { return uniform01() * kTwoPi; }
   std::uint64_t raw() { return engine_(); }
 
-  static constexpr double kTwoPi = 6.283185307179586476925286766559;
+  static constexpr double kTwoPi = 2.0 * kPi;
 
  private:
   std::mt19937_64 engine_;
