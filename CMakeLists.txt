@@ -70,6 +70,7 @@ add_library(svs_core
   src/core/outer/outer_flow_config.cpp
   src/core/outer/slow_position.cpp
   src/core/simulation/ballast_control.cpp
+  src/core/simulation/pump_schedule.cpp
   src/core/simulation/scenario_config.cpp
   src/core/simulation/vessel_params.cpp
   src/core/simulation/vessel_simulation.cpp
@@ -97,15 +98,21 @@ set_target_properties(svs_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set_source_files_properties(src/core/waves/incident_wave_field.cpp PROPERTIES
   COMPILE_OPTIONS "-ffast-math;-fopenmp-simd")
 
-# Offline tooling: YAML scenarios and the command-line runner (no ROS).
+# Scenario files: a YAML document (a file, or the node's parameters as one tree) read through
+# the core's ParamSource. Shared by the runner and the node.
+add_library(svs_config src/config/yaml_param_source.cpp)
+target_link_libraries(svs_config PUBLIC svs_core yaml-cpp)
+target_compile_options(svs_config PRIVATE ${SVS_WARNINGS})
+set_target_properties(svs_config PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Offline tooling: the command-line runner, sweeps and coefficient tables (no ROS).
 add_library(svs_tools
   src/tools/hydro_table.cpp
   src/tools/scenario_run.cpp
   src/tools/sweep.cpp
-  src/tools/time_series.cpp
-  src/tools/yaml_param_source.cpp)
+  src/tools/time_series.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(svs_tools PUBLIC svs_core yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11
+target_link_libraries(svs_tools PUBLIC svs_config nlohmann_json::nlohmann_json CLI11::CLI11
   Threads::Threads)
 target_compile_options(svs_tools PRIVATE ${SVS_WARNINGS})
 
@@ -121,7 +128,7 @@ add_library(svs_ros
   src/ros/vessel_markers.cpp
   src/ros/vessel_sim_node.cpp)
 target_include_directories(svs_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(svs_ros PUBLIC svs_core ${catkin_LIBRARIES})
+target_link_libraries(svs_ros PUBLIC svs_config ${catkin_LIBRARIES})
 target_compile_options(svs_ros PRIVATE ${SVS_WARNINGS})
 add_dependencies(svs_ros ${PROJECT_NAME}_generate_messages_cpp)
 

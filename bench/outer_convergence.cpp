@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     c.time_step_s = dt;
     c.memory_length_s = 15.0;
     c.max_panel_length_m = 4.0 / nr;
-    c.density_kgpm3 = kRho;
+    c.density_kg_m3 = kRho;
     const auto model = std::make_shared<const svs::OuterFlowModel>(
         c,
         std::vector<Eigen::Vector2d>{{kB / 2, 0.0}, {kB / 2, -kT}, {-kB / 2, -kT}, {-kB / 2, 0.0}});

@@ -1,7 +1,7 @@
 # A free-floating 0.3 m box section in regular beam seas, no mooring: the wave drift force
-# carries it down-wave (about 0.2 m in 40 s, docs/outer_flow.md §12). The scenario of issue 14
-# (§11): its heave must not depend on where it has drifted to. `scripts/drift_check` runs it with the
-# calm surface following the slow sway (the default) and held at the start position.
+# carries it down-wave (about 0.2 m in 40 s, docs/outer_flow.md §12). Its heave must not depend
+# on where it has drifted to (§11): `scripts/drift_check` runs it with the calm surface following
+# the slow sway (the default) and held at the start position.
 gravity: 9.80665
 simulation:
   duration: 40.0            # 52 wave periods

@@ -1,6 +1,6 @@
 # Full-scale LNG-carrier midship section (B = 46 m, T = 11 m, bilge radius 2.5 m) with two
 # side-by-side membrane tanks (20 m wide, 26 m high, chamfered, 30 % filled with LNG) in a
-# JONSWAP beam sea (Hs = 4 m, Tp = 10 s). Keys as documented in config/default.yaml.
+# JONSWAP beam sea (Hs = 4 m, Tp = 10 s). Keys in docs/configuration.md.
 # The mean hull's first irregular frequencies (heave ~1.0, sway ~1.25 rad/s) lie in the wave
 # band; the default outer_flow.irregular_frequency_removal: extended_lid damps them (docs/
 # outer_flow.md §5.4; higher interior modes, e.g. sway m = 4 near 1.7 rad/s, decay slowly).

@@ -3,7 +3,7 @@
 # classical forced-sloshing set-up for checking the tank model and sweeping its response:
 #   vessel_sim sweep config/prescribed_tank.yaml --param body.prescribed.sway.0.period ...
 # SI units, radians, earth frame E (docs/notation.md). Every key: meaning [unit] (allowed range).
-# Unknown keys are rejected. The full key reference is in config/default.yaml and the README.
+# Unknown keys are rejected. The full key reference is docs/configuration.md.
 
 gravity: 9.80665            # gravitational acceleration [m/s^2] ([1, 30])
 

@@ -1,7 +1,7 @@
 # Barge section with two side tanks (ballast / anti-roll), model scale, in regular beam waves.
 # A steady heeling moment (control.constant_wrench.mx) stands for an off-centre load that the
 # ballast controller levels; the side tanks slosh at their own first mode (~1.1 s).
-# Keys as documented in config/default.yaml. SI units, radians.
+# Keys in docs/configuration.md. SI units, radians.
 
 gravity: 9.80665
 simulation: {duration: 60.0, time_step: 0.05}
@@ -18,7 +18,7 @@ body:
 mooring: {sway_stiffness: 500.0, sway_damping: 200.0}
 control:
   constant_wrench: {fy: 0.0, fz: 0.0, mx: 100.0}   # steady heeling moment [N m/m]
-  # Ballast pumps (issue 5), each a constant flow per unit length [m^2/s] over [start, stop) [s],
+  # Ballast pumps, each a constant flow per unit length [m^2/s] over [start, stop) [s],
   # switched on and off by half-cosine ramps of `ramp` s (default 1; (0, 1e4]) that begin at
   # start and at stop, so the volume moved is exactly flow x (stop - start) [m^2/m]. A tank
   # whose calm-equivalent depth comes within 2 % of its side-wall top (bottom) refuses more

@@ -2,7 +2,7 @@
 # (B/T = 2, the classical Vugts / Lewis-form test case) with no tank, floating freely in
 # regular beam waves of small steepness. G at the centre of buoyancy (GM = B^2/12T = 0.333 m),
 # roll radius of gyration B/4 about G, a soft sway mooring that keeps the mean position (sway
-# period ~ 10 s, far below the waves). Keys as documented in config/default.yaml.
+# period ~ 10 s, far below the waves). Keys in docs/configuration.md.
 gravity: 9.80665
 simulation: {duration: 48.0, time_step: 0.05}
 output: {wave_probes_y: [0.0], interval: 0.05}

@@ -3,7 +3,7 @@
 # without its tanks (dry mass = displacement), free in regular beam waves of small steepness,
 # with the full-scale numerics (dt 0.2 s, 50 s memory, extended lid, single-precision memory).
 # KG = 13 m (cog z = 2 m above the waterline), roll radius of gyration 0.35 B, a soft sway
-# mooring. Keys as documented in config/default.yaml.
+# mooring. Keys in docs/configuration.md.
 gravity: 9.80665
 simulation: {duration: 1500.0, time_step: 0.2}
 output: {wave_probes_y: [0.0], interval: 0.2}

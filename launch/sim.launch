@@ -6,7 +6,7 @@
        node_config: the node-only parameters (rates, frames, IMU, markers)
        real_time_factor: simulated seconds per wall-clock second
        sim_time:    true: the node publishes /clock and every node runs on simulation time
-                    (/use_sim_time); false: wall-clock stamps (README, "Time")
+                    (/use_sim_time); false: wall-clock stamps (docs/ros_interface.md, "Time")
        rviz:        true: also start rviz with rviz/vessel.rviz -->
   <arg name="scenario" default="$(find sloshing_vessel_sim)/config/default.yaml"/>
   <arg name="overrides" default=""/>

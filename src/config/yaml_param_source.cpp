@@ -1,5 +1,5 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
-#include "sloshing_vessel_sim/tools/yaml_param_source.hpp"
+#include "sloshing_vessel_sim/config/yaml_param_source.hpp"
 
 #include <limits>
 #include <sstream>

@@ -294,7 +294,7 @@ struct VesselMarkers::Impl {
   Eigen::VectorXd sea_y, sea_eta, probe_y, probe_eta;
   std::vector<char> sea_inside;
   std::vector<Load> loads;
-  double gravity = svs::kStandardGravity;
+  double gravity_m_s2 = svs::kStandardGravity;
 
   // Scratch, reused every update.
   std::vector<Eigen::Vector2d> poly, tri;
@@ -535,12 +535,12 @@ VesselMarkers::VesselMarkers(const svs::VesselSimulation& sim, const MarkerConfi
     : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.config = config;
-  d.gravity = sim.scenario().gravity_m_s2;
+  d.gravity_m_s2 = sim.scenario().gravity_m_s2;
   const svs::ScenarioConfig& scenario = sim.scenario();
 
   // The hull, when the scenario has one: the outer flow needs body.hull; without it (tank-only,
   // prescribed motion) the scenario's hull is only the unused default and is not drawn.
-  if (const svs::HullHydrodynamics* sea = sim.hull()) {
+  if (const svs::HullHydrodynamics* sea = sim.hydrodynamics()) {
     const Eigen::Matrix2Xd& outline = sea->hull().outline_B();
     for (Eigen::Index i = 0; i < outline.cols(); ++i) d.hull_B.emplace_back(outline.col(i));
   }
@@ -604,7 +604,7 @@ VesselMarkers::VesselMarkers(const svs::VesselSimulation& sim, const MarkerConfi
       t.perimeter += (t.outline_T[(i + 1) % n] - t.outline_T[i]).norm();
     }
     t.position_B = c.position_B;
-    t.calm_weight = c.liquid_density * d.gravity * c.calmLiquidArea();
+    t.calm_weight = c.liquid_density_kg_m3 * d.gravity_m_s2 * c.calmLiquidArea();
     t.load_name = "tank." + c.name;
 
     Marker walls = makeMarker(config.base_frame, kNsTankWalls, k, Marker::LINE_STRIP, true);

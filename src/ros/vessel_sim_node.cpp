@@ -100,7 +100,7 @@ bool wrenchFromMsg(const geometry_msgs::Wrench& msg, Eigen::Vector3d* wrench,
 
 VesselSimNode::VesselSimNode(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
     : nh_(nh), pnh_(private_nh) {
-  RosParamSource params(pnh_);
+  svs::YamlParamSource params = privateParameters(pnh_);
   NodeConfig& n = node_config_;
   n.real_time_factor = params.getDouble("real_time_factor", n.real_time_factor);
   n.publish_rate_hz = params.getDouble("publish_rate", n.publish_rate_hz);

@@ -11,12 +11,12 @@
 #include <mutex>
 #include <sstream>
 
+#include "sloshing_vessel_sim/config/yaml_param_source.hpp"
 #include "sloshing_vessel_sim/core/common/config_error.hpp"
-#include "sloshing_vessel_sim/core/common/parallel_for.hpp"
 #include "sloshing_vessel_sim/core/common/constants.hpp"
+#include "sloshing_vessel_sim/core/common/parallel_for.hpp"
 #include "sloshing_vessel_sim/core/outer/hydrodynamic_coefficients.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
-#include "sloshing_vessel_sim/tools/yaml_param_source.hpp"
 
 namespace svs {
 

@@ -14,13 +14,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sloshing_vessel_sim/config/yaml_param_source.hpp"
 #include "sloshing_vessel_sim/core/common/config_error.hpp"
 #include "sloshing_vessel_sim/core/common/constants.hpp"
 #include "sloshing_vessel_sim/core/common/parallel_for.hpp"
 #include "sloshing_vessel_sim/core/diagnostics/record_statistics.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
 #include "sloshing_vessel_sim/tools/scenario_run.hpp"
-#include "sloshing_vessel_sim/tools/yaml_param_source.hpp"
 
 namespace svs {
 namespace {

@@ -20,13 +20,13 @@
 #include <string>
 #include <vector>
 
+#include "sloshing_vessel_sim/config/yaml_param_source.hpp"
 #include "sloshing_vessel_sim/core/common/config_error.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
 #include "sloshing_vessel_sim/core/simulation/vessel_simulation.hpp"
 #include "sloshing_vessel_sim/tools/hydro_table.hpp"
 #include "sloshing_vessel_sim/tools/scenario_run.hpp"
 #include "sloshing_vessel_sim/tools/sweep.hpp"
-#include "sloshing_vessel_sim/tools/yaml_param_source.hpp"
 
 namespace {
 
@@ -57,7 +57,7 @@ void printCheck(const svs::VesselSimulation& sim, const std::string& path, std::
   if (sim.outerStability().duration_s > 0)
     out << " (outer flow: free response decays, ratio " << sim.outerStability().ratio << " over "
         << sim.outerStability().duration_s << " s)";
-  if (const svs::HullHydrodynamics* h = sim.hull()) {
+  if (const svs::HullHydrodynamics* h = sim.hydrodynamics()) {
     const svs::OuterFlowModel& model = h->outerModel();
     const svs::OuterFlowConfig& of = model.config();
     out << "\n  outer_flow.max_panel_length: " << of.max_panel_length_m << " m ("
@@ -68,9 +68,9 @@ void printCheck(const svs::VesselSimulation& sim, const std::string& path, std::
                 ? "quadratic_bspline (" + std::to_string(model.unknownCount()) + " unknowns)"
                 : std::string("constant"))
         << ", panel_clustering " << of.panel_clustering;
-    out << "\n  outer_flow.memory_length: " << of.memory_length_s << " s ("
-        << model.memorySteps() << " lags, "
-        << of.memory_length_s / h->upright().froudeTime(of.gravity_mps2) << " sqrt(B_wp/g))";
+    out << "\n  outer_flow.memory_length: " << of.memory_length_s << " s (" << model.memorySteps()
+        << " lags, " << of.memory_length_s / h->upright().froudeTime(of.gravity_m_s2)
+        << " sqrt(B_wp/g))";
     const int lid_panels = model.systemSize() - model.unknownCount();
     out << "\n  outer_flow.irregular_frequency_removal: "
         << (lid_panels > 0 ? "extended_lid (" + std::to_string(lid_panels) +

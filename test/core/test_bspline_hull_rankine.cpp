@@ -227,7 +227,7 @@ TEST(BsplineHullRankine, TimeDomainRadiationConvergesFasterThanConstantPanels) {
     c.max_panel_length_m = 4.0 / n;
     c.panel_clustering = 1.0;
     c.fine_kernel_time_s = 1.0;
-    c.density_kgpm3 = kRho;
+    c.density_kg_m3 = kRho;
     c.hull_elements = el;
     const auto m = std::make_shared<const OuterFlowModel>(c, box());
     const std::complex<double> zh = radiationImpedance(m, 1, w)[1], zs = radiationImpedance(m, 0, w)[0],

@@ -30,7 +30,7 @@ BodyLoad heaveSupport(double total_mass, double kz, double cz) {
 double dampedSwayError(int steps_per_period) {
   RigidBodyConfig b;
   b.mass_kg_m = 2000.0;
-  b.roll_inertia_kg_m = 500.0;
+  b.roll_inertia_kgm2_m = 500.0;
   const double k = 8000.0, c = 400.0, y0 = 0.1;
   CoupledSimulation sim(b, {}, kG, CouplingConfig());
   sim.addLoad("mooring", [=](double, const PlanarMotion& m) {
@@ -87,7 +87,7 @@ TEST(CoupledSimulation, RollWithOffsetCentreOfGravityTurnsAboutG) {
   RigidBodyConfig b;
   b.mass_kg_m = 1500.0;
   b.cog_B = Eigen::Vector2d(0.0, 0.4);
-  b.roll_inertia_kg_m = 300.0;
+  b.roll_inertia_kgm2_m = 300.0;
   const double kr = 2.0e4, a0 = 1e-3;
   CoupledSimulation sim(b, {}, kG, CouplingConfig());
   sim.addLoad("roll spring", [=](double, const PlanarMotion& m) {
@@ -96,7 +96,7 @@ TEST(CoupledSimulation, RollWithOffsetCentreOfGravityTurnsAboutG) {
   });
   sim.addLoad("support", heaveSupport(b.mass_kg_m, 1e7, 0.0));
   sim.setState(Eigen::Vector3d(0, 0, a0), Eigen::Vector3d::Zero(), 0.0);
-  const double T = 2 * kPi * std::sqrt(b.roll_inertia_kg_m / kr), dt = T / 60;
+  const double T = 2 * kPi * std::sqrt(b.roll_inertia_kgm2_m / kr), dt = T / 60;
   double prev = a0, first = -1, last = -1;
   int crossings = 0;
   for (int i = 0; i < 60 * 6; ++i) {
@@ -115,7 +115,7 @@ TEST(CoupledSimulation, RollWithOffsetCentreOfGravityTurnsAboutG) {
       "[ MEASURED ] roll about G: period %.6f s vs sqrt(I_G/k) theory %.6f s (rel %.1e); "
       "about o would be %.6f s\n",
       T_sim, T, T_sim / T - 1,
-      2 * kPi * std::sqrt((b.roll_inertia_kg_m + b.mass_kg_m * 0.16) / kr));
+      2 * kPi * std::sqrt((b.roll_inertia_kgm2_m + b.mass_kg_m * 0.16) / kr));
   EXPECT_NEAR(T_sim / T, 1.0, 1e-4);
 }
 
@@ -141,7 +141,7 @@ SwayRao coupledSway(double omega, double zeta_tank, CouplingMethod method, doubl
   t.damping_ratio = zeta_tank;
   RigidBodyConfig b;
   b.mass_kg_m = body_mass;
-  b.roll_inertia_kg_m = 1e9;  // roll effectively locked: a pure sway test
+  b.roll_inertia_kgm2_m = 1e9;  // roll effectively locked: a pure sway test
   CouplingConfig cc;
   cc.method = method;
   cc.cross_check = stats != nullptr;
@@ -260,7 +260,7 @@ TEST(CoupledSimulation, SteadyHeelIncludesTheTankFreeSurfaceEffect) {
   RigidBodyConfig b;
   b.mass_kg_m = ms;
   b.cog_B = Eigen::Vector2d(0.0, zg);
-  b.roll_inertia_kg_m = ms * 1.5 * 1.5;
+  b.roll_inertia_kgm2_m = ms * 1.5 * 1.5;
   CoupledSimulation sim(b, {t}, kG, CouplingConfig());
   sim.addLoad("hydrostatics", [&hull, rho](double, const PlanarMotion& m) {
     return hydrostaticLoad(computeWettedSurface(hull, m.q), rho, kG);
@@ -313,7 +313,7 @@ TEST(CoupledSimulation, BallastTransferBetweenSideTanksGivesTheStaticHeel) {
   RigidBodyConfig b;
   b.mass_kg_m = ms;
   b.cog_B = Eigen::Vector2d(0.0, zg);
-  b.roll_inertia_kg_m = ms * 1.5 * 1.5;
+  b.roll_inertia_kgm2_m = ms * 1.5 * 1.5;
   CoupledSimulation sim(b, tanks, kG, CouplingConfig());
   sim.addLoad("hydrostatics", [&hull, rho](double, const PlanarMotion& m) {
     return hydrostaticLoad(computeWettedSurface(hull, m.q), rho, kG);

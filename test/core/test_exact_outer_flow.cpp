@@ -35,7 +35,7 @@ OuterFlowConfig coarseConfig() {
   c.max_panel_length_m = 0.25;
   c.fine_kernel_time_s = 0.5;
   c.space_gauss_points = 3;
-  c.density_kgpm3 = 1025.0;
+  c.density_kg_m3 = 1025.0;
   return c;
 }
 

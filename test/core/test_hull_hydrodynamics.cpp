@@ -43,8 +43,8 @@ HullHydrodynamicsConfig boxHydro() {
   // below), which the single-precision memory sum (the vessel default, ~1e-6) would blur.
   c.outer.memory_precision = MemoryPrecision::kDouble;
   c.outer.max_panel_length_m = 0.1;  // 40 panels
-  c.outer.density_kgpm3 = kRho;
-  c.outer.gravity_mps2 = kG;
+  c.outer.density_kg_m3 = kRho;
+  c.outer.gravity_m_s2 = kG;
   return c;
 }
 
@@ -53,7 +53,7 @@ RigidBodyConfig boxBody() {
   RigidBodyConfig b;
   b.mass_kg_m = kRho * kB * kT;
   b.cog_B = Eigen::Vector2d(0.0, -0.5 * kT);
-  b.roll_inertia_kg_m = b.mass_kg_m * 0.25;
+  b.roll_inertia_kgm2_m = b.mass_kg_m * 0.25;
   return b;
 }
 
@@ -521,14 +521,14 @@ TEST(HullHydrodynamics, BargeWithALargeTankHeavesLikeARigidBodyOfTheSameMass) {
   tank.breadth_m = 1.73;
   tank.height_m = 1.0;
   tank.fill_depth_m = 0.6;
-  tank.liquid_density = 1000.0;
+  tank.liquid_density_kg_m3 = 1000.0;
   tank.dissipation = DissipationMode::kDampingRatio;
   tank.damping_ratio = 0.01;
   tank.numerics.free_surface_nodes = 21;
   RigidBodyConfig body;
   body.mass_kg_m = kRho * 3.0 * 0.6 - 1000.0 * 1.73 * 0.6;  // 807 kg/m
   body.cog_B = Eigen::Vector2d(0.0, -0.1);
-  body.roll_inertia_kg_m = 890.0;
+  body.roll_inertia_kgm2_m = 890.0;
   CouplingConfig cc;
   cc.method = CouplingMethod::kIsitimfb;
   cc.cross_check = true;
@@ -572,7 +572,7 @@ TEST(HullHydrodynamics, BargeWithALargeTankHeavesLikeARigidBodyOfTheSameMass) {
 }
 
 TEST(HullHydrodynamics, ShallowTankLiquidHeavesAsFrozenMass) {
-  // Frozen-liquid limit (issue 5): a shallow layer of liquid (0.05 m in a 1.2 m tank, 3 % of the
+  // Frozen-liquid limit: a shallow layer of liquid (0.05 m in a 1.2 m tank, 3 % of the
   // mass) in a heaving box moves with the tank; the free heave decay must be that of the rigid
   // body of the same total mass (liquid added to the dry mass, no tank). In pure heave the
   // liquid stays flat and Φ = 0, so the wall pressure ρ(g + z̈)(h − z) is integrated exactly and
@@ -584,7 +584,7 @@ TEST(HullHydrodynamics, ShallowTankLiquidHeavesAsFrozenMass) {
   tank.breadth_m = 1.2;
   tank.height_m = 1.0;
   tank.fill_depth_m = 0.05;
-  tank.liquid_density = 1000.0;
+  tank.liquid_density_kg_m3 = 1000.0;
   tank.numerics.free_surface_nodes = 17;
   const double ml = 1000.0 * 1.2 * 0.05;
   std::vector<double> z_tank, z_rigid;
@@ -988,7 +988,7 @@ TEST(HullHydrodynamics, ADriftingBoxHeavesAsTheLinearPredictionAtItsEncounterFre
   EXPECT_LT(std::abs(std::arg(hm / pm)), 0.03);
 }
 
-// The drifting section of issue 14 (config/drifting_box.yaml, coarser: 30 panels, T/32): the
+// The drifting section (config/drifting_box.yaml, coarser: 30 panels, T/32): the
 // 0.3 m box, T 0.1 m, KG 0.07 m, radius of gyration 0.10 m, in beam waves T 0.769 s
 // (ω√(B/2g) = 1.01), free (no mooring) or moored in sway (30 N/m per m, 20 N s/m per m).
 constexpr double kSmallBoxPeriod = 0.769, kSmallBoxAmplitude = 0.0004;
@@ -1004,8 +1004,8 @@ HullHydrodynamicsConfig smallBox() {
   hc.outer.max_panel_length_m = 0.5 / 30;
   hc.second_order_loads = true;
   hc.outer.irregular_frequency_removal = IrregularFrequencyRemoval::kNone;
-  hc.outer.density_kgpm3 = kRho;
-  hc.outer.gravity_mps2 = kG;
+  hc.outer.density_kg_m3 = kRho;
+  hc.outer.gravity_m_s2 = kG;
   return hc;
 }
 
@@ -1019,7 +1019,7 @@ MotionRecord smallBoxInWaves(bool moored, double duration_s,
   RigidBodyConfig body;
   body.mass_kg_m = hydro.displacedMass();
   body.cog_B = Eigen::Vector2d(0.0, -0.03);
-  body.roll_inertia_kg_m = body.mass_kg_m * 0.01;
+  body.roll_inertia_kgm2_m = body.mass_kg_m * 0.01;
   CoupledSimulation sim(body, {}, kG, CouplingConfig());
   attachSea(&sim, &hydro, true);
   if (moored)

@@ -129,14 +129,14 @@ HarmonicResult runHarmonic(const std::shared_ptr<const OuterFlowModel>& model, i
   const cd ratio = res.force_hat(mode) / res.motion_hat;
   res.added_mass = ratio.real() / (res.omega * res.omega);
   res.damping = -ratio.imag() / res.omega;
-  const double K = res.omega * res.omega / model->config().gravity_mps2;
+  const double K = res.omega * res.omega / model->config().gravity_m_s2;
   res.kochin_plus = kochin(model->panels(), xh, bh, K, +1);
   res.kochin_minus = kochin(model->panels(), xh, bh, K, -1);
   const double hp = std::abs(res.kochin_plus), hm = std::abs(res.kochin_minus);
   const double X2 = std::norm(res.motion_hat);
   res.damping_energy =
-      model->config().density_kgpm3 * (hp * hp + hm * hm) / (2 * std::pow(res.omega, 3) * X2);
-  const double g = model->config().gravity_mps2;
+      model->config().density_kg_m3 * (hp * hp + hm * hm) / (2 * std::pow(res.omega, 3) * X2);
+  const double g = model->config().gravity_m_s2;
   res.wave_amp_ratio_plus = hp / g / std::sqrt(X2);
   res.wave_amp_ratio_minus = hm / g / std::sqrt(X2);
   return res;
@@ -245,7 +245,7 @@ OuterFlowConfig baseConfig() {
   c.time_step_s = 0.05;
   c.memory_length_s = 15.0;
   c.max_panel_length_m = 0.1;
-  c.density_kgpm3 = kRho;
+  c.density_kg_m3 = kRho;
   return c;
 }
 
@@ -256,7 +256,7 @@ TEST(OuterFlow, ConfigValidationListsEveryError) {
   c.time_step_s = -1.0;
   c.max_panel_length_m = 0.0;
   c.space_gauss_points = 0;
-  c.density_kgpm3 = std::nan("");
+  c.density_kg_m3 = std::nan("");
   try {
     OuterFlowModel m(c, boxContour(2, 1));
     FAIL() << "expected ConfigError";
@@ -621,7 +621,7 @@ ExcitationResult runDiffraction(const std::shared_ptr<const OuterFlowModel>& mod
   static const double gw[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
                                0.3478548451374538};
   const OuterFlowConfig& cfg = model->config();
-  const double dt = cfg.time_step_s, rho = cfg.density_kgpm3, g = cfg.gravity_mps2;
+  const double dt = cfg.time_step_s, rho = cfg.density_kg_m3, g = cfg.gravity_m_s2;
   const double period = steps_per_period * dt;
   ExcitationResult res;
   res.omega = 2 * kPi / period;
@@ -924,10 +924,10 @@ LidHarmonic harmonicAt(const std::shared_ptr<const OuterFlowModel>& model, int m
   const cd ratio = fh / xh0;
   r.added_mass = ratio.real() / (omega * omega);
   r.damping = -ratio.imag() / omega;
-  const double K = omega * omega / model->config().gravity_mps2;
+  const double K = omega * omega / model->config().gravity_m_s2;
   const double hp = std::abs(kochin(model->panels(), xh, bh, K, +1));
   const double hm = std::abs(kochin(model->panels(), xh, bh, K, -1));
-  r.damping_energy = model->config().density_kgpm3 * (hp * hp + hm * hm) /
+  r.damping_energy = model->config().density_kg_m3 * (hp * hp + hm * hm) /
                      (2 * std::pow(omega, 3) * std::norm(xh0));
   r.lid_ratio = m > 0 ? lh.norm() / xh.norm() : 0.0;
   return r;

@@ -34,7 +34,7 @@ RectangularTank analytic(const TankConfig& c) {
   t.depth_m = c.fill_depth_m;
   t.bottom_y_B_m = c.position_B.x();
   t.bottom_z_B_m = c.position_B.y();
-  t.density_kg_m3 = c.liquid_density;
+  t.density_kg_m3 = c.liquid_density_kg_m3;
   t.gravity_m_s2 = kG;
   return t;
 }

@@ -517,7 +517,7 @@ TEST(TankFlow, ASolutionBeyondThePhysicalKineticEnergyIsRefused) {
   // ½ρ∫ΦΦ_n dy = ρ A² k tanh(kh) l / 4 (the mode's Dirichlet-to-Neumann factor k tanh kh). A
   // stage whose liquid holds more than 2 m g H relative to the tank is refused: at half the
   // limit it solves, at twice it throws naming the tank. (A diverging step accepted with
-  // 10⁴–10⁶ J/m and forces of 10⁶ N/m, as in the violent runs of issue 13, is refused so.)
+  // 10⁴–10⁶ J/m and forces of 10⁶ N/m, as in violent runs (docs/robustness.md), is refused so.)
   const double l = 1.73, h = 0.6;
   TankConfig c = rectangularTank(l, h, 33);
   c.height_m = 1.0;

@@ -11,14 +11,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "sloshing_vessel_sim/config/yaml_param_source.hpp"
 #include "sloshing_vessel_sim/core/outer/hydrodynamic_coefficients.hpp"
 #include "sloshing_vessel_sim/core/simulation/scenario_config.hpp"
 #include "sloshing_vessel_sim/core/simulation/vessel_simulation.hpp"
-#include "sloshing_vessel_sim/tools/yaml_param_source.hpp"
 
 namespace svs {
 namespace {
@@ -81,7 +83,7 @@ TEST(ScenarioYaml, EveryShippedScenarioIsValid) {
 
 TEST(ScenarioYaml, ThePanelLengthDefaultsToTheHullsScale) {
   // Without outer_flow.max_panel_length a box gets its upright wetted contour B + 2T over 40
-  // panels (a fixed 0.1 m gave the 0.3 m box of issue 14 five panels); a given value is kept.
+  // panels (a fixed 0.1 m gave the 0.3 m box five panels); a given value is kept.
   const auto load = [](double b, double t, const std::string& extra) {
     auto p = YamlParamSource::fromString(
         "body: {motion: free, mass: " + std::to_string(1025.0 * b * t) +
@@ -404,7 +406,7 @@ tanks:
 
 TEST(ScenarioYaml, ATankNameMustSuitColumnsFieldsAndTopics) {
   // A name with a quote, a comma or a space broke summary.json and the CSV header and made the
-  // node's topic names invalid (issue 17); it is refused, naming the value and the rule.
+  // node's topic names invalid; it is refused, naming the value and the rule.
   for (const char* bad : {"a\\\"b,c", "port tank", "1st", "tank/1"}) {
     auto p = YamlParamSource::fromString(
         std::string("tanks:\n  - {name: \"") + bad + "\", breadth: 1.0, height: 1.0, fill_depth: 0.4}\n");
@@ -424,6 +426,98 @@ TEST(ScenarioYaml, ATankNameMustSuitColumnsFieldsAndTopics) {
                                          ", breadth: 1.0, height: 1.0, fill_depth: 0.4}\n");
     EXPECT_EQ(loadScenarioConfig(p).vessel.tanks.at(0).name, good);
   }
+}
+
+// A ParamSource that records every key the loader asks for (list indices as "[]").
+class RecordingParamSource : public ParamSource {
+ public:
+  explicit RecordingParamSource(YamlParamSource inner) : inner_(std::move(inner)) {}
+  bool has(const std::string& k) override { return note(k), inner_.has(k); }
+  double getDouble(const std::string& k, double f) override {
+    return note(k), inner_.getDouble(k, f);
+  }
+  long long getInt(const std::string& k, long long f) override {
+    return note(k), inner_.getInt(k, f);
+  }
+  bool getBool(const std::string& k, bool f) override { return note(k), inner_.getBool(k, f); }
+  std::string getString(const std::string& k, const std::string& f) override {
+    return note(k), inner_.getString(k, f);
+  }
+  int listSize(const std::string& k) override { return note(k), inner_.listSize(k); }
+  std::vector<double> getList(const std::string& k) override { return note(k), inner_.getList(k); }
+  std::vector<std::vector<double>> getTable(const std::string& k) override {
+    return note(k), inner_.getTable(k);
+  }
+  std::vector<std::string> unusedKeys() const override { return inner_.unusedKeys(); }
+  const std::set<std::string>& keys() const { return keys_; }
+
+ private:
+  void note(const std::string& key) {
+    std::string out, part;
+    std::stringstream ss(key);
+    while (std::getline(ss, part, '.')) {
+      if (!part.empty() && part.find_first_not_of("0123456789") == std::string::npos)
+        out += "[]";
+      else
+        out += (out.empty() ? "" : ".") + part;
+    }
+    keys_.insert(out);
+  }
+  YamlParamSource inner_;
+  std::set<std::string> keys_;
+};
+
+TEST(ConfigurationDoc, ItsScenarioKeysAreExactlyTheKeysTheLoaderReads) {
+  // The keys the loader reads: every shipped scenario, and one with the branches they leave
+  // out (an offsets hull, prescribed terms, chamfers, pumps, a table spectrum).
+  std::set<std::string> read;
+  const auto load = [&read](YamlParamSource source) {
+    RecordingParamSource p(std::move(source));
+    try {
+      loadScenarioConfig(p);
+    } catch (const ConfigError&) {
+    }
+    read.insert(p.keys().begin(), p.keys().end());
+  };
+  for (const char* file : {"default", "drifting_box", "lng_full_scale", "prescribed_tank",
+                           "two_side_tanks", "validation_box", "validation_lng_hull"})
+    load(YamlParamSource::fromFile(std::string(SVS_SOURCE_DIR "/config/") + file + ".yaml"));
+  load(YamlParamSource::fromString(R"(
+body:
+  hull: {type: offsets, points: [[0, 0], [1, -1], [-1, -1]]}
+  prescribed: {sway: [{amplitude: 0.01, period: 1}], heave: [{amplitude: 0.01, period: 1}],
+               roll: [{amplitude: 0.01, period: 1}]}
+tanks:
+  - {name: a, chamfers: {lower: {width: 0.1, height: 0.1}, upper: {width: 0.1, height: 0.1}}}
+  - {name: b}
+control:
+  ballast: [{tank: a, flow: 0.001, start: 1, stop: 2}]
+  transfer: [{from: a, to: b, flow: 0.001, start: 1, stop: 2}]
+waves: {type: irregular, spectrum: table, table: [[1, 0], [2, 1], [3, 0]]}
+)"));
+  // The keys docs/configuration.md documents: the backticked keys in the first cell of each
+  // row of its scenario tables (up to the node's section).
+  std::set<std::string> documented;
+  std::stringstream doc(readFile(SVS_SOURCE_DIR "/docs/configuration.md"));
+  bool in_scenario = false;
+  for (std::string line; std::getline(doc, line);) {
+    if (line.rfind("## ", 0) == 0) in_scenario = line.find("Scenario") != std::string::npos;
+    if (!in_scenario || line.rfind("| `", 0) != 0) continue;
+    const std::string cell = line.substr(1, line.find('|', 1) - 1);
+    for (std::size_t a = cell.find('`'); a != std::string::npos; a = cell.find('`', a)) {
+      const std::size_t b = cell.find('`', a + 1);
+      documented.insert(cell.substr(a + 1, b - a - 1));
+      a = b + 1;
+    }
+  }
+  std::string missing, stale;
+  for (const auto& k : read)
+    if (!documented.count(k)) missing += " " + k;
+  for (const auto& k : documented)
+    if (!read.count(k)) stale += " " + k;
+  EXPECT_EQ(missing, "") << "read by the loader, not in docs/configuration.md";
+  EXPECT_EQ(stale, "") << "in docs/configuration.md, not read by the loader";
+  EXPECT_GT(read.size(), 100u);
 }
 
 TEST(RunnerCli, BadScenarioFailsWithExitTwoAndWritesNothing) {
@@ -999,21 +1093,21 @@ TEST(RunnerCli, BallastTransferPumpsTheVolumeAndGivesTheStaticHeel) {
   ASSERT_EQ(v.sea.hull.type, HullType::kBox);
   ASSERT_EQ(v.sea.hull.bilge_radius_m, 0.0);
   ASSERT_EQ(v.tanks.size(), 2u);
-  const double B = v.sea.hull.breadth_m, T = v.sea.hull.draught_m, rho = v.sea.outer.density_kgpm3;
+  const double B = v.sea.hull.breadth_m, T = v.sea.hull.draught_m, rho = v.sea.outer.density_kg_m3;
   const double disp = B * T, kb = -0.5 * T, bm = B * B / (12.0 * T);
   double mass = v.body.rigid.mass_kg_m, mz = mass * v.body.rigid.cog_B.y(), fs = 0.0;
   for (int k = 0; k < 2; ++k) {
     const TankConfig& t = v.tanks[static_cast<std::size_t>(k)];
     const double h = t.fill_depth_m + (k == 0 ? -V : V) / t.breadth_m;  // after the transfer
-    const double m = t.liquid_density * t.breadth_m * h;
+    const double m = t.liquid_density_kg_m3 * t.breadth_m * h;
     mass += m;
     mz += m * (t.position_B.y() + 0.5 * h);
-    fs += t.liquid_density * std::pow(t.breadth_m, 3) / 12.0;
+    fs += t.liquid_density_kg_m3 * std::pow(t.breadth_m, 3) / 12.0;
   }
   ASSERT_NEAR(mass, rho * disp, 1e-6 * mass);  // the scenario floats at its draught
   const double gm_eff = kb + bm - mz / mass - fs / (rho * disp);
   const double dy = v.tanks[1].position_B.x() - v.tanks[0].position_B.x();
-  const double heel = -v.tanks[0].liquid_density * V * dy / (rho * disp * gm_eff);
+  const double heel = -v.tanks[0].liquid_density_kg_m3 * V * dy / (rho * disp * gm_eff);
 
   std::ifstream csv(dir + "/out/timeseries.csv");
   std::string line, cell;

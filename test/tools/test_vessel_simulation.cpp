@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sloshing_vessel_sim/config/yaml_param_source.hpp"
 #include "sloshing_vessel_sim/core/simulation/vessel_simulation.hpp"
-#include "sloshing_vessel_sim/tools/yaml_param_source.hpp"
 
 namespace svs {
 namespace {

@@ -1,13 +1,15 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
-/// ParamSource over a YAML document (the offline runner's scenario files), with
-/// `--set dotted.key=value` overrides.
+/// ParamSource over a YAML document: the offline runner's scenario files (with `--set
+/// dotted.key=value` overrides) and the node's private parameters, read as one tree
+/// (ros/ros_param_source.hpp). The one walker of dotted keys.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sloshing_vessel_sim/core/common/param_source.hpp"
@@ -19,6 +21,8 @@ class YamlParamSource : public ParamSource {
   /// @throws std::runtime_error naming the file and line on a YAML syntax error.
   static YamlParamSource fromFile(const std::string& path);
   static YamlParamSource fromString(const std::string& text);
+  /// A document already parsed (or built: the node's parameter tree).
+  static YamlParamSource fromNode(YAML::Node root) { return YamlParamSource(std::move(root)); }
 
   /// Applies "dotted.key=value" (value parsed as a YAML scalar or flow sequence); records
   /// an error if the assignment is malformed.

@@ -1,40 +1,25 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
-/// ParamSource over the ROS parameter server: dotted scenario keys map to private
-/// parameters (`waves.height` -> `~waves/height`), so config/default.yaml serves both the
-/// offline runner and the node.
+/// The node's private parameters as one scenario document: the whole private namespace is read
+/// once from the parameter server and converted to a YAML tree (`~waves/height` becomes
+/// `waves.height`), so config/default.yaml serves both the offline runner and the node through
+/// the same YamlParamSource.
 #pragma once
 
 #include <ros/node_handle.h>
+#include <yaml-cpp/yaml.h>
 
-#include <set>
-#include <string>
-#include <vector>
-
-#include "sloshing_vessel_sim/core/common/param_source.hpp"
+#include "sloshing_vessel_sim/config/yaml_param_source.hpp"
 
 namespace svs_ros {
 
-class RosParamSource : public svs::ParamSource {
- public:
-  explicit RosParamSource(const ros::NodeHandle& private_nh) : nh_(private_nh) {}
+/// The tree under `private_nh`'s namespace (empty if it has no parameters).
+/// rosparam reads YAML 1.1, where an exponent needs a dot and a sign: `9.7e7` or `2e4` in a
+/// scenario file arrive as strings; as YAML scalars they read as the numbers they spell.
+/// @throws std::runtime_error naming the parameter if a value has no YAML form (a date, binary).
+YAML::Node privateParameterTree(const ros::NodeHandle& private_nh);
 
-  bool has(const std::string& key) override;
-  double getDouble(const std::string& key, double fallback) override;
-  long long getInt(const std::string& key, long long fallback) override;
-  bool getBool(const std::string& key, bool fallback) override;
-  std::string getString(const std::string& key, const std::string& fallback) override;
-  std::vector<double> getList(const std::string& key) override;
-  int listSize(const std::string& key) override;
-  std::vector<std::vector<double>> getTable(const std::string& key) override;
-  std::vector<std::string> unusedKeys() const override;
-
- private:
-  bool fetch(const std::string& key, XmlRpc::XmlRpcValue* value);
-  static void collectLeaves(XmlRpc::XmlRpcValue& v, const std::string& prefix,
-                            std::vector<std::string>* out);
-  ros::NodeHandle nh_;
-  std::set<std::string> used_;
-};
+/// YamlParamSource over privateParameterTree(private_nh).
+svs::YamlParamSource privateParameters(const ros::NodeHandle& private_nh);
 
 }  // namespace svs_ros

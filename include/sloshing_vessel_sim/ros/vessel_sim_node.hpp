@@ -3,7 +3,7 @@
 /// The roscpp node: reads the scenario from private parameters, runs the vessel through
 /// svs::VesselSimulation in real-time-scaled time, publishes, and accepts sea-state changes,
 /// control wrenches, pump commands, pause/resume and resets. No physics here: conversions,
-/// threading, publishing. The README's "From roslaunch" section is the topic reference.
+/// threading, publishing. docs/ros_interface.md is the topic reference.
 ///
 /// Time: with `~publish_clock` the node publishes /clock (the simulation time), stamps every
 /// message with the simulation time of the state it carries and publishes states every

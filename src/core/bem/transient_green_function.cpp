@@ -57,8 +57,8 @@ Complex expSaturated(Complex L) noexcept {
 
 }  // namespace
 
-TransientGreenFunction::TransientGreenFunction(double gravity_mps2) : g_(gravity_mps2) {
-  if (!(std::isfinite(gravity_mps2) && gravity_mps2 > 0.0)) {
+TransientGreenFunction::TransientGreenFunction(double gravity_m_s2) : g_(gravity_m_s2) {
+  if (!(std::isfinite(gravity_m_s2) && gravity_m_s2 > 0.0)) {
     throw std::invalid_argument("TransientGreenFunction: gravity must be finite and > 0 m/s^2");
   }
   sqrt_g_ = std::sqrt(g_);

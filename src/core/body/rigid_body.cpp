@@ -9,7 +9,7 @@ void RigidBodyConfig::validate(const std::string& p, ConfigErrors& e) const {
   e.requireAboveAtMost(p + ".mass", mass_kg_m, 0.0, 1e8, "kg/m");
   e.requireInRange(p + ".cog[0]", cog_B.x(), -1e3, 1e3, "m");
   e.requireInRange(p + ".cog[1]", cog_B.y(), -1e3, 1e3, "m");
-  e.requireAboveAtMost(p + ".roll_inertia", roll_inertia_kg_m, 0.0, 1e12, "kg m^2/m");
+  e.requireAboveAtMost(p + ".roll_inertia", roll_inertia_kgm2_m, 0.0, 1e12, "kg m^2/m");
 }
 
 RigidBody::RigidBody(const RigidBodyConfig& config, double g) : config_(config), g_(g) {
@@ -26,7 +26,7 @@ Eigen::Matrix3d RigidBody::massMatrix(double alpha) const {
   Eigen::Matrix3d M;
   M << m, 0.0, -m * gz,  //
       0.0, m, m * gy,    //
-      -m * gz, m * gy, config_.roll_inertia_kg_m + m * (gy * gy + gz * gz);
+      -m * gz, m * gy, config_.roll_inertia_kgm2_m + m * (gy * gy + gz * gz);
   return M;
 }
 

@@ -26,8 +26,8 @@ std::vector<double> backwardDifference(int order) {
 ExactOuterFlow::ExactOuterFlow(const OuterFlowModel& model, const ExactOuterFlowOptions& options)
     : config_(model.config()),
       options_(options),
-      green_(std::isfinite(config_.gravity_mps2) && config_.gravity_mps2 > 0
-                 ? config_.gravity_mps2
+      green_(std::isfinite(config_.gravity_m_s2) && config_.gravity_m_s2 > 0
+                 ? config_.gravity_m_s2
                  : TransientGreenFunction::kStandardGravity),
       mean_lid_(model.lidPanels()),
       mean_interior_(model.interiorPoints()),
@@ -408,7 +408,7 @@ ExactOuterForce ExactOuterFlow::advance(const ExactSurface& surface,
   }
 
   // Pressure at the collocation points of S(t+Δt) and the loads.
-  const double rho = config_.density_kgpm3;
+  const double rho = config_.density_kg_m3;
   Eigen::VectorXd p(u_), pq(u_);
   for (int i = 0; i < u_; ++i) {
     const Eigen::Vector2d ci = el.point_E.col(i);

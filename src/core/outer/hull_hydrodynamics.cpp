@@ -211,17 +211,17 @@ HullHydrodynamics::HullHydrodynamics(const HullHydrodynamicsConfig& config,
       stepper_(model_),
       slow_(config_.slow_position_period_s
                 ? *config_.slow_position_period_s
-                : 40.0 * upright_.froudeTime(config_.outer.gravity_mps2)) {
+                : 40.0 * upright_.froudeTime(config_.outer.gravity_m_s2)) {
   const OuterFlowConfig& mc = model_->config();
   if (mc.time_step_s != config_.outer.time_step_s ||
       mc.memory_length_s != config_.outer.memory_length_s ||
-      mc.density_kgpm3 != config_.outer.density_kgpm3)
+      mc.density_kg_m3 != config_.outer.density_kg_m3)
     throw std::invalid_argument(
         "HullHydrodynamics: the shared outer-flow model was built for another configuration "
         "(time step " + formatValue(mc.time_step_s) + " s, memory " +
         formatValue(mc.memory_length_s) + " s)");
-  pressure_options_.density_kg_m3 = config_.outer.density_kgpm3;
-  pressure_options_.gravity_m_s2 = config_.outer.gravity_mps2;
+  pressure_options_.density_kg_m3 = config_.outer.density_kg_m3;
+  pressure_options_.gravity_m_s2 = config_.outer.gravity_m_s2;
   pressure_options_.gauss_points = config_.froude_krylov_gauss_points;
   const OuterHullElements& p = model_->elements();
   centre_y_ = p.point_E.row(0).transpose();
@@ -413,7 +413,7 @@ void HullHydrodynamics::endStep(double t1, const PlanarMotion& m) {
       phi_t += c[k] * shadow_phi_[k];
     phi_t /= model_->config().time_step_s;
     const Eigen::Vector3d f_shadow =
-        -config_.outer.density_kgpm3 * (mean.weighted_modes.transpose() * phi_t);
+        -config_.outer.density_kg_m3 * (mean.weighted_modes.transpose() * phi_t);
     exact_correction_ = f_exact - f_shadow;
   }
   slow_.advance(t1, m.q[0], m.v[0]);
@@ -460,7 +460,7 @@ Eigen::Vector3d HullHydrodynamics::computeSecondOrderLoad(double t1, const Plana
                                                           double xi) {
   const OuterPanels& P = model_->panels();
   const int n = P.size();
-  const double rho = config_.outer.density_kgpm3, g = config_.outer.gravity_mps2;
+  const double rho = config_.outer.density_kg_m3, g = config_.outer.gravity_m_s2;
   const Eigen::VectorXd& x = stepper_.phiT();  // φ_S,t
   // Incident velocity on S_0 at ξ and φ_I,t at the two waterline points.
   Eigen::VectorXd uy = Eigen::VectorXd::Zero(n), uz = Eigen::VectorXd::Zero(n);
@@ -503,7 +503,7 @@ Eigen::Vector3d HullHydrodynamics::carriedLoad(const Eigen::VectorXd& x, const E
   // S_0's top point (at X_z = z + θ y) overshoots z = 0. Linear in (x, xn).
   const OuterPanels& P = model_->panels();
   const int n = P.size();
-  const double rho = config_.outer.density_kgpm3, th = q[2];
+  const double rho = config_.outer.density_kg_m3, th = q[2];
   Eigen::Vector3d f = Eigen::Vector3d::Zero();
   Eigen::Vector2d f_lin = Eigen::Vector2d::Zero();
   for (int i = 0; i < n; ++i) {

@@ -152,14 +152,14 @@ Eigen::Vector3cd waveExcitation(const HullHydrodynamicsConfig& config,
   const double period = 2 * kPi / omega;
   // The loads are linear in the amplitude; a steepness H/λ = 0.01 keeps the sea-state check
   // (H/λ ≤ 1/7) satisfied at any period, and the result is divided by the amplitude.
-  const double amplitude = 0.005 * 2 * kPi * config.outer.gravity_mps2 / (omega * omega);
+  const double amplitude = 0.005 * 2 * kPi * config.outer.gravity_m_s2 / (omega * omega);
   SeaStateConfig sea;
   sea.type = SeaStateType::kRegular;
   sea.height_m = 2.0 * amplitude;
   sea.period_s = period;
   sea.direction = direction;
   sea.ramp_time_s = 2 * period;
-  sea.gravity_m_s2 = config.outer.gravity_mps2;
+  sea.gravity_m_s2 = config.outer.gravity_m_s2;
   const IncidentWaveField waves(sea, 0.0);
   // The linear excitation: the fixed body's wetted surface is S_0, where the exact memory mode
   // adds only the quadratic pressure (second order in the wave amplitude).

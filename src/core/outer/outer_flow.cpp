@@ -128,8 +128,8 @@ RankinePanelIntegrals integrateRankinePanel(const Eigen::Vector2d& p, const Eige
 OuterFlowModel::OuterFlowModel(const OuterFlowConfig& config,
                                const std::vector<Eigen::Vector2d>& contour_E)
     : config_(config),
-      green_(std::isfinite(config.gravity_mps2) && config.gravity_mps2 > 0
-                 ? config.gravity_mps2
+      green_(std::isfinite(config.gravity_m_s2) && config.gravity_m_s2 > 0
+                 ? config.gravity_m_s2
                  : TransientGreenFunction::kStandardGravity) {
   ConfigErrors e;
   config_.validate("outer", e);
@@ -390,10 +390,10 @@ std::complex<double> kochinAmplitude(const OuterPanels& p, const Eigen::VectorXc
   return h;
 }
 
-Eigen::Matrix3d rankineAddedMass(const OuterPanels& panels, double density_kgpm3) {
+Eigen::Matrix3d rankineAddedMass(const OuterPanels& panels, double density_kg_m3) {
   Eigen::MatrixXd lhs, source;
   rankineMatrices(panels, &lhs, &source);
-  return addedMassOf(panels, lhs, source, density_kgpm3);
+  return addedMassOf(panels, lhs, source, density_kg_m3);
 }
 
 OuterHullElements hullElements(const OuterPanels& panels, const BsplineHullBasis* basis) {
@@ -488,7 +488,7 @@ OuterStepSystem OuterFlowModel::stepSystem(const Eigen::MatrixXd& r_lhs,
   s.weighted_modes = elements.weighted_modes;
   Eigen::MatrixXd wm = Eigen::MatrixXd::Zero(nz, 3);
   wm.topRows(n) = s.weighted_modes;
-  s.pressure_to_force = config_.density_kgpm3 * wm.transpose() * s.lu.inverse();
+  s.pressure_to_force = config_.density_kg_m3 * wm.transpose() * s.lu.inverse();
   s.added_mass = -s.pressure_to_force * s.source * s.modes;
   s.accel_response = -(s.lu.solve(s.source * s.modes)).topRows(n);
   return s;
@@ -543,8 +543,8 @@ void OuterFlowModel::assemble() {
   mean_system_ = stepSystem(r_lhs, r_src, elements_);
   // A∞ from the Rankine part (the Δt → 0 limit of A_step): of the extended system with the lid.
   const Eigen::MatrixXd response = r_lhs.partialPivLu().solve(r_src * elements_.modes);
-  added_mass_inf_ = -config_.density_kgpm3 * elements_.weighted_modes.transpose() *
-                    response.topRows(n);
+  added_mass_inf_ =
+      -config_.density_kg_m3 * elements_.weighted_modes.transpose() * response.topRows(n);
 }
 
 void OuterFlowModel::applyMemoryWindow() {
@@ -915,7 +915,7 @@ Eigen::Vector3d OuterFlowStepper::stageForce(double theta, const Eigen::Vector3d
   stage_x_ = y.lu.solve(stage_rhs_);
   // f = −ρ Nᵀ W φ_S,t (pressure −ρ φ_S,t integrated against the generalised normals; the
   // lid unknowns x' carry no pressure).
-  return -model_->config_.density_kgpm3 *
+  return -model_->config_.density_kg_m3 *
          (y.weighted_modes.transpose() * stage_x_.head(model_->unknownCount()));
 }
 

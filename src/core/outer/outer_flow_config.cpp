@@ -11,7 +11,7 @@ namespace {
 // The two values a scenario sets from its own keys (simulation.time_step, gravity).
 void validateStepAndGravity(const OuterFlowConfig& c, const std::string& p, ConfigErrors& e) {
   e.requireAboveAtMost(p + ".time_step", c.time_step_s, 0.0, 10.0, "s");
-  e.requireInRange(p + ".gravity", c.gravity_mps2, 0.1, 100.0, "m/s^2");
+  e.requireInRange(p + ".gravity", c.gravity_m_s2, 0.1, 100.0, "m/s^2");
 }
 
 }  // namespace
@@ -32,7 +32,7 @@ void OuterFlowConfig::validateSettings(const std::string& p, ConfigErrors& e) co
   e.requireIntInRange(p + ".time_gauss_points", time_gauss_points, 1, 8);
   e.requireIntInRange(p + ".lid_time_gauss_points", lid_time_gauss_points, 1, 8);
   e.requireInRange(p + ".fine_kernel_time", fine_kernel_time_s, 0.0, 1e5, "s");
-  e.requireInRange(p + ".density", density_kgpm3, 1.0, 20000.0, "kg/m^3");
+  e.requireInRange(p + ".density", density_kg_m3, 1.0, 20000.0, "kg/m^3");
   e.requireAboveAtMost(p + ".lid_fraction", lid_fraction, 0.0, 1.0, "");
   if (step_valid && std::isfinite(memory_length_s) && memory_length_s / time_step_s > 2e5)
     e.add(p + ".memory_length",

@@ -66,7 +66,7 @@ TankConfig loadTank(ParamSource& p, const std::string& k, int index, ConfigError
   t.breadth_m = p.getDouble(k + ".breadth", t.breadth_m);
   t.height_m = p.getDouble(k + ".height", t.height_m);
   t.fill_depth_m = p.getDouble(k + ".fill_depth", t.fill_depth_m);
-  t.liquid_density = p.getDouble(k + ".liquid_density", t.liquid_density);
+  t.liquid_density_kg_m3 = p.getDouble(k + ".liquid_density", t.liquid_density_kg_m3);
   t.lower_chamfer.width_m = p.getDouble(k + ".chamfers.lower.width", 0.0);
   t.lower_chamfer.height_m = p.getDouble(k + ".chamfers.lower.height", 0.0);
   t.upper_chamfer.width_m = p.getDouble(k + ".chamfers.upper.width", 0.0);
@@ -125,19 +125,6 @@ HullConfig loadHull(ParamSource& p, ConfigErrors& errors) {
     }
   }
   return h;
-}
-
-// ∫_{−∞}^{x} R(τ) dτ for the half-cosine step R of length r (PumpSchedule).
-double rampIntegral(double x, double r) {
-  if (x <= 0.0) return 0.0;
-  if (x >= r) return x - 0.5 * r;
-  return 0.5 * x - r / (2.0 * kPi) * std::sin(kPi * x / r);
-}
-
-double rampStep(double x, double r) {
-  if (x <= 0.0) return 0.0;
-  if (x >= r) return 1.0;
-  return 0.5 * (1.0 - std::cos(kPi * x / r));
 }
 
 std::string tankNames(const std::vector<TankConfig>& tanks) {
@@ -213,30 +200,9 @@ void loadPumps(ParamSource& p, double g, VesselScenario* s, ConfigErrors& errors
   }
 }
 
-}  // namespace
-
-double PumpSchedule::at(double t) const {
-  return flow_m2_s * (rampStep(t - start_s, ramp_s) - rampStep(t - stop_s, ramp_s));
-}
-
-double PumpSchedule::meanOver(double t0, double t1) const {
-  if (!(t1 > t0)) return at(t0);
-  const double r = ramp_s;
-  const double v = rampIntegral(t1 - start_s, r) - rampIntegral(t0 - start_s, r) -
-                   rampIntegral(t1 - stop_s, r) + rampIntegral(t0 - stop_s, r);
-  return flow_m2_s * v / (t1 - t0);
-}
-
-Eigen::Vector3d MooringConfig::load(const Eigen::Vector3d& q, const Eigen::Vector3d& v) const {
-  return Eigen::Vector3d(-sway_stiffness * q[0] - sway_damping * v[0],
-                         -heave_stiffness * q[1] - heave_damping * v[1],
-                         -roll_stiffness * q[2] - roll_damping * v[2]);
-}
-
-VesselScenario loadVesselScenario(ParamSource& p, double g, double time_step_s,
-                                  ConfigErrors& errors) {
-  VesselScenario s;
-  BodyScenario& b = s.body;
+// `body.*` but the hull (read with the outer flow).
+BodyScenario loadBody(ParamSource& p, ConfigErrors& errors) {
+  BodyScenario b;
   const std::string motion = p.getString("body.motion", "prescribed");
   if (motion == "free")
     b.motion = BodyMotionMode::kFree;
@@ -260,14 +226,19 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, double time_step_s,
                           i == 2 ? "rad" : "m");
   b.rigid.mass_kg_m = p.getDouble("body.mass", b.rigid.mass_kg_m);
   b.rigid.cog_B = loadPoint(p, "body.cog", b.rigid.cog_B, errors);
-  b.rigid.roll_inertia_kg_m = p.getDouble("body.roll_inertia", b.rigid.roll_inertia_kg_m);
+  b.rigid.roll_inertia_kgm2_m = p.getDouble("body.roll_inertia", b.rigid.roll_inertia_kgm2_m);
   b.rigid.validate("body", errors);
   b.roll_linear_damping = p.getDouble("body.damping.roll_linear", 0.0);
   b.roll_quadratic_damping = p.getDouble("body.damping.roll_quadratic", 0.0);
   errors.requireInRange("body.damping.roll_linear", b.roll_linear_damping, 0.0, 1e12, "N m s/m");
   errors.requireInRange("body.damping.roll_quadratic", b.roll_quadratic_damping, 0.0, 1e12,
                         "N m s^2/m");
+  return b;
+}
 
+// `mooring.*` and `control.constant_wrench`.
+void loadMooringAndWrench(ParamSource& p, VesselScenario* vs, ConfigErrors& errors) {
+  VesselScenario& s = *vs;
   MooringConfig& m = s.mooring;
   const std::pair<const char*, double*> springs[] = {
       {"sway_stiffness", &m.sway_stiffness},   {"sway_damping", &m.sway_damping},
@@ -286,17 +257,27 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, double time_step_s,
                                                                      : i == 1 ? "fz"
                                                                               : "mx"),
                           s.constant_wrench[i], -1e12, 1e12, i == 2 ? "N m/m" : "N/m");
+}
 
+// `coupling.*`.
+CouplingConfig loadCoupling(ParamSource& p, ConfigErrors& errors) {
+  CouplingConfig c;
   const std::string method = p.getString("coupling.method", "mode_decomposition");
-  if (!parseCouplingMethod(method, &s.coupling.method))
+  if (!parseCouplingMethod(method, &c.method))
     errors.add("coupling.method",
                "value '" + method + "' is not one of mode_decomposition | isitimfb");
-  s.coupling.tolerance = p.getDouble("coupling.tolerance", s.coupling.tolerance);
-  s.coupling.max_iterations =
-      static_cast<int>(p.getInt("coupling.max_iterations", s.coupling.max_iterations));
-  s.coupling.cross_check = p.getBool("coupling.cross_check", s.coupling.cross_check);
-  s.coupling.validate("coupling", errors);
+  c.tolerance = p.getDouble("coupling.tolerance", c.tolerance);
+  c.max_iterations = static_cast<int>(p.getInt("coupling.max_iterations", c.max_iterations));
+  c.cross_check = p.getBool("coupling.cross_check", c.cross_check);
+  c.validate("coupling", errors);
+  return c;
+}
 
+// `outer_flow.*` and `body.hull`, with the defaults that follow the hull. Returns whether the
+// scenario has a hull.
+bool loadSea(ParamSource& p, double g, double time_step_s, VesselScenario* vs,
+             ConfigErrors& errors) {
+  VesselScenario& s = *vs;
   s.outer_flow_enabled = p.getBool("outer_flow.enabled", false);
   readChoice(p, "outer_flow.memory",
              {{"mean_position", OuterMemoryMode::kMeanPosition},
@@ -329,8 +310,8 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, double time_step_s,
   readChoice(p, "outer_flow.memory_precision",
              {{"double", MemoryPrecision::kDouble}, {"single", MemoryPrecision::kSingle}},
              &of.memory_precision, errors);
-  of.density_kgpm3 = p.getDouble("outer_flow.density", of.density_kgpm3);
-  of.gravity_mps2 = g;
+  of.density_kg_m3 = p.getDouble("outer_flow.density", of.density_kg_m3);
+  of.gravity_m_s2 = g;
   of.time_step_s = time_step_s;  // the outer flow steps with the coupler
   if (p.has("outer_flow.slow_position_period"))
     s.sea.slow_position_period_s = p.getDouble("outer_flow.slow_position_period", 0.0);
@@ -359,6 +340,26 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, double time_step_s,
     } catch (const std::exception&) {
     }
   }
+  return has_hull;
+}
+
+}  // namespace
+
+Eigen::Vector3d MooringConfig::load(const Eigen::Vector3d& q, const Eigen::Vector3d& v) const {
+  return Eigen::Vector3d(-sway_stiffness * q[0] - sway_damping * v[0],
+                         -heave_stiffness * q[1] - heave_damping * v[1],
+                         -roll_stiffness * q[2] - roll_damping * v[2]);
+}
+
+VesselScenario loadVesselScenario(ParamSource& p, double g, double time_step_s,
+                                  ConfigErrors& errors) {
+  VesselScenario s;
+  s.body = loadBody(p, errors);
+  const BodyScenario& b = s.body;
+  loadMooringAndWrench(p, &s, errors);
+  s.coupling = loadCoupling(p, errors);
+  const bool has_hull = loadSea(p, g, time_step_s, &s, errors);
+  const OuterFlowConfig& of = s.sea.outer;
   if (s.outer_flow_enabled) {
     if (!has_hull) errors.add("body.hull", "is required when outer_flow.enabled is true");
     if (b.motion == BodyMotionMode::kPrescribed)
@@ -393,8 +394,8 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, double time_step_s,
       return s;
     }
     double total = b.rigid.mass_kg_m;
-    for (const TankConfig& t : s.tanks) total += t.liquid_density * t.calmLiquidArea();
-    const double displaced = of.density_kgpm3 * up.displaced_area_m2;
+    for (const TankConfig& t : s.tanks) total += t.liquid_density_kg_m3 * t.calmLiquidArea();
+    const double displaced = of.density_kg_m3 * up.displaced_area_m2;
     const auto kg = [](double v) { return formatValue(std::round(v * 10.0) / 10.0); };
     if (std::abs(total - displaced) > 0.005 * displaced)
       errors.add("body.mass",

@@ -117,7 +117,7 @@ void VesselSimulation::checkOuterStability() {
   stability_ = outerMemoryStability(sea_->sharedOuterModel(), duration);
   if (!stability_.grows()) return;
   const char* modes[3] = {"sway", "heave", "roll"};
-  const double sb = sea_->upright().froudeTime(c.gravity_mps2);
+  const double sb = sea_->upright().froudeTime(c.gravity_m_s2);
   char figures[160];
   std::snprintf(figures, sizeof figures,
                 "; here the time step is %.2g sqrt(B_wp/g) and a memory of %.3g sqrt(B_wp/g)",
@@ -127,7 +127,7 @@ void VesselSimulation::checkOuterStability() {
                              " over " + formatValue(stability_.duration_s) + " s";
   ConfigErrors e;
   if (!windowed) {
-    // Measured (issue 14, docs/stability_matrix.md): cut off without a window, memories under
+    // Measured (docs/stability_matrix.md): cut off without a window, memories under
     // 15-25 sqrt(B_wp/g) grow on every hull, with the lid at full scale long ones at coarse steps.
     e.add("outer_flow.memory_length",
           "value " + formatValue(c.memory_length_s) + " s makes the outer flow unstable on its "

@@ -8,9 +8,9 @@
 
 namespace svs {
 
-PrescribedTankSimulation::PrescribedTankSimulation(const TankConfig& config, double gravity,
+PrescribedTankSimulation::PrescribedTankSimulation(const TankConfig& config, double gravity_m_s2,
                                                    const PrescribedMotion& motion)
-    : flow_(config, gravity), motion_(motion) {
+    : flow_(config, gravity_m_s2), motion_(motion) {
   setState(flow_.calmState(), 0.0);
 }
 

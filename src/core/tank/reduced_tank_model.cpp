@@ -29,7 +29,7 @@ double momentOf(const Eigen::Vector2d& r, const Eigen::Vector2d& f) {
 ReducedTankModel::ReducedTankModel(TankFlow* flow, double volume_m2)
     : cfg_(flow->config()),
       g_(flow->gravity()),
-      rho_(flow->config().liquid_density),
+      rho_(flow->config().liquid_density_kg_m3),
       l_(flow->config().breadth_m) {
   // The equivalent rectangle has the tank's free-surface level (the lower chamfers' area added
   // back), the liquid its real mass and centroid.

@@ -28,7 +28,7 @@ void TankConfig::validate(const std::string& p, ConfigErrors& e) const {
   e.requireInRange(p + ".position[1]", position_B.y(), -1e3, 1e3, "m");
   e.requireAboveAtMost(p + ".breadth", breadth_m, 0.0, 200.0, "m");
   e.requireAboveAtMost(p + ".height", height_m, 0.0, 200.0, "m");
-  e.requireInRange(p + ".liquid_density", liquid_density, 1.0, 20000.0, "kg/m^3");
+  e.requireInRange(p + ".liquid_density", liquid_density_kg_m3, 1.0, 20000.0, "kg/m^3");
   if (e.messages().size() > before) return;  // the checks below need a sane box
   for (const auto* c : {&lower_chamfer, &upper_chamfer}) {
     const std::string k = p + (c == &lower_chamfer ? ".chamfers.lower" : ".chamfers.upper");

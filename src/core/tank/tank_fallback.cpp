@@ -45,7 +45,8 @@ void TankFallback::afterStep(TankFlow* flow, const PlanarMotion& m, double dt, d
   const TankConfig& c = flow->config();
   // A pump changed the liquid by more than 0.1 % of the tank: the model of the new depth.
   const double volume = flow->liquidVolume();
-  if (std::abs(volume - model_->liquidMass() / c.liquid_density) > 1e-3 * c.breadth_m * c.height_m)
+  if (std::abs(volume - model_->liquidMass() / c.liquid_density_kg_m3) >
+      1e-3 * c.breadth_m * c.height_m)
     model_ = std::make_shared<const ReducedTankModel>(flow, volume);
   flow->accountReducedModel(dt, model_->limitAmplitude(&x_));
   *state = model_->surface(x_, m, flow->numMarkers());

@@ -23,8 +23,8 @@ double areaUnder(const Eigen::Matrix2Xd& x) {
 }
 }  // namespace
 
-TankFlow::TankFlow(const TankConfig& config, double gravity)
-    : impl_(std::make_unique<TankFlowImpl>(config, gravity)) {}
+TankFlow::TankFlow(const TankConfig& config, double gravity_m_s2)
+    : impl_(std::make_unique<TankFlowImpl>(config, gravity_m_s2)) {}
 TankFlow::TankFlow(TankFlow&&) noexcept = default;
 TankFlow& TankFlow::operator=(TankFlow&&) noexcept = default;
 TankFlow::~TankFlow() = default;
@@ -161,7 +161,7 @@ TankDiagnostics TankFlow::diagnostics(const TankState& s, const TankFrame& frame
   const TankFlowImpl& m = *impl_;
   TankDiagnostics d;
   const QuadratureRule& gl = gaussLegendre(6);
-  const double rho = m.cfg.liquid_density;
+  const double rho = m.cfg.liquid_density_kg_m3;
   ScalarBspline fphi, fq;
   Eigen::VectorXd vphi, vq;
   for (int sg = 0; sg < m.model.numSegments(); ++sg) {

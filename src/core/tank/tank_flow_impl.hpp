@@ -21,10 +21,10 @@ struct TankSegments {
 /// μ giving the target first-mode damping ratio `config.damping_ratio` for a non-rectangular
 /// tank: a free decay of the first mode (5 periods) with the trial μ0, whose measured ζ scales μ
 /// (ζ is linear in μ to first order). Defined in damping_calibration.cpp.
-double calibratePorousCoefficient(const TankConfig& config, double gravity, double mu0);
+double calibratePorousCoefficient(const TankConfig& config, double gravity_m_s2, double mu0);
 
 struct TankFlowImpl {
-  TankFlowImpl(const TankConfig& config, double gravity);
+  TankFlowImpl(const TankConfig& config, double gravity_m_s2);
 
   static std::vector<BoundarySegmentSpec> buildSegments(const TankConfig& c, TankSegments* ids);
   void setLine(int segment, const Eigen::Vector2d& a, const Eigen::Vector2d& b);

@@ -77,9 +77,9 @@ static const TankConfig& validated(const TankConfig& c, double g) {
   return c;
 }
 
-TankFlowImpl::TankFlowImpl(const TankConfig& c, double gravity)
-    : cfg(validated(c, gravity)),
-      g(gravity),
+TankFlowImpl::TankFlowImpl(const TankConfig& c, double gravity_m_s2)
+    : cfg(validated(c, gravity_m_s2)),
+      g(gravity_m_s2),
       model(bemConfigFor(cfg), buildSegments(cfg, &seg)),
       mesh(makeBoundaryMesh(model)),
       data(model) {
@@ -262,7 +262,7 @@ void TankFlowImpl::evaluate(const TankState& st, const TankFrame& frame, TankSta
     for (int s : seg.walls)
       for (int k = 0; k < model.numNodes(s); ++k) {
         const int i = model.qIndex(s, k);
-        q_d[i] = mu / cfg.liquid_density * (p_d[i] - mean);
+        q_d[i] = mu / cfg.liquid_density_kg_m3 * (p_d[i] - mean);
       }
   }
 
@@ -309,7 +309,7 @@ void TankFlowImpl::evaluate(const TankState& st, const TankFrame& frame, TankSta
     if (absorber_nu[i] > 0.0) {
       const double ds = 0.5 * ((k > 0 ? (fs_nodes.col(k) - fs_nodes.col(k - 1)).norm() : 0.0) +
                                (k + 1 < n_fs ? (fs_nodes.col(k + 1) - fs_nodes.col(k)).norm() : 0.0));
-      rate->absorbed_power += cfg.liquid_density * absorber_nu[i] * phin * phin * ds;
+      rate->absorbed_power += cfg.liquid_density_kg_m3 * absorber_nu[i] * phin * phin * ds;
     }
     rate->phi[i] = ve.dot(grad) - 0.5 * grad.squaredNorm() - g * (frame.earthHeight(x) - z_ref) +
                    absorber_phit[i] + w.dot(grad);  // (T7)
@@ -335,7 +335,7 @@ void TankFlowImpl::evaluate(const TankState& st, const TankFrame& frame, TankSta
 
 void TankFlowImpl::checkStageEnergy(const TankFrame& frame) const {
   // A stage can solve and still be unphysical (a diverging step accepted with 10⁴–10⁶ J/m and
-  // 10⁶ N/m on the hull, issue 13): its kinetic energy relative to the tank, ½ρ∮ΦΦ_n − ½m|V_e|²
+  // 10⁶ N/m on the hull): its kinetic energy relative to the tank, ½ρ∮ΦΦ_n − ½m|V_e|²
   // (node trapezoid, O(N), ample for a factor-2 test), must stay below 2 m g H, twice what the
   // liquid gains falling the whole tank height. Beyond it the stage fails like a BEM failure.
   double ke = 0.0;
@@ -348,9 +348,9 @@ void TankFlowImpl::checkStageEnergy(const TankFrame& frame) const {
              phi[model.phiIndex(s, k + 1)] * q[model.qIndex(s, k + 1)]);
     }
   }
-  const double mass = cfg.liquid_density * liquidVolume();
-  const double relative =
-      cfg.liquid_density * ke - 0.5 * mass * frame.velocity(Eigen::Vector2d::Zero()).squaredNorm();
+  const double mass = cfg.liquid_density_kg_m3 * liquidVolume();
+  const double relative = cfg.liquid_density_kg_m3 * ke -
+                          0.5 * mass * frame.velocity(Eigen::Vector2d::Zero()).squaredNorm();
   const double limit = 2.0 * mass * g * cfg.height_m;
   if (!(relative <= limit) && initial_volume > 0.0) {
     std::ostringstream msg;
@@ -395,14 +395,14 @@ void TankFlowImpl::checkStageVolume() const {
 void TankFlow::checkLiquidLoad(const TankFrame& frame, const Eigen::Vector3d& a,
                                const Eigen::Vector3d& f) const {
   // A stage can pass the kinetic-energy and volume checks and still hand the body an
-  // unphysical load: in the violent runs of issue 13 a step whose stages stayed below 2 m g H
+  // unphysical load: in violent runs (docs/robustness.md) a step whose stages stayed below 2 m g H
   // gave the hull 14 rad/s, and a forced tank recovered past its volume check gave 2.4e6 N/m
   // (interFoam's largest, slams included: 6592). The bound g + |a_T| + |α̈| R (R the farthest
   // tank corner from the body origin): the violent forced cases of docs/openfoam_comparison.md
   // peak at 0.62 of it in interFoam and 0.2-0.3 in the BEM's smooth flow (one roof-clip spike at
   // 0.92 in the 4 cm case); the garbage states carried 3 to 30 times it.
   const TankConfig& c = impl_->cfg;
-  const double g = impl_->g, m = c.liquid_density * liquidVolume();
+  const double g = impl_->g, m = c.liquid_density_kg_m3 * liquidVolume();
   const double radius = c.position_B.norm() + std::hypot(0.5 * c.breadth_m, c.height_m);
   const double acc =
       g + frame.acceleration(Eigen::Vector2d::Zero()).norm() + std::abs(a[2]) * radius;
@@ -435,7 +435,7 @@ void TankFlowImpl::freeSurfacePhiT(const TankFrame& frame, Eigen::VectorXd* phit
 
 void TankFlowImpl::wallPressureFromPhiT(const TankFrame& frame, const Eigen::VectorXd& phit_in,
                                         Eigen::VectorXd* p_out) const {
-  const double rho = cfg.liquid_density;
+  const double rho = cfg.liquid_density_kg_m3;
   for (int s : seg.walls)
     for (int k = 0; k < model.numNodes(s); ++k) {
       const int i = model.qIndex(s, k);
@@ -459,7 +459,7 @@ Eigen::Vector3d TankFlowImpl::integrateWallPressure(const TankFrame& frame,
 }
 
 void TankFlowImpl::storePressure(const TankFrame& frame, const Eigen::VectorXd& p_nodes) {
-  const double rho = cfg.liquid_density;
+  const double rho = cfg.liquid_density_kg_m3;
   // The power of the walls on the liquid (docs/tank_flow.md §Energy budget), with the nodes'
   // area weights: the pressure's work −∫ p ∂Φ/∂n dS (n out of the liquid) and, where liquid
   // crosses the wall (porous leakage q_d, pump inflow: ∂Φ/∂n − V_e·n), the energy it carries,
@@ -505,7 +505,8 @@ AffineLoad TankFlowImpl::loads(const TankFrame& frame) {
   for (int m = 0; m < 3; ++m) {
     for (int s : seg.walls)
       for (int k = 0; k < model.numNodes(s); ++k)
-        pm_wall[m][model.qIndex(s, k)] = -cfg.liquid_density * phit_mode[m][model.phiIndex(s, k)];
+        pm_wall[m][model.qIndex(s, k)] =
+            -cfg.liquid_density_kg_m3 * phit_mode[m][model.phiIndex(s, k)];
     out.df_da.col(m) = integrateWallPressure(frame, pm_wall[m]);
   }
   commitAcceleration(frame, frame.bodyAccelerations());

@@ -69,9 +69,9 @@ class TransientGreenFunction {
   /// the optimally truncated series is accurate to ~3e-16 relative (docs §5.3).
   static constexpr double kAsymptoticSwitch = 6.0;
 
-  /// @param gravity_mps2 gravitational acceleration g [m/s^2]
+  /// @param gravity_m_s2 gravitational acceleration g [m/s^2]
   /// @throws std::invalid_argument if g is not finite and > 0
-  explicit TransientGreenFunction(double gravity_mps2 = kStandardGravity);
+  explicit TransientGreenFunction(double gravity_m_s2 = kStandardGravity);
 
   /// Gravity g [m/s^2].
   double gravity() const noexcept { return g_; }

@@ -23,7 +23,7 @@ namespace svs {
 struct RigidBodyConfig {
   double mass_kg_m = 1000.0;                        ///< dry mass per unit length m [kg/m], (0, 1e8]
   Eigen::Vector2d cog_B = Eigen::Vector2d::Zero();  ///< CoG in the body frame [m]
-  double roll_inertia_kg_m = 100.0;                 ///< I_G about the CoG [kg·m²/m], (0, 1e12]
+  double roll_inertia_kgm2_m = 100.0;               ///< I_G about the CoG [kg·m²/m], (0, 1e12]
   void validate(const std::string& prefix, ConfigErrors& errors) const;
 };
 

@@ -70,7 +70,7 @@ void bsplineRankineRows(const OuterPanels& panels, const BsplineHullBasis& basis
 
 /// Infinite-frequency added mass A∞ = −ρ Mᵀ (πB − D0)⁻¹ S0 B⁻¹ N of the quadratic B-spline
 /// discretisation (compare rankineAddedMass() of the constant panels on the same panel set).
-Eigen::Matrix3d bsplineRankineAddedMass(const OuterPanels& panels, double density_kgpm3,
+Eigen::Matrix3d bsplineRankineAddedMass(const OuterPanels& panels, double density_kg_m3,
                                         int* unknowns = nullptr);
 
 }  // namespace svs

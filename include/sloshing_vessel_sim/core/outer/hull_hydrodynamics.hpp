@@ -42,7 +42,7 @@
 #include <optional>
 #include <string>
 
-#include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
+#include "sloshing_vessel_sim/core/coupling/accelerated_load.hpp"
 #include "sloshing_vessel_sim/core/hull/hull_section.hpp"
 #include "sloshing_vessel_sim/core/hull/hydrostatics.hpp"
 #include "sloshing_vessel_sim/core/outer/exact_outer_flow.hpp"
@@ -96,7 +96,7 @@ class HullHydrodynamics : public AcceleratedLoad {
   /// The mean-position stepper (φ_S,t and its normal data on S_0 at the last completed step).
   const OuterFlowStepper& stepper() const { return stepper_; }
   /// Mass of the displaced water at rest, ρ ∇ [kg/m].
-  double displacedMass() const { return config_.outer.density_kgpm3 * upright_.displaced_area_m2; }
+  double displacedMass() const { return config_.outer.density_kg_m3 * upright_.displaced_area_m2; }
 
   /// Hydrostatic and Froude–Krylov loads at (t, q) on the body-exact wetted surface (cached:
   /// repeated calls at the same t and q cost nothing). Valid for any pose: dry, fully

@@ -114,7 +114,7 @@ double memoryWindowWeight(MemoryWindow window, int k, int memory_steps);
 
 /// The uniform tail c_n = Σ_{m=1}^{n−K} w(n+1−m) Q_m (w = uniformTailWeight, n fluxes
 /// pushed) in O(J) per step and O(K + J) memory, where the direct sum costs O(n) and keeps every
-/// flux: a long run would slow down quadratically (issue 13's soak: 20× real time at the start,
+/// flux: a long run would slow down quadratically (a soak run: 20× real time at the start,
 /// 1.5× after 23 000 s). For lags k > K, w(k) = ∫₀^∞ e^{−sk} (2 sinh(s/2)/s)² ds (1/t as a
 /// Laplace integral, against the hat) is summed by the trapezoid rule in ln s: J exponentials
 /// e^{−s_j k}, each a one-term recursion (docs/outer_flow.md §Uniform tail). Relative error
@@ -145,7 +145,7 @@ class UniformTailSum {
 /// problem φ = 0 on z = 0, constant panels, collocation at the midpoints), about the point
 /// the panels' modes were built for [kg/m, kg, kg m²/m]. OuterFlowModel's plain A∞ is this
 /// for its mean panels; used for panels of the body-exact instantaneous surface.
-Eigen::Matrix3d rankineAddedMass(const OuterPanels& panels, double density_kgpm3);
+Eigen::Matrix3d rankineAddedMass(const OuterPanels& panels, double density_kg_m3);
 
 /// Far-field (Kochin) amplitude of a time-harmonic φ_t on constant panels (docs/outer_flow.md
 /// §5): with x̂, b̂ the complex amplitudes of φ_t and ∂φ_t/∂n at the panels (n out of the fluid)

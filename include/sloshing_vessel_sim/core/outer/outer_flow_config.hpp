@@ -105,38 +105,28 @@ struct OuterFlowConfig {
   /// Rankine part, the memory kernels weighted by the basis at the Gauss points (docs §9b).
   /// Converges at ≈ h^2.6 with panel_clustering 1 (≈ h^1.5 at 0.5, the corner singularity).
   HullElements hull_elements = HullElements::kConstant;
-  double density_kgpm3 = 1025.0;                                   ///< ρ [kg/m³], [1, 20000]
-  double gravity_mps2 = kStandardGravity;  ///< g [m/s²], [0.1, 100]
+  double density_kg_m3 = 1025.0;           ///< ρ [kg/m³], [1, 20000]
+  double gravity_m_s2 = kStandardGravity;  ///< g [m/s²], [0.1, 100]
 
   /// Appends one message per bad field, keyed `prefix`.<scenario key> (the field's name
   /// without its unit: `prefix.memory_length`, `prefix.density`, `prefix.time_step`, ...).
   void validate(const std::string& prefix, ConfigErrors& errors) const;
-  /// The same but for time_step_s and gravity_mps2, which a scenario sets from (and validates
+  /// The same but for time_step_s and gravity_m_s2, which a scenario sets from (and validates
   /// as) `simulation.time_step` and `gravity`; memory_length ≥ Δt is checked for a valid Δt.
   void validateSettings(const std::string& prefix, ConfigErrors& errors) const;
 };
 
-/// Outer-flow settings for a coupled vessel: OuterFlowConfig with two defaults changed from
-/// the bare solver's, both measured in docs/outer_flow.md: the irregular frequencies removed
-/// by the extended lid (§5.4: otherwise they ring undamped, inside the wave band at ship
-/// scale), and the product (Gauss-against-the-hat) lag rule over the whole memory
-/// (fine_kernel_time_s = 1e5): with the sampled weights beyond 1 s (the previous default, cheaper
-/// to set up) the extended system grew at coarse time steps on small panels (§10: the 0.3 m box
-/// at Δt 0.05 s, 50 panels, ×1.5e3; 100 panels at 0.03 / 0.04 s, ×1.6e6 / ×2e12), with the
-/// product rule it decays up to 0.08 s. a and b do not depend on the choice (§5.5: 2e-5); the
-/// set-up costs 2.5–4× more (default scenario 0.5 → 1.8 s, LNG section 1.1 → 4.1 s). And the
-/// memory ends in the Bohman window (§4.1): cut off, memories under 15–25 √(B_wp/g) grew on
-/// every hull and long ones with the lid at full scale (docs/stability_matrix.md). Its longer
-/// default (70 √(B_wp/g)) is summed in single precision: half the memory traffic, on the default
-/// scenario 21 → 32× real time, forces within 1.2e-6 of the peak of the double sum (§7).
-/// The memory's quadrature is finer than the bare solver's: 5 Gauss points per panel in space
-/// and 6 per half hat in time for the lid's columns (the bare 4 and 3). With the bare ones long
-/// memories (70–200 √(B_wp/g)) grew at coarse steps: the lid's columns on the 46 m section at
-/// 0.2–0.3 √(B_wp/g) (×15 to ×6e4), the space rule on the 0.3 m box at 0.3 (×3 to ×110);
-/// with these every case measured within the schema decays (docs/stability_matrix.md). Only the
-/// set-up costs more (`vessel_sim check` of the default scenario 4.6 → 6.7 s).
-/// The hull elements stay constant panels here; the scenario loader picks them
-/// (defaultHullElements(): B-splines unless the second-order loads are on).
+/// Outer-flow settings for a coupled vessel: OuterFlowConfig with the defaults the project's
+/// measurements chose (the figures and the history are in the documents cited):
+/// - the irregular frequencies removed by the extended lid (they ring undamped otherwise,
+///   inside the wave band at ship scale; docs/outer_flow.md §5.4);
+/// - the lag integral against the hat by Gauss over the whole memory (fine_kernel_time_s 1e5):
+///   with sampled weights the lid's system grew at coarse steps on small panels (§10);
+/// - the memory ended by the Bohman window (passive at any length, §4.1) and summed in single
+///   precision (half the memory traffic, forces within ~1e-6 of the peak, §7);
+/// - 5 Gauss points per panel in space and 6 per half hat for the lid's columns, with which
+///   every memory and step the schema allows decays (docs/stability_matrix.md).
+/// The hull elements are left to the scenario loader (defaultHullElements()).
 inline OuterFlowConfig vesselOuterFlowDefaults() {
   OuterFlowConfig c;
   c.irregular_frequency_removal = IrregularFrequencyRemoval::kExtendedLid;
@@ -164,7 +154,7 @@ struct HullHydrodynamicsConfig {
   OuterMemoryMode memory_mode = OuterMemoryMode::kMeanPosition;
   /// `outer_flow.instantaneous_surface`.
   InstantaneousSurface instantaneous_surface = InstantaneousSurface::kMean;
-  /// Outer flow numerics and sea-water properties; density_kgpm3 and gravity_mps2 are also
+  /// Outer flow numerics and sea-water properties; density_kg_m3 and gravity_m_s2 are also
   /// used for the hydrostatic and Froude–Krylov pressures.
   OuterFlowConfig outer = vesselOuterFlowDefaults();
   /// Gauss points per Froude–Krylov sub-panel [-], [1, 16]; 4 integrate e^{kz}cos(ky) over a
@@ -195,10 +185,8 @@ struct HullHydrodynamicsConfig {
 constexpr int kDefaultHullPanels = 40;
 
 /// The default `outer_flow.max_panel_turn` of a scenario [rad]: at most 0.175 rad (10°) of a
-/// curved outline per panel. The 46 m LNG section's 2.5 m bilges then get 8 panels each instead
-/// of 4 (70 in all instead of 62), no panel joint turns past the B-splines' 20° corner rule, and
-/// roll damping is within 0.7 % with B-splines (+5.9 % before, the bilge nodes taken for
-/// corners), within 1.7 % with constant panels (+3.9 % before; docs/outer_flow.md §10).
+/// curved outline per panel, so that no panel joint turns past the B-splines' 20° corner rule
+/// and a bilge stays inside one smooth segment (docs/outer_flow.md §10).
 constexpr double kDefaultMaxPanelTurnRad = 0.175;
 
 /// The default `outer_flow.hull_elements` of a scenario (docs/outer_flow.md §10): quadratic
@@ -218,11 +206,8 @@ inline double defaultPanelClustering(HullElements elements) {
 
 /// The longest time step a scenario with the outer flow may take, in units of √(B_wp/g): 0.3.
 /// Up to it every windowed memory of 10–200 √(B_wp/g) measured decayed, with and without the
-/// lid, on the three hull sizes (with the vessel quadrature, vesselOuterFlowDefaults). With the
-/// lid, the 46 m section grew at 0.4 from 70 √(B_wp/g) on (×7e5 to ×3e16) and at 0.45 whatever
-/// the memory; the boxes decayed to 0.5 and grew from 0.6 (docs/stability_matrix.md): the lid's
-/// own step, which more quadrature does not remove. `simulation.time_step` is refused beyond
-/// it; the start-up refusal and `vessel_sim check` name it.
+/// lid, on three hull sizes; beyond it the lid's own step grows on the 46 m section
+/// (docs/stability_matrix.md). `simulation.time_step` is refused beyond it.
 constexpr double kMaxOuterTimeStepScale = 0.3;
 
 /// The longest `outer_flow.memory_length` of a scenario, in units of √(B_wp/g): 200, the longest
@@ -232,10 +217,8 @@ constexpr double kMaxOuterTimeStepScale = 0.3;
 constexpr double kMaxMemoryLengthScale = 200.0;
 
 /// The default `outer_flow.memory_length` of a hull, in units of √(B_wp/g) (B_wp its upright
-/// waterplane breadth): 70. With the Bohman window (the vessel default) the memory is passive at
-/// any length and its bias falls as T_mem⁻²: at 70 every a, b and |F| of the 3 m barge and the
-/// 46 m LNG section is within 0.81 % of the peak of its curve of an untruncated run (25: 5.2 %,
-/// 60: 1.1 %; docs/outer_flow.md §4.1).
+/// waterplane breadth): 70, where the window's bias on every a, b and |F| is within 0.81 % of the
+/// peak of an untruncated run (it falls as T_mem⁻²; docs/outer_flow.md §4.1).
 constexpr double kDefaultMemoryLengthScale = 70.0;
 
 }  // namespace svs

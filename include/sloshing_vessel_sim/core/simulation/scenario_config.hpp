@@ -2,7 +2,7 @@
 /// @file
 /// The scenario: everything a run needs, read through a ParamSource so that the offline
 /// runner (YAML) and the ROS node (parameter server) share one schema and one validation.
-/// Keys are documented in config/default.yaml and the README's configuration reference.
+/// Keys are documented in docs/configuration.md.
 #pragma once
 
 #include <string>

@@ -1,6 +1,6 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
-/// The whole simulation of one scenario behind one stable API (issue 5), for the ROS node and
+/// The whole simulation of one scenario behind one stable API, for the ROS node and
 /// the offline runner: it owns the incident sea, the body with its tanks (CoupledSimulation)
 /// or the prescribed motion (one PrescribedTankSimulation per tank), and the outer flow
 /// (HullHydrodynamics), and steps them by the scenario's time step.
@@ -113,7 +113,8 @@ class VesselSimulation {
   TankDiagnostics tankDiagnosticsAfterLoads(int k);
 
   const CoupledSimulation* coupled() const { return coupled_.get(); }
-  const HullHydrodynamics* hull() const { return sea_.get(); }
+  /// The sea's loads on the hull (the outer flow); null without `outer_flow.enabled`.
+  const HullHydrodynamics* hydrodynamics() const { return sea_.get(); }
   /// The growth test of the outer flow run at construction (outer_flow.stability_check; its
   /// ratio is 0 and duration 0 when it was not run).
   const OuterMemoryStability& outerStability() const { return stability_; }

@@ -1,6 +1,6 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
-/// The reduced model a tank continues on when its fully nonlinear BEM cannot (issue 13, "no
+/// The reduced model a tank continues on when its fully nonlinear BEM cannot ("no
 /// dead ends"; docs/tank_flow.md §Reduced model): linear modal sloshing of the same liquid in
 /// its equivalent rectangle, written as the equivalent mechanical model (Graham & Rodriguez
 /// 1952; Abramson 1966; Ibrahim 2005 §5): the liquid's frozen-surface inertia moves with the

@@ -68,7 +68,7 @@ struct TankConfig {
   double breadth_m = 1.73;         ///< inner breadth l [m], (0, 200]
   double height_m = 1.0;           ///< inner height (bottom to roof) [m], (0, 200]
   double fill_depth_m = 0.6;       ///< calm liquid depth h [m], inside the vertical side walls
-  double liquid_density = 1000.0;  ///< ρ_l [kg/m³], [1, 20000]
+  double liquid_density_kg_m3 = 1000.0;  ///< ρ_l [kg/m³], [1, 20000]
   ChamferConfig lower_chamfer, upper_chamfer;
   DissipationMode dissipation = DissipationMode::kNone;
   double mu_s_m = 0.0;             ///< porous-wall μ [s/m] (kMu), [0, 1]

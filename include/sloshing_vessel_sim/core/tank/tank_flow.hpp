@@ -50,8 +50,8 @@ struct TankStateRate {
 
 /// Monitored every step (docs/method.md §3).
 struct TankDiagnostics {
-  double volume_m2 = 0;             ///< liquid area [m²/m... per unit length: m²]
-  double volume_error = 0;          ///< (volume − initial) / initial [-]
+  double volume_m2 = 0;             ///< liquid area of the section [m²], i.e. volume per metre
+  double volume_error = 0;          ///< volume / (reference + pumped) − 1 [-]
   double kinetic_energy_J_m = 0;    ///< ½ρ∮Φ ∂Φ/∂n dS [J/m]
   double potential_energy_J_m = 0;  ///< ρ g ∫ Z dA [J/m]
   /// Liquid momentum ρ∮Φ n dS, tank components [kg/s per m]. The liquid force on the tank is

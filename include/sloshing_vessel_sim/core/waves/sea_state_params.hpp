@@ -1,7 +1,7 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 /// @file
 /// Reads a SeaStateConfig from a ParamSource (scenario YAML or ROS parameters).
-/// Keys (all under `prefix`, default "waves"; docs in config/default.yaml and README):
+/// Keys (all under `prefix`, default "waves"; docs/configuration.md):
 ///   type, direction, ramp_time, height, period, phase, spectrum, hs, tp, gamma, sigma_a,
 ///   sigma_b, table, components, seed, omega_min_factor, omega_max_factor, jitter.
 #pragma once
