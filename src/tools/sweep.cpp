@@ -25,8 +25,6 @@
 namespace svs {
 namespace {
 
-constexpr double kTwoPi = 2.0 * kPi;
-
 ScenarioConfig loadCase(const SweepRequest& r, const std::string& value) {
   auto params = YamlParamSource::fromFile(r.scenario_path);
   for (const auto& o : r.overrides) params.applyOverride(o);

@@ -76,7 +76,7 @@ TEST(SeaState, FirstPhasesArePinned) {
   const WaveComponents c = synthesiseComponents(irregular(1));
   for (int i = 0; i < 5; ++i)
     EXPECT_EQ(c.phase_rad[static_cast<std::size_t>(i)],
-              static_cast<double>(r.raw() >> 11) * 0x1.0p-53 * PortableRandom::kTwoPi);
+              static_cast<double>(r.raw() >> 11) * 0x1.0p-53 * kTwoPi);
 }
 
 TEST(SeaState, ThreeHourRecordVarianceMatchesSpectrum) {

@@ -8,8 +8,6 @@
 namespace svs {
 namespace {
 
-constexpr double kTwoPi = 2.0 * kPi;
-
 void validateTerms(const std::vector<HarmonicTerm>& terms, const std::string& key,
                    ConfigErrors& errors) {
   for (std::size_t i = 0; i < terms.size(); ++i) {

@@ -80,7 +80,6 @@ WelchSpectrum welchSpectrum(const std::vector<double>& x, double dt_s,
   if (L < 4 || L % 2 != 0 || L > n)
     throw std::invalid_argument("welchSpectrum: segment length " + std::to_string(L) +
                                 " must be even and in [4, " + std::to_string(n) + "]");
-  constexpr double kTwoPi = 2.0 * kPi;
   const std::size_t hop = L / 2, bins = L / 2 + 1;
   WelchSpectrum s;
   s.segment_length = L;

@@ -138,6 +138,19 @@ class ExactOuterFlow {
     double wl_value[2] = {0.0, 0.0};  ///< φ extrapolated to Q±
   };
   const Record& record(int lag) const;  ///< lag ≥ 1: the step n + 1 − lag (needs lag ≤ steps_)
+  struct Step;  ///< one step's surface, quadrature and element map (exact_outer_flow.cpp)
+  /// The source points of lag k's data at sample time s seen from (py, pz), into dy, ds.
+  void sourcePoints(const Step& st, int k, double s, double py, double pz, double* dy,
+                    double* ds) const;
+  /// The instantaneous (lag-0) part of the transient kernel and the waterline term.
+  void addLagZero(const Step& st, Eigen::MatrixXd* lhs, Eigen::MatrixXd* src,
+                  Eigen::VectorXd* rhs) const;
+  /// The memory over the past surfaces, lags 1 … min(K, steps).
+  void addMemory(const Step& st, Eigen::VectorXd* rhs) const;
+  /// φ, φ_τ at the waterline points of the solved step, for the history.
+  void recordWaterline(Step* st, const Eigen::VectorXd& b) const;
+  /// The pressure at the collocation points of S(t+Δt) and its loads (fills phi_t_).
+  ExactOuterForce pressureLoads(Step* st, const Eigen::VectorXd& b);
 
   OuterFlowConfig config_;
   ExactOuterFlowOptions options_;

@@ -24,8 +24,6 @@ class PortableRandom {
   double phase() { return uniform01() * kTwoPi; }
   std::uint64_t raw() { return engine_(); }
 
-  static constexpr double kTwoPi = 2.0 * kPi;
-
  private:
   std::mt19937_64 engine_;
 };
