@@ -663,6 +663,141 @@ void prepareSpans(const LaplaceBemModel& model, const BoundaryMesh& mesh, Laplac
   }
 }
 
+// Segment s2's spans' contribution to the row of the collocation point in ctx (singular,
+// near-singular or regular quadrature; `on_segment`, `on_param`: where the point lies on the
+// boundary), added to the row accumulators at the segment's offset `off`.
+void integrateSegmentIntoRow(LaplaceBemData* data, const BsplineCurve& curve, int s2, int off,
+                             const int on_segment[2], const double on_param[2], bool far_levels,
+                             RowContext& ctx) {
+  const LaplaceBemConfig& cfg = *ctx.config;
+  BemAssemblyReport& report = *ctx.report;
+  const int ng = cfg.gauss_points;
+  const int order = curve.order();
+  const double* thresholds = data->level_threshold.data() + static_cast<std::size_t>(s2) * (ng + 1);
+  const double ptol = 1e-12 * (curve.parameterEnd() - curve.parameterBegin());
+  for (int e = 0; e < curve.numSpans(); ++e) {
+    const double a = curve.spanBegin(e);
+    const double b = curve.spanEnd(e);
+    const int sp = data->span_offset[s2] + e;
+    const SpanView sv = spanView(*data, curve, sp, e);
+    const auto info = data->span_info.col(sp);
+    double* g = ctx.row_g + off + e;  // span e carries B_e .. B_{e+p}
+    double* h = ctx.row_h + off + e;
+    bool singular = false;
+    for (int m = 0; m < 2; ++m) {
+      if (on_segment[m] != s2) continue;
+      const double us = on_param[m];
+      if (us < a - ptol || us > b + ptol) continue;
+      singular = true;
+      const bool straight = info(8) <= kExactStraightSin;
+      const double uc = std::clamp(us, a, b);
+      if (uc - a > ptol) integrateSingularPiece(sv, straight, uc, a, ctx, g, h);
+      if (b - uc > ptol) integrateSingularPiece(sv, straight, uc, b, ctx, g, h);
+    }
+    if (singular) continue;
+    const double length = info(0);
+    const double dyc = ctx.x - info(5);
+    const double dzc = ctx.z - info(6);
+    const double d2c = dyc * dyc + dzc * dzc;
+    const double near = cfg.near_singular_ratio * length;
+    const double bound = near + info(7);
+    int n = ng;
+    if (d2c < bound * bound) {
+      // Possibly near-singular: exact test on the end points and Gauss points.
+      const double* blk = levelBlock(data, sv, a, b, sp, ng, ng);
+      const auto d2 = [&](double py, double pz) {
+        return (py - ctx.x) * (py - ctx.x) + (pz - ctx.z) * (pz - ctx.z);
+      };
+      double dist2 = std::min(d2(info(1), info(2)), d2(info(3), info(4)));
+      for (int q = 0; q < ng; ++q) dist2 = std::min(dist2, d2(blk[q], blk[ng + q]));
+      if (dist2 < near * near) {
+        ++report.near_singular_panels;
+        if (cfg.max_subdivision_depth > 0) {
+          const double mid = 0.5 * (a + b);
+          integrateAdaptive(data, sv, sp, a, mid, 1, 0, ctx, g, h);
+          integrateAdaptive(data, sv, sp, mid, b, 1, 1, ctx, g, h);
+        } else {
+          accumulateBlock(ctx, blk, ng, order, g, h);
+        }
+        continue;
+      }
+    } else if (far_levels && info(8) <= kFarStraightSin) {
+      // Squared thresholds: no square root or division per (point, span) pair.
+      const double ratio2 = d2c;
+      const double l2 = length * length;
+      for (int m = data->min_level_points; m < ng; ++m) {
+        if (ratio2 >= thresholds[m] * l2) {
+          n = m;
+          break;
+        }
+      }
+    }
+    accumulateBlock(ctx, levelBlock(data, sv, a, b, sp, n, ng), n, order, g, h);
+  }
+}
+
+// The collocation rows assembled: H in nodal values, its diagonal from the rigid mode, and the
+// system matrix A of the unknowns.
+void assembleSystem(const LaplaceBemModel& model, const BoundaryMesh& mesh, LaplaceBemData* data) {
+  const int ns = model.numSegments();
+  // Coefficients -> nodal values: c = C v on each segment, so H_nodal = H_coef C (eq. 6),
+  // computed in place with the banded LU of the collocation matrix.
+  data->H.setZero();
+  for (int s = 0; s < ns; ++s) {
+    const int n = model.numNodes(s);
+    const int off = model.qOffset(s);
+    const BsplineCurve& curve = mesh.curve(s);
+    curve.multiplyByCardinal(data->G.middleCols(off, n));
+    curve.multiplyByCardinal(data->h_coef.middleCols(off, n));
+    for (int k = 0; k < n; ++k) data->H.col(model.phiIndex(s, k)) += data->h_coef.col(off + k);
+  }
+  // Rigid mode (eq. 7): Phi = 1, q = 0 solves the BIE, so each row of H sums to zero. This sets
+  // the free term c(x) plus the principal value on the diagonal, at smooth points and corners.
+  // The free term implied by the direct quadrature, c = -sum_j H_raw(p, j), is kept as a check
+  // (it must equal interior angle / 2 pi).
+  for (int p = 0; p < model.numPhi(); ++p) {
+    const double raw_sum = data->H.row(p).sum();
+    data->free_term(p) = -raw_sum;
+    data->H(p, p) -= raw_sum;
+  }
+  // System matrix: the unknown of point p is Phi_p (column of H) or a q (column of -G).
+  for (int p = 0; p < model.numPhi(); ++p) {
+    if (model.unknownKind(p) == LaplaceBemModel::UnknownKind::kPhi) {
+      data->A.col(p) = data->H.col(p);
+    } else {
+      data->A.col(p) = -data->G.col(model.unknownQSlot(p));
+    }
+  }
+}
+
+// MixedCornerEquation::kCompatibility: the collocation row of each Dirichlet-Neumann corner
+// replaced by the compatibility relation.
+void compatibilityCornerRows(const LaplaceBemModel& model, const BoundaryMesh& mesh,
+                             LaplaceBemData* data) {
+  // Replace the collocation row of each Dirichlet-Neumann corner by the compatibility
+  // relation q_D - a sum_j D_wall(k, j) Phi_j = b q_wall (docs/bem.md eq. 9); the known
+  // Phi_j and q_wall go to the right-hand side in solveBoundaryValues.
+  const auto& corners = model.mixedCorners();
+  for (std::size_t c = 0; c < corners.size(); ++c) {
+    const auto& mc = corners[c];
+    const BsplineCurve& wall = mesh.curve(mc.neumann_segment);
+    const BsplineCurve& dir = mesh.curve(mc.dirichlet_segment);
+    const double uw = wall.nodeParameters()(mc.neumann_node);
+    const double ud = dir.nodeParameters()(mc.dirichlet_node);
+    const Eigen::Vector2d n_d = dir.outwardNormal(ud);
+    data->corner_a[c] = n_d.dot(wall.unitTangent(uw));
+    data->corner_b[c] = n_d.dot(wall.outwardNormal(uw));
+    data->A.row(mc.point).setZero();
+    data->A(mc.point, mc.point) = 1.0;
+    const auto d_row = wall.nodeArcDerivativeMatrix().row(mc.neumann_node);
+    data->corner_ds.row(static_cast<int>(c)).head(wall.numNodes()) = d_row;
+    for (int j = 0; j < wall.numNodes(); ++j) {
+      const int pj = model.phiIndex(mc.neumann_segment, j);
+      if (!model.phiKnown(pj)) data->A(mc.point, pj) -= data->corner_a[c] * d_row(j);
+    }
+  }
+}
+
 }  // namespace
 
 BemAssemblyReport assembleInfluenceMatrices(const LaplaceBemModel& model, const BoundaryMesh& mesh,
@@ -718,68 +853,7 @@ BemAssemblyReport assembleInfluenceMatrices(const LaplaceBemModel& model, const 
           continue;
         }
         const BemAssemblyReport before = report;
-        const int order = curve.order();
-        const double* thresholds = data->level_threshold.data() + static_cast<std::size_t>(s2) * (ng + 1);
-        const double ptol = 1e-12 * (curve.parameterEnd() - curve.parameterBegin());
-        for (int e = 0; e < curve.numSpans(); ++e) {
-          const double a = curve.spanBegin(e);
-          const double b = curve.spanEnd(e);
-          const int sp = data->span_offset[s2] + e;
-          const SpanView sv = spanView(*data, curve, sp, e);
-          const auto info = data->span_info.col(sp);
-          double* g = ctx.row_g + off + e;  // span e carries B_e .. B_{e+p}
-          double* h = ctx.row_h + off + e;
-          bool singular = false;
-          for (int m = 0; m < 2; ++m) {
-            if (on_segment[m] != s2) continue;
-            const double us = on_param[m];
-            if (us < a - ptol || us > b + ptol) continue;
-            singular = true;
-            const bool straight = info(8) <= kExactStraightSin;
-            const double uc = std::clamp(us, a, b);
-            if (uc - a > ptol) integrateSingularPiece(sv, straight, uc, a, ctx, g, h);
-            if (b - uc > ptol) integrateSingularPiece(sv, straight, uc, b, ctx, g, h);
-          }
-          if (singular) continue;
-          const double length = info(0);
-          const double dyc = ctx.x - info(5);
-          const double dzc = ctx.z - info(6);
-          const double d2c = dyc * dyc + dzc * dzc;
-          const double near = cfg.near_singular_ratio * length;
-          const double bound = near + info(7);
-          int n = ng;
-          if (d2c < bound * bound) {
-            // Possibly near-singular: exact test on the end points and Gauss points.
-            const double* blk = levelBlock(data, sv, a, b, sp, ng, ng);
-            const auto d2 = [&](double py, double pz) {
-              return (py - ctx.x) * (py - ctx.x) + (pz - ctx.z) * (pz - ctx.z);
-            };
-            double dist2 = std::min(d2(info(1), info(2)), d2(info(3), info(4)));
-            for (int q = 0; q < ng; ++q) dist2 = std::min(dist2, d2(blk[q], blk[ng + q]));
-            if (dist2 < near * near) {
-              ++report.near_singular_panels;
-              if (cfg.max_subdivision_depth > 0) {
-                const double mid = 0.5 * (a + b);
-                integrateAdaptive(data, sv, sp, a, mid, 1, 0, ctx, g, h);
-                integrateAdaptive(data, sv, sp, mid, b, 1, 1, ctx, g, h);
-              } else {
-                accumulateBlock(ctx, blk, ng, order, g, h);
-              }
-              continue;
-            }
-          } else if (far_levels && info(8) <= kFarStraightSin) {
-            // Squared thresholds: no square root or division per (point, span) pair.
-            const double ratio2 = d2c;
-            const double l2 = length * length;
-            for (int m = data->min_level_points; m < ng; ++m) {
-              if (ratio2 >= thresholds[m] * l2) {
-                n = m;
-                break;
-              }
-            }
-          }
-          accumulateBlock(ctx, levelBlock(data, sv, a, b, sp, n, ng), n, order, g, h);
-        }
+        integrateSegmentIntoRow(data, curve, s2, off, on_segment, on_param, far_levels, ctx);
         if (s2 == s) {
           data->self_g[s].row(k) = data->row_g.segment(off, nn).transpose();
           data->self_h[s].row(k) = data->row_h.segment(off, nn).transpose();
@@ -794,58 +868,9 @@ BemAssemblyReport assembleInfluenceMatrices(const LaplaceBemModel& model, const 
     }
   }
 
-  // Coefficients -> nodal values: c = C v on each segment, so H_nodal = H_coef C (eq. 6),
-  // computed in place with the banded LU of the collocation matrix.
-  data->H.setZero();
-  for (int s = 0; s < ns; ++s) {
-    const int n = model.numNodes(s);
-    const int off = model.qOffset(s);
-    const BsplineCurve& curve = mesh.curve(s);
-    curve.multiplyByCardinal(data->G.middleCols(off, n));
-    curve.multiplyByCardinal(data->h_coef.middleCols(off, n));
-    for (int k = 0; k < n; ++k) data->H.col(model.phiIndex(s, k)) += data->h_coef.col(off + k);
-  }
-  // Rigid mode (eq. 7): Phi = 1, q = 0 solves the BIE, so each row of H sums to zero. This sets
-  // the free term c(x) plus the principal value on the diagonal, at smooth points and corners.
-  // The free term implied by the direct quadrature, c = -sum_j H_raw(p, j), is kept as a check
-  // (it must equal interior angle / 2 pi).
-  for (int p = 0; p < model.numPhi(); ++p) {
-    const double raw_sum = data->H.row(p).sum();
-    data->free_term(p) = -raw_sum;
-    data->H(p, p) -= raw_sum;
-  }
-  // System matrix: the unknown of point p is Phi_p (column of H) or a q (column of -G).
-  for (int p = 0; p < model.numPhi(); ++p) {
-    if (model.unknownKind(p) == LaplaceBemModel::UnknownKind::kPhi) {
-      data->A.col(p) = data->H.col(p);
-    } else {
-      data->A.col(p) = -data->G.col(model.unknownQSlot(p));
-    }
-  }
-  if (cfg.mixed_corner == MixedCornerEquation::kCompatibility) {
-    // Replace the collocation row of each Dirichlet-Neumann corner by the compatibility
-    // relation q_D - a sum_j D_wall(k, j) Phi_j = b q_wall (docs/bem.md eq. 9); the known
-    // Phi_j and q_wall go to the right-hand side in solveBoundaryValues.
-    const auto& corners = model.mixedCorners();
-    for (std::size_t c = 0; c < corners.size(); ++c) {
-      const auto& mc = corners[c];
-      const BsplineCurve& wall = mesh.curve(mc.neumann_segment);
-      const BsplineCurve& dir = mesh.curve(mc.dirichlet_segment);
-      const double uw = wall.nodeParameters()(mc.neumann_node);
-      const double ud = dir.nodeParameters()(mc.dirichlet_node);
-      const Eigen::Vector2d n_d = dir.outwardNormal(ud);
-      data->corner_a[c] = n_d.dot(wall.unitTangent(uw));
-      data->corner_b[c] = n_d.dot(wall.outwardNormal(uw));
-      data->A.row(mc.point).setZero();
-      data->A(mc.point, mc.point) = 1.0;
-      const auto d_row = wall.nodeArcDerivativeMatrix().row(mc.neumann_node);
-      data->corner_ds.row(static_cast<int>(c)).head(wall.numNodes()) = d_row;
-      for (int j = 0; j < wall.numNodes(); ++j) {
-        const int pj = model.phiIndex(mc.neumann_segment, j);
-        if (!model.phiKnown(pj)) data->A(mc.point, pj) -= data->corner_a[c] * d_row(j);
-      }
-    }
-  }
+  assembleSystem(model, mesh, data);
+  if (cfg.mixed_corner == MixedCornerEquation::kCompatibility)
+    compatibilityCornerRows(model, mesh, data);
   for (int s = 0; s < ns; ++s) data->segment_cached[s] = 1;
   data->assembled = true;
   return report;

@@ -599,110 +599,135 @@ OuterStepSystem OuterFlowModel::posedStepSystem(const OuterPanels& posed,
   return stepSystem(r_lhs, r_src, e);
 }
 
-void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixXd* dipole,
-                                   Eigen::MatrixXd* source) const {
-  const int ns = panels_.size();   // hull panels (spans)
-  const int n = unknownCount();    // hull unknowns (columns)
-  const int np = static_cast<int>(field.cols());
-  const int K = memory_steps_;
-  const int ng = config_.space_gauss_points;
-  const double dt = config_.time_step_s;
+// The source quadrature of the memory kernels: Gauss points of the hull panels, then of the
+// lid panels (panel j's point g at j·ng + g), and the columns each hull point feeds: its panel
+// (constant elements) or the three B-splines on it, with the basis values as weights.
+struct OuterFlowModel::KernelQuadrature {
+  int ns = 0, n = 0, nl = 0, nz = 0, npan = 0, ng = 0, nq = 0, per = 1;
+  std::vector<double> qy, qz, qw, qny, qnz, bw;
+  std::vector<int> bcol;
+};
+
+OuterFlowModel::KernelQuadrature OuterFlowModel::kernelQuadrature() const {
+  KernelQuadrature kq;
+  const int ns = kq.ns = panels_.size();  // hull panels (spans)
+  kq.n = unknownCount();                  // hull unknowns (columns)
+  const int ng = kq.ng = config_.space_gauss_points;
   std::vector<double> gx, gw;
   gaussLegendreSymmetric(ng, &gx, &gw);
-
-  // Hull panel j's Gauss point g feeds `per` columns: its own (constant elements) or the three
-  // B-splines on it (weights B_r at the point).
   const bool bspline = config_.hull_elements == HullElements::kQuadraticBspline;
-  const int per = bspline ? 3 : 1;
-  std::vector<double> bw(static_cast<std::size_t>(ns) * ng * per, 1.0);
-  std::vector<int> bcol(static_cast<std::size_t>(ns) * per);
+  const int per = kq.per = bspline ? 3 : 1;
+  kq.bw.assign(static_cast<std::size_t>(ns) * ng * per, 1.0);
+  kq.bcol.resize(static_cast<std::size_t>(ns) * per);
   for (int j = 0; j < ns; ++j) {
     for (int r = 0; r < per; ++r)
-      bcol[static_cast<std::size_t>(j * per + r)] =
+      kq.bcol[static_cast<std::size_t>(j * per + r)] =
           bspline ? bspline_->panel_first_basis[static_cast<std::size_t>(j)] + r : j;
     if (bspline)
       for (int g = 0; g < ng; ++g) {
         const auto v = bspline_->basisOnPanel(panels_, j, 0.5 * (1.0 + gx[g]));
         for (int r = 0; r < 3; ++r)
-          bw[static_cast<std::size_t>((j * ng + g) * per + r)] = v[static_cast<std::size_t>(r)];
+          kq.bw[static_cast<std::size_t>((j * ng + g) * per + r)] = v[static_cast<std::size_t>(r)];
       }
   }
-
-  // Source quadrature points: for panel j (hull panels, then lid panels), node g at index
-  // j*ng + g.
-  const int nl = lid_.size(), nz = n + nl, npan = ns + nl;
-  const int nq = npan * ng;
-  std::vector<double> qy(nq), qz(nq), qw(nq), qny(nq), qnz(nq);
+  kq.nl = lid_.size();
+  kq.nz = kq.n + kq.nl;
+  const int npan = kq.npan = ns + kq.nl;
+  const int nq = kq.nq = npan * ng;
+  kq.qy.resize(nq);
+  kq.qz.resize(nq);
+  kq.qw.resize(nq);
+  kq.qny.resize(nq);
+  kq.qnz.resize(nq);
   for (int j = 0; j < npan; ++j) {
     const OuterPanels& pp = j < ns ? panels_ : lid_;
     const int jj = j < ns ? j : j - ns;
     const Eigen::Vector2d a = pp.start_E.col(jj), d = pp.end_E.col(jj) - a;
     for (int g = 0; g < ng; ++g) {
       const Eigen::Vector2d q = a + 0.5 * (1.0 + gx[g]) * d;
-      qy[j * ng + g] = q.x();
-      qz[j * ng + g] = q.y();
-      qw[j * ng + g] = 0.5 * pp.length_m(jj) * gw[g];
-      qny[j * ng + g] = pp.normal_E(0, jj);
-      qnz[j * ng + g] = pp.normal_E(1, jj);
+      kq.qy[j * ng + g] = q.x();
+      kq.qz[j * ng + g] = q.y();
+      kq.qw[j * ng + g] = 0.5 * pp.length_m(jj) * gw[g];
+      kq.qny[j * ng + g] = pp.normal_E(0, jj);
+      kq.qnz[j * ng + g] = pp.normal_E(1, jj);
     }
   }
+  return kq;
+}
+
+void OuterFlowModel::accumulateKernels(const KernelQuadrature& kq, const std::vector<double>& dy,
+                                       const std::vector<double>& ds, int np,
+                                       const std::vector<LagSample>& samples, double* dk,
+                                       double* sk, int j0, int j1,
+                                       std::vector<TransientGreenValue>* out_buffer) const {
+  const int ns = kq.ns, n = kq.n, ng = kq.ng, nq = kq.nq, per = kq.per;
+  const std::vector<double>&qw = kq.qw, &qny = kq.qny, &qnz = kq.qnz, &bw = kq.bw;
+  const std::vector<int>& bcol = kq.bcol;
+  std::vector<TransientGreenValue>& out = *out_buffer;
+  const int q0 = j0 * ng, count = j1 * ng - q0;
+  for (const auto& [s, ws] : samples) {
+    for (int i = 0; i < np; ++i) {
+      green_.evaluateBatch(&dy[static_cast<std::size_t>(i) * nq + q0],
+                           &ds[static_cast<std::size_t>(i) * nq + q0], s, count, out.data() + q0);
+      for (int j = j0; j < j1; ++j) {
+        if (j < ns) {
+          for (int r = 0; r < per; ++r) {
+            double sum_s = 0.0, sum_d = 0.0;
+            for (int g = 0; g < ng; ++g) {
+              const int q = j * ng + g;
+              const double w = qw[q] * bw[static_cast<std::size_t>(q * per + r)];
+              sum_s += w * out[q].F;
+              // ∂F/∂n_Q = n_ξ ∂F/∂ξ + n_η ∂F/∂η = −n_y F_y + n_z F_z.
+              sum_d += w * (qny[q] * out[q].dF_dxi() + qnz[q] * out[q].dF_deta());
+            }
+            // Column-major block: element (i, c) at c*np + i.
+            const std::size_t c =
+                static_cast<std::size_t>(bcol[static_cast<std::size_t>(j * per + r)]);
+            sk[c * np + i] += ws * sum_s;
+            dk[c * np + i] += ws * sum_d;
+          }
+          continue;
+        }
+        // Lid panel: one layer with the kernel (∂/∂η + β ∂/∂t + α) F, kept with the
+        // dipoles (its Rankine part is the dipole's alone: G0 ≡ 0 on η = 0).
+        double sum_s = 0.0, sum_d = 0.0, sum_t = 0.0;
+        for (int g = 0; g < ng; ++g) {
+          const int q = j * ng + g;
+          sum_s += qw[q] * out[q].F;
+          sum_d += qw[q] * (qny[q] * out[q].dF_dxi() + qnz[q] * out[q].dF_deta());
+          sum_t += qw[q] * out[q].dF_dt;
+        }
+        const std::size_t c = static_cast<std::size_t>(n + j - ns);
+        dk[c * np + i] += ws * (sum_d + lid_beta_ * sum_t + lid_alpha_ * sum_s);
+      }
+    }
+  }
+}
+
+void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixXd* dipole,
+                                   Eigen::MatrixXd* source) const {
+  const KernelQuadrature kq = kernelQuadrature();
+  const int ns = kq.ns, n = kq.n, nl = kq.nl, nz = kq.nz, npan = kq.npan, nq = kq.nq;
+  const int np = static_cast<int>(field.cols());
+  const int K = memory_steps_;
+  const double dt = config_.time_step_s;
 
   dipole->setZero(np, nz * (K + 1));
   source->setZero(np, n * (K + 1));
   std::vector<double> dy(static_cast<std::size_t>(np) * nq), ds(dy.size());
   for (int i = 0; i < np; ++i)
     for (int q = 0; q < nq; ++q) {
-      dy[static_cast<std::size_t>(i) * nq + q] = field(0, i) - qy[q];
-      ds[static_cast<std::size_t>(i) * nq + q] = field(1, i) + qz[q];
+      dy[static_cast<std::size_t>(i) * nq + q] = field(0, i) - kq.qy[q];
+      ds[static_cast<std::size_t>(i) * nq + q] = field(1, i) + kq.qz[q];
     }
   std::vector<TransientGreenValue> out(nq);
 
   // Lag-k time samples (s, weight) of ∫ hat_k(s) K(s) ds (lagSamples()), accumulated into the
-  // column blocks (dk, sk) of one lag.
+  // column blocks (dk, sk) of one lag, panels j0 … npan − 1 only.
   std::vector<LagSample> samples;
-  // Panels j0 … npan − 1 only (their Gauss points are contiguous from j0·ng).
   auto accumulate = [&](double* dk, double* sk, int j0 = 0, int j1 = -1) {
-    if (j1 < 0) j1 = npan;
-    const int q0 = j0 * ng, count = j1 * ng - q0;
-    for (const auto& [s, ws] : samples) {
-      for (int i = 0; i < np; ++i) {
-        green_.evaluateBatch(&dy[static_cast<std::size_t>(i) * nq + q0],
-                             &ds[static_cast<std::size_t>(i) * nq + q0], s, count,
-                             out.data() + q0);
-        for (int j = j0; j < j1; ++j) {
-          if (j < ns) {
-            for (int r = 0; r < per; ++r) {
-              double sum_s = 0.0, sum_d = 0.0;
-              for (int g = 0; g < ng; ++g) {
-                const int q = j * ng + g;
-                const double w = qw[q] * bw[static_cast<std::size_t>(q * per + r)];
-                sum_s += w * out[q].F;
-                // ∂F/∂n_Q = n_ξ ∂F/∂ξ + n_η ∂F/∂η = −n_y F_y + n_z F_z.
-                sum_d += w * (qny[q] * out[q].dF_dxi() + qnz[q] * out[q].dF_deta());
-              }
-              // Column-major block: element (i, c) at c*np + i.
-              const std::size_t c = static_cast<std::size_t>(bcol[static_cast<std::size_t>(j * per + r)]);
-              sk[c * np + i] += ws * sum_s;
-              dk[c * np + i] += ws * sum_d;
-            }
-            continue;
-          }
-          // Lid panel: one layer with the kernel (∂/∂η + β ∂/∂t + α) F, kept with the
-          // dipoles (its Rankine part is the dipole's alone: G0 ≡ 0 on η = 0).
-          double sum_s = 0.0, sum_d = 0.0, sum_t = 0.0;
-          for (int g = 0; g < ng; ++g) {
-            const int q = j * ng + g;
-            sum_s += qw[q] * out[q].F;
-            sum_d += qw[q] * (qny[q] * out[q].dF_dxi() + qnz[q] * out[q].dF_deta());
-            sum_t += qw[q] * out[q].dF_dt;
-          }
-          const std::size_t c = static_cast<std::size_t>(n + j - ns);
-          dk[c * np + i] += ws * (sum_d + lid_beta_ * sum_t + lid_alpha_ * sum_s);
-        }
-      }
-    }
+    accumulateKernels(kq, dy, ds, np, samples, dk, sk, j0, j1 < 0 ? npan : j1, &out);
   };
-
   // Lags up to fine_kernel_time_s: the product rule, Gauss in time against the hat.
   // Beyond: the hat integral from samples at the lag and its neighbours,
   //   ∫ hat_k K ≈ Δt [K_k + (K_{k+1} − 2K_k + K_{k−1})/12]

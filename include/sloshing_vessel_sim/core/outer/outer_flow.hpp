@@ -291,6 +291,14 @@ class OuterFlowModel {
   /// and the lid panels (dipole only), lag blocks of P × (N+M) and P × N.
   void memoryKernels(const Eigen::Matrix2Xd& p, Eigen::MatrixXd* dipole,
                      Eigen::MatrixXd* source) const;
+  struct KernelQuadrature;  ///< the kernels' source points and columns (outer_flow.cpp)
+  KernelQuadrature kernelQuadrature() const;
+  /// Adds the lag samples' kernels of panels j0 … j1 − 1 at the field points (offsets dy, ds,
+  /// P × quadrature points) into the column blocks dk (P × (N+M)) and sk (P × N).
+  void accumulateKernels(const KernelQuadrature& kq, const std::vector<double>& dy,
+                         const std::vector<double>& ds, int np,
+                         const std::vector<LagSample>& samples, double* dk, double* sk, int j0,
+                         int j1, std::vector<TransientGreenValue>* out) const;
   bool extended() const { return lid_.size() > 0; }
 
   OuterFlowConfig config_;
