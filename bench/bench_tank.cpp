@@ -1,6 +1,6 @@
 // Copyright 2026 The sloshing_vessel_sim authors. BSD-3-Clause.
 // Cost of one tank-flow RK4 step (4 BEM stages) and of one stage's parts vs resolution, for
-// the issue-3 benchmark tank (l = 1.73 m, h = 0.6 m) in forced sway at T = 1.3 s.
+// the reference tank (l = 1.73 m, fill 0.6 m) in forced sway at T = 1.3 s.
 // The counter "RTF" is the real-time factor at dt = T/24 (see tank_convergence for accuracy).
 #include <benchmark/benchmark.h>
 
