@@ -27,6 +27,9 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libcerf-dev</depend>
+  <depend>tbb</depend>
+  <build_depend>nlohmann-json-dev</build_depend>
+  <build_depend>libcli11-dev</build_depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>rospy</exec_depend>
