@@ -230,4 +230,27 @@ Eigen::Matrix3d bsplineRankineAddedMass(const OuterPanels& panels, double densit
   return -density * b.weighted_modes.transpose() * coef;
 }
 
+GaussPointColumns gaussPointColumns(const OuterPanels& panels, const BsplineHullBasis* basis,
+                                    const std::vector<double>& gx) {
+  GaussPointColumns c;
+  const int n = panels.size(), ng = static_cast<int>(gx.size());
+  const int per = c.per = basis != nullptr ? 3 : 1;
+  c.col.resize(static_cast<std::size_t>(n) * ng * per);
+  c.wt.assign(c.col.size(), 1.0);
+  for (int j = 0; j < n; ++j)
+    for (int g = 0; g < ng; ++g) {
+      const std::size_t o = static_cast<std::size_t>(j * ng + g) * per;
+      if (basis == nullptr) {
+        c.col[o] = j;
+        continue;
+      }
+      const auto v = basis->basisOnPanel(panels, j, 0.5 * (1.0 + gx[static_cast<std::size_t>(g)]));
+      for (int r = 0; r < 3; ++r) {
+        c.col[o + r] = basis->panel_first_basis[static_cast<std::size_t>(j)] + r;
+        c.wt[o + r] = v[static_cast<std::size_t>(r)];
+      }
+    }
+  return c;
+}
+
 }  // namespace svs

@@ -100,24 +100,10 @@ class ElementMap {
  public:
   ElementMap(const OuterPanels& panels, const BsplineHullBasis* basis,
              const std::vector<double>& gx, int unknowns)
-      : panels_(panels), basis_(basis), n_(panels.size()), per_(basis != nullptr ? 3 : 1) {
-    const int ng = static_cast<int>(gx.size()), nq = n_ * ng;
-    col_.resize(static_cast<std::size_t>(nq) * per_);
-    wt_.assign(static_cast<std::size_t>(nq) * per_, 1.0);
-    for (int j = 0; j < n_; ++j)
-      for (int m = 0; m < ng; ++m) {
-        const std::size_t o = static_cast<std::size_t>(j * ng + m) * per_;
-        if (basis_ == nullptr) {
-          col_[o] = j;
-          continue;
-        }
-        const auto v =
-            basis_->basisOnPanel(panels_, j, 0.5 * (1.0 + gx[static_cast<std::size_t>(m)]));
-        for (int r = 0; r < 3; ++r) {
-          col_[o + r] = basis_->panel_first_basis[static_cast<std::size_t>(j)] + r;
-          wt_[o + r] = v[static_cast<std::size_t>(r)];
-        }
-      }
+      : panels_(panels),
+        basis_(basis),
+        n_(panels.size()),
+        columns_(gaussPointColumns(panels, basis, gx)) {
     // φ(Q±) = Σ wl_w x(wl_idx): the spline's end coefficient, or (1 + a) φ_e − a φ_f from the
     // two end panels (e = 0, f = 1 at Q+; N−1, N−2 at Q−).
     for (int s = 0; s < 2; ++s) {
@@ -139,9 +125,9 @@ class ElementMap {
     }
   }
 
-  int perGaussPoint() const { return per_; }
-  int column(std::size_t o) const { return col_[o]; }
-  double weight(std::size_t o) const { return wt_[o]; }
+  int perGaussPoint() const { return columns_.per; }
+  int column(std::size_t o) const { return columns_.col[o]; }
+  double weight(std::size_t o) const { return columns_.wt[o]; }
   int endPanel(int s) const { return s == 0 ? 0 : n_ - 1; }
   int waterlineIndex(int s, int m) const { return wl_idx_[s][m]; }
   double waterlineWeight(int s, int m) const { return wl_w_[s][m]; }
@@ -149,9 +135,9 @@ class ElementMap {
   /// x at hull Gauss point q.
   double atGauss(const Eigen::VectorXd& x, int q) const {
     double v = 0.0;
-    for (int r = 0; r < per_; ++r) {
-      const std::size_t o = static_cast<std::size_t>(q) * per_ + r;
-      v += wt_[o] * x(col_[o]);
+    for (int r = 0; r < columns_.per; ++r) {
+      const std::size_t o = static_cast<std::size_t>(q) * columns_.per + r;
+      v += columns_.wt[o] * x(columns_.col[o]);
     }
     return v;
   }
@@ -242,9 +228,8 @@ class ElementMap {
 
   const OuterPanels& panels_;
   const BsplineHullBasis* basis_;
-  int n_, per_;
-  std::vector<int> col_;
-  std::vector<double> wt_;
+  int n_;
+  GaussPointColumns columns_;  // the unknowns and weights of every hull Gauss point
   int wl_idx_[2][2];
   double wl_w_[2][2];
   double spacing_[2] = {1.0, 1.0};

@@ -603,9 +603,9 @@ OuterStepSystem OuterFlowModel::posedStepSystem(const OuterPanels& posed,
 // lid panels (panel j's point g at j·ng + g), and the columns each hull point feeds: its panel
 // (constant elements) or the three B-splines on it, with the basis values as weights.
 struct OuterFlowModel::KernelQuadrature {
-  int ns = 0, n = 0, nl = 0, nz = 0, npan = 0, ng = 0, nq = 0, per = 1;
-  std::vector<double> qy, qz, qw, qny, qnz, bw;
-  std::vector<int> bcol;
+  int ns = 0, n = 0, nl = 0, nz = 0, npan = 0, ng = 0, nq = 0;
+  std::vector<double> qy, qz, qw, qny, qnz;
+  GaussPointColumns columns;  ///< of the hull points
 };
 
 OuterFlowModel::KernelQuadrature OuterFlowModel::kernelQuadrature() const {
@@ -615,21 +615,7 @@ OuterFlowModel::KernelQuadrature OuterFlowModel::kernelQuadrature() const {
   const int ng = kq.ng = config_.space_gauss_points;
   std::vector<double> gx, gw;
   gaussLegendreSymmetric(ng, &gx, &gw);
-  const bool bspline = config_.hull_elements == HullElements::kQuadraticBspline;
-  const int per = kq.per = bspline ? 3 : 1;
-  kq.bw.assign(static_cast<std::size_t>(ns) * ng * per, 1.0);
-  kq.bcol.resize(static_cast<std::size_t>(ns) * per);
-  for (int j = 0; j < ns; ++j) {
-    for (int r = 0; r < per; ++r)
-      kq.bcol[static_cast<std::size_t>(j * per + r)] =
-          bspline ? bspline_->panel_first_basis[static_cast<std::size_t>(j)] + r : j;
-    if (bspline)
-      for (int g = 0; g < ng; ++g) {
-        const auto v = bspline_->basisOnPanel(panels_, j, 0.5 * (1.0 + gx[g]));
-        for (int r = 0; r < 3; ++r)
-          kq.bw[static_cast<std::size_t>((j * ng + g) * per + r)] = v[static_cast<std::size_t>(r)];
-      }
-  }
+  kq.columns = gaussPointColumns(panels_, bspline_.get(), gx);  // no basis: constant panels
   kq.nl = lid_.size();
   kq.nz = kq.n + kq.nl;
   const int npan = kq.npan = ns + kq.nl;
@@ -660,9 +646,9 @@ void OuterFlowModel::accumulateKernels(const KernelQuadrature& kq, const std::ve
                                        const std::vector<LagSample>& samples, double* dk,
                                        double* sk, int j0, int j1,
                                        std::vector<TransientGreenValue>* out_buffer) const {
-  const int ns = kq.ns, n = kq.n, ng = kq.ng, nq = kq.nq, per = kq.per;
-  const std::vector<double>&qw = kq.qw, &qny = kq.qny, &qnz = kq.qnz, &bw = kq.bw;
-  const std::vector<int>& bcol = kq.bcol;
+  const int ns = kq.ns, n = kq.n, ng = kq.ng, nq = kq.nq, per = kq.columns.per;
+  const std::vector<double>&qw = kq.qw, &qny = kq.qny, &qnz = kq.qnz, &bw = kq.columns.wt;
+  const std::vector<int>& bcol = kq.columns.col;
   std::vector<TransientGreenValue>& out = *out_buffer;
   const int q0 = j0 * ng, count = j1 * ng - q0;
   for (const auto& [s, ws] : samples) {
@@ -682,7 +668,7 @@ void OuterFlowModel::accumulateKernels(const KernelQuadrature& kq, const std::ve
             }
             // Column-major block: element (i, c) at c*np + i.
             const std::size_t c =
-                static_cast<std::size_t>(bcol[static_cast<std::size_t>(j * per + r)]);
+                static_cast<std::size_t>(bcol[static_cast<std::size_t>(j * ng * per + r)]);
             sk[c * np + i] += ws * sum_s;
             dk[c * np + i] += ws * sum_d;
           }

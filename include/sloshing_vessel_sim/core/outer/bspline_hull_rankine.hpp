@@ -56,6 +56,19 @@ struct BsplineHullBasis {
   std::array<double, 3> slopeOnPanel(const OuterPanels& panels, int j, double u) const;
 };
 
+/// The hull unknowns each Gauss point of a panel set feeds, with their weights: point
+/// q = j·ng + g of panel j (g over the nodes gx of a rule on [−1, 1]) feeds `per` unknowns,
+/// col[q·per + r] with weight wt[q·per + r]: its own panel with weight 1 (constant elements),
+/// or the three B-splines on the panel with their values at the point.
+struct GaussPointColumns {
+  int per = 1;
+  std::vector<int> col;
+  std::vector<double> wt;
+};
+/// `basis` null: constant elements.
+GaussPointColumns gaussPointColumns(const OuterPanels& panels, const BsplineHullBasis* basis,
+                                    const std::vector<double>& gx);
+
 /// @param origin_E the body origin the modes are taken about (as for OuterPanels::modes)
 /// @throws std::invalid_argument for fewer than 1 panel.
 BsplineHullBasis bsplineHullBasis(const OuterPanels& panels,
