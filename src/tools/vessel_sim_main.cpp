@@ -44,6 +44,17 @@ struct Common {
   }
 };
 
+// `--out DIR` of run, sweep and hydro, defaulting to `dir`.
+void addOutputDirectory(CLI::App* c, Common* a, const std::string& dir) {
+  a->out_dir = dir;
+  c->add_option("--out", a->out_dir, "output directory")
+      ->type_name("DIR")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](const std::string& v) { return v.empty() ? std::string("must not be empty") : ""; },
+          ""));
+}
+
 void addScenario(CLI::App* c, Common* a) {
   c->add_option("scenario", a->scenario, "scenario YAML file")->required();
   c->add_option("--set", a->overrides, "override a scenario key: dotted.key=value (repeatable)")
@@ -104,8 +115,7 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "run a scenario: DIR/timeseries.csv, summary.json");
   addScenario(run, &run_args);
   run->add_option("--duration", run_args.duration, "simulated time [s]")->type_name("S");
-  run->add_option("--out", run_args.out_dir, "output directory")->type_name("DIR")
-      ->default_str("out");
+  addOutputDirectory(run, &run_args, "out");
 
   CLI::App* check = app.add_subcommand("check", "validate and build a scenario, run nothing");
   addScenario(check, &check_args);
@@ -115,8 +125,7 @@ int main(int argc, char** argv) {
   addScenario(sweep, &sweep_args);
   sweep->add_option("--param", param, "the dotted key swept")->required()->type_name("KEY");
   sweep->add_option("--duration", sweep_args.duration, "simulated time [s]")->type_name("S");
-  sweep->add_option("--out", sweep_args.out_dir, "output directory")->type_name("DIR")
-      ->default_str("out/sweep");
+  addOutputDirectory(sweep, &sweep_args, "out/sweep");
 
   CLI::App* hydro = app.add_subcommand(
       "hydro", "added mass, damping and excitation per wave period: DIR/hydro.csv");
@@ -125,8 +134,7 @@ int main(int argc, char** argv) {
                     "forced sway, heave [m] and roll [rad] amplitudes, required with "
                     "outer_flow.memory: exact")
       ->type_name("Y,Z,R");
-  hydro->add_option("--out", hydro_args.out_dir, "output directory")->type_name("DIR")
-      ->default_str("out/hydro");
+  addOutputDirectory(hydro, &hydro_args, "out/hydro");
 
   for (CLI::App* c : {sweep, hydro}) {
     CLI::Option* v = c->add_option("--values", values,
@@ -157,7 +165,7 @@ int main(int argc, char** argv) {
     req.overrides = sweep_args.withDuration();
     req.param = param;
     req.jobs = jobs;
-    req.out_dir = sweep_args.out_dir.empty() ? "out/sweep" : sweep_args.out_dir;
+    req.out_dir = sweep_args.out_dir;
     std::string error;
     if (!svs::parseSweepValues(values, range, &req.values, &error)) {
       std::cerr << "vessel_sim sweep: " << error << "\n" << sweep->help();
@@ -175,7 +183,7 @@ int main(int argc, char** argv) {
     req.scenario_path = hydro_args.scenario;
     req.overrides = hydro_args.overrides;
     req.jobs = jobs;
-    req.out_dir = hydro_args.out_dir.empty() ? "out/hydro" : hydro_args.out_dir;
+    req.out_dir = hydro_args.out_dir;
     req.amplitudes = amplitudes;
     std::string error;
     if (!svs::parseSweepValues(values, range, &req.periods, &error)) {
@@ -220,8 +228,7 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    return svs::runScenario(scenario, args.out_dir.empty() ? "out" : args.out_dir, std::cout,
-                            std::cerr, isatty(2) != 0);
+    return svs::runScenario(scenario, args.out_dir, std::cout, std::cerr, isatty(2) != 0);
   } catch (const svs::ConfigError& e) {
     std::cerr << args.scenario << ": " << e.what() << "\n";
     return 2;

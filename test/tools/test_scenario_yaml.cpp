@@ -553,6 +553,7 @@ TEST(RunnerCli, BadArgumentsExitTwoNamingTheArgument) {
            {"hydro " + scenario + " --values 2 --jobs 0", "--jobs: Value 0 not in range 1 to 9999"},
            {"check " + scenario + " --out x", "not expected: x --out"},
            {"check " + scenario + " --set", "--set: 1 required KEY=VALUE missing"},
+           {"run " + scenario + " --out ''", "--out: must not be empty"},
            // --set before the scenario takes one value; the key reaches the loader.
            {"check --set no.such_key=1 " + scenario, "no.such_key: unknown key"}}) {
     const auto [rc, err] = call(args);
