@@ -648,6 +648,14 @@ TEST(RunnerCli, ATankWhoseBemCannotGoOnContinuesOnItsReducedModel) {
   EXPECT_LT(summaryNumber(json, "roll_amplitude"), 0.5);
   const std::string csv = readFile(dir + "/reduced/timeseries.csv");
   EXPECT_NE(csv.substr(0, csv.find('\n')).find(",tank.tank1.model"), std::string::npos);
+  // The run's stages on two threads (coupling.threads, default one per core) through the
+  // recoveries and the switch: the serial run writes the same file to the last digit.
+  ASSERT_EQ(
+      std::system(
+          (base + "--set coupling.threads=1 --out " + dir + "/serial >/dev/null 2>&1").c_str()),
+      0);
+  EXPECT_TRUE(readFile(dir + "/serial/timeseries.csv") == csv)
+      << "coupling.threads 1 and the default differ";
 }
 
 TEST(RunnerCli, HydroTableWritesTheCoefficientsAndRefusesBadInput) {

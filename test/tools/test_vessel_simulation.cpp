@@ -63,6 +63,42 @@ ScenarioConfig shippedWith(const std::string& name, const std::vector<std::strin
   return loadScenarioConfig(p);
 }
 
+TEST(VesselSimulation, StagesOnTwoThreadsReproduceTheSerialRunBitForBit) {
+  // coupling.threads 2 evaluates each tank and the sea (hull loads, the outer flow's memory sum)
+  // of a stage concurrently; each item writes its own results, summed in a fixed order, so the
+  // run must equal the serial one to the last bit: two side tanks with a pump transfer under
+  // mode decomposition, and the one-tank barge under ISITIMFB with the cross-check. A coarse
+  // hull and a short memory keep the set-up short (the coupling is what is tested).
+  const std::vector<std::string> coarse = {"outer_flow.max_panel_length=0.2",
+                                           "outer_flow.memory_length=12"};
+  struct Case {
+    const char* name;
+    std::vector<std::string> sets;
+    int steps;
+  };
+  const std::vector<Case> cases = {
+      {"two_side_tanks", {"control.transfer.0.start=0.5"}, 60},
+      {"default", {"coupling.method=isitimfb", "coupling.cross_check=true"}, 40}};
+  for (const Case& c : cases) {
+    std::vector<std::vector<double>> runs;
+    for (const char* threads : {"1", "2"}) {
+      std::vector<std::string> sets = coarse;
+      sets.insert(sets.end(), c.sets.begin(), c.sets.end());
+      sets.push_back(std::string("coupling.threads=") + threads);
+      VesselSimulation sim(shippedWith(c.name, sets));
+      std::vector<double> r = trajectory(&sim, c.steps);
+      for (const auto& l : sim.loads()) r.insert(r.end(), l.second.data(), l.second.data() + 3);
+      runs.push_back(r);
+    }
+    double worst = 0.0;
+    for (std::size_t i = 0; i < runs[0].size() && i < runs[1].size(); ++i)
+      worst = std::max(worst, std::abs(runs[0][i] - runs[1][i]));
+    EXPECT_TRUE(runs[0] == runs[1]) << c.name << ": two threads differ by up to " << worst;
+    std::printf("[ MEASURED ] %s, %d steps: 1 vs 2 stage threads differ by %g (%zu values)\n",
+                c.name, c.steps, worst, runs[0].size());
+  }
+}
+
 TEST(VesselSimulation, AnUnstableOuterFlowMemoryIsRefusedAtConstruction) {
   // The default barge: 5 s of memory cut off (memory_window: none) grows on its own
   // (docs/outer_flow.md §10; the guard's growth test is checked against the recurrence's

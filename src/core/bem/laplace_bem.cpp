@@ -9,6 +9,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
 #include "sloshing_vessel_sim/core/common/constants.hpp"
 
@@ -155,6 +159,7 @@ struct RowContext {
   double x = 0.0, z = 0.0;  // collocation point
   double* row_g = nullptr;  // coefficient-space row accumulators (numQ)
   double* row_h = nullptr;
+  BemRowScratch* scratch = nullptr;  // this thread's Gauss blocks
   const LaplaceBemConfig* config = nullptr;
   const QuadratureRule* gl = nullptr;    // gauss_points
   const QuadratureRule* glog = nullptr;  // log_gauss_points
@@ -256,10 +261,21 @@ constexpr int kCachedPieces = (1 << (kCachedDepth + 1)) - 2;
 
 int pieceStride(int ng, int max_order) { return (5 + max_order) * ng + 5; }
 
+// A row work space for `spans` spans, ng Gauss points and nq coefficients (all blocks unfilled).
+void allocateRowScratch(const LaplaceBemData* d, int spans, int ng, int nq, BemRowScratch* sc) {
+  sc->row_g.setZero(nq);
+  sc->row_h.setZero(nq);
+  sc->level_cache.assign(static_cast<std::size_t>(d->level_total), 0.0);
+  sc->level_valid.assign(static_cast<std::size_t>(spans) * (ng + 1), 0);
+  sc->piece_cache.assign(
+      static_cast<std::size_t>(spans) * kCachedPieces * pieceStride(ng, d->piece_max_order), 0.0);
+  sc->piece_valid.assign(static_cast<std::size_t>(spans) * kCachedPieces, 0);
+}
+
 // Near-singular panels (docs/bem.md §4.3): bisect [a, b] in the parameter until the distance
 // from x to the piece is at least near_singular_ratio times its length, then apply the regular
 // Gauss rule on each piece. The distance is measured to the Gauss points and the end points.
-void integrateAdaptive(LaplaceBemData* d, const SpanView& sv, int sp, double a, double b,
+void integrateAdaptive(const LaplaceBemData* d, const SpanView& sv, int sp, double a, double b,
                        int depth, int index, const RowContext& ctx, double* g, double* h) {
   const QuadratureRule& gl = *ctx.gl;
   const int ng = gl.size();
@@ -270,9 +286,10 @@ void integrateAdaptive(LaplaceBemData* d, const SpanView& sv, int sp, double a, 
   if (depth <= kCachedDepth) {
     const std::size_t slot =
         static_cast<std::size_t>(sp) * kCachedPieces + (1 << depth) - 2 + index;
-    blk = d->piece_cache.data() + slot * pieceStride(ng, d->piece_max_order);
-    fill = !d->piece_valid[slot];
-    d->piece_valid[slot] = 1;
+    BemRowScratch& sc = *ctx.scratch;
+    blk = sc.piece_cache.data() + slot * pieceStride(ng, d->piece_max_order);
+    fill = !sc.piece_valid[slot];
+    sc.piece_valid[slot] = 1;
   }
   double* extra = blk + bsize;  // length, y_a, z_a, y_b, z_b
   if (fill) {
@@ -458,8 +475,6 @@ LaplaceBemData::LaplaceBemData(const LaplaceBemModel& model) {
   A.setZero(np, np);
   lu = Eigen::PartialPivLU<Eigen::MatrixXd>(np);
   h_coef.setZero(np, nq);
-  row_g.setZero(nq);
-  row_h.setZero(nq);
   int spans = 0;
   int max_order = 1;
   for (int s = 0; s < model.numSegments(); ++s) {
@@ -473,7 +488,6 @@ LaplaceBemData::LaplaceBemData(const LaplaceBemModel& model) {
   // Gauss levels n = min_level_points .. gauss_points per span, each a (5 + k) x n block.
   min_level_points = cfg.far_field_tolerance > 0.0 ? std::max(2, ng - 6) : ng;
   level_offset.assign(static_cast<std::size_t>(spans) * (ng + 1), -1);
-  level_valid.assign(static_cast<std::size_t>(spans) * (ng + 1), 0);
   int total = 0;
   for (int sp = 0; sp < spans; ++sp) {
     for (int n = min_level_points; n <= ng; ++n) {
@@ -481,11 +495,14 @@ LaplaceBemData::LaplaceBemData(const LaplaceBemModel& model) {
       total += (5 + max_order) * n;
     }
   }
-  level_cache.assign(total, 0.0);
+  level_total = total;
   piece_max_order = max_order;
-  piece_cache.assign(static_cast<std::size_t>(spans) * kCachedPieces * pieceStride(ng, max_order),
-                     0.0);
-  piece_valid.assign(static_cast<std::size_t>(spans) * kCachedPieces, 0);
+  row_scratch.resize(1);
+  allocateRowScratch(this, spans, ng, nq, &row_scratch[0]);
+  for (int s = 0; s < model.numSegments(); ++s)
+    for (int k = 0; k + 1 < model.numNodes(s); ++k) row_nodes.push_back({s, k});
+  row_counts.assign(np, {0, 0, 0});
+  self_row_counts.assign(np, {0, 0, 0});
   // Far-field thresholds (docs/bem.md §10): error bound 4 * 16^-n * D^-(2n - p) <= tolerance,
   // D = centre distance / span length; never below D = 2.5 (the calibrated range).
   level_threshold.assign(static_cast<std::size_t>(model.numSegments()) * (ng + 1),
@@ -577,14 +594,14 @@ SpanView spanView(const LaplaceBemData& d, const BsplineCurve& curve, int sp, in
 }
 
 // Gauss block with n points of span sp (computed on first use in this assembly).
-const double* levelBlock(LaplaceBemData* d, const SpanView& sv, double a, double b, int sp,
-                         int n, int ng) {
+const double* levelBlock(const LaplaceBemData& d, BemRowScratch* sc, const SpanView& sv, double a,
+                         double b, int sp, int n, int ng) {
   const std::size_t idx = static_cast<std::size_t>(sp) * (ng + 1) + n;
-  double* blk = d->level_cache.data() + d->level_offset[idx];
-  if (!d->level_valid[idx]) {
+  double* blk = sc->level_cache.data() + d.level_offset[idx];
+  if (!sc->level_valid[idx]) {
     double length = 0.0;
     fillBlock(sv, gaussLegendre(n), a, b, blk, &length);
-    d->level_valid[idx] = 1;
+    sc->level_valid[idx] = 1;
   }
   return blk;
 }
@@ -605,11 +622,12 @@ void prepareSpans(const LaplaceBemModel& model, const BoundaryMesh& mesh, Laplac
     if (unchanged) continue;
     data->segment_cached[s] = 0;
     cached = curve.nodes();  // same size: no allocation
-    for (int e = 0; e < curve.numSpans(); ++e) {
-      const std::size_t sp = static_cast<std::size_t>(data->span_offset[s] + e);
-      std::fill_n(data->level_valid.begin() + sp * (ng + 1), ng + 1, 0);
-      std::fill_n(data->piece_valid.begin() + sp * kCachedPieces, kCachedPieces, 0);
-    }
+    for (BemRowScratch& sc : data->row_scratch)
+      for (int e = 0; e < curve.numSpans(); ++e) {
+        const std::size_t sp = static_cast<std::size_t>(data->span_offset[s] + e);
+        std::fill_n(sc.level_valid.begin() + sp * (ng + 1), ng + 1, 0);
+        std::fill_n(sc.piece_valid.begin() + sp * kCachedPieces, kCachedPieces, 0);
+      }
     const int k = curve.order();
     const ChebyshevVandermonde& cv = chebyshevVandermonde(k);
     const Eigen::Matrix2Xd& cp = curve.controlPoints();
@@ -640,7 +658,7 @@ void prepareSpans(const LaplaceBemModel& model, const BoundaryMesh& mesh, Laplac
       }
       const double a = curve.spanBegin(e);
       const double b = curve.spanEnd(e);
-      const double* blk = levelBlock(data, sv, a, b, sp, ng, ng);
+      const double* blk = levelBlock(*data, &data->row_scratch[0], sv, a, b, sp, ng, ng);
       double length = 0.0;
       for (int q = 0; q < ng; ++q) length += blk[4 * ng + q];
       double ya, za, yb, zb;
@@ -666,7 +684,7 @@ void prepareSpans(const LaplaceBemModel& model, const BoundaryMesh& mesh, Laplac
 // Segment s2's spans' contribution to the row of the collocation point in ctx (singular,
 // near-singular or regular quadrature; `on_segment`, `on_param`: where the point lies on the
 // boundary), added to the row accumulators at the segment's offset `off`.
-void integrateSegmentIntoRow(LaplaceBemData* data, const BsplineCurve& curve, int s2, int off,
+void integrateSegmentIntoRow(const LaplaceBemData* data, const BsplineCurve& curve, int s2, int off,
                              const int on_segment[2], const double on_param[2], bool far_levels,
                              RowContext& ctx) {
   const LaplaceBemConfig& cfg = *ctx.config;
@@ -704,7 +722,7 @@ void integrateSegmentIntoRow(LaplaceBemData* data, const BsplineCurve& curve, in
     int n = ng;
     if (d2c < bound * bound) {
       // Possibly near-singular: exact test on the end points and Gauss points.
-      const double* blk = levelBlock(data, sv, a, b, sp, ng, ng);
+      const double* blk = levelBlock(*data, ctx.scratch, sv, a, b, sp, ng, ng);
       const auto d2 = [&](double py, double pz) {
         return (py - ctx.x) * (py - ctx.x) + (pz - ctx.z) * (pz - ctx.z);
       };
@@ -732,7 +750,7 @@ void integrateSegmentIntoRow(LaplaceBemData* data, const BsplineCurve& curve, in
         }
       }
     }
-    accumulateBlock(ctx, levelBlock(data, sv, a, b, sp, n, ng), n, order, g, h);
+    accumulateBlock(ctx, levelBlock(*data, ctx.scratch, sv, a, b, sp, n, ng), n, order, g, h);
   }
 }
 
@@ -800,6 +818,94 @@ void compatibilityCornerRows(const LaplaceBemModel& model, const BoundaryMesh& m
 
 }  // namespace
 
+namespace {
+
+// Collocation row k of segment s (node k; the last node of a segment is the next one's first)
+// into G and h_coef, with the scratch's accumulators and Gauss blocks; its counts go to
+// data->row_counts / self_row_counts. Reads the span data, writes only this row: rows can be
+// done in any order and on any thread.
+void assembleRow(const LaplaceBemModel& model, const BoundaryMesh& mesh, LaplaceBemData* data,
+                 int s, int k, BemRowScratch* sc) {
+  const LaplaceBemConfig& cfg = model.config();
+  const int ns = model.numSegments();
+  const int prev = (s + ns - 1) % ns;
+  const int row = model.phiIndex(s, k);
+  BemAssemblyReport report;
+  RowContext ctx;
+  ctx.row_g = sc->row_g.data();
+  ctx.row_h = sc->row_h.data();
+  ctx.scratch = sc;
+  ctx.config = &cfg;
+  ctx.gl = &gaussLegendre(cfg.gauss_points);
+  ctx.glog = &gaussLog(cfg.log_gauss_points);
+  ctx.report = &report;
+  ctx.x = mesh.curve(s).nodes()(0, k);
+  ctx.z = mesh.curve(s).nodes()(1, k);
+  sc->row_g.setZero();
+  sc->row_h.setZero();
+  const bool far_levels = data->min_level_points < cfg.gauss_points;
+  // Where x lies on the boundary: node k of s, and for a corner also the end of prev.
+  const int on_segment[2] = {s, k == 0 ? prev : -1};
+  const double on_param[2] = {mesh.curve(s).nodeParameters()(k), mesh.curve(prev).parameterEnd()};
+  std::array<int, 3> self = {0, 0, 0};
+  std::array<int, 3> total = {0, 0, 0};
+  for (int s2 = 0; s2 < ns; ++s2) {
+    const BsplineCurve& curve = mesh.curve(s2);
+    const int off = model.qOffset(s2);
+    const int nn = model.numNodes(s2);
+    if (s2 == s && data->segment_cached[s]) {
+      // Unchanged segment: its own contribution to its own rows is reused bitwise.
+      sc->row_g.segment(off, nn) = data->self_g[s].row(k).transpose();
+      sc->row_h.segment(off, nn) = data->self_h[s].row(k).transpose();
+      continue;
+    }
+    report = BemAssemblyReport();
+    integrateSegmentIntoRow(data, curve, s2, off, on_segment, on_param, far_levels, ctx);
+    const std::array<int, 3> part = {report.singular_panels, report.near_singular_panels,
+                                     report.max_depth_reached};
+    total = {total[0] + part[0], total[1] + part[1], std::max(total[2], part[2])};
+    if (s2 == s) {
+      data->self_g[s].row(k) = sc->row_g.segment(off, nn).transpose();
+      data->self_h[s].row(k) = sc->row_h.segment(off, nn).transpose();
+      self = part;
+    }
+  }
+  data->G.row(row) = sc->row_g.transpose();
+  data->h_coef.row(row) = sc->row_h.transpose();
+  data->row_counts[static_cast<std::size_t>(row)] = total;
+  data->self_row_counts[static_cast<std::size_t>(row)] = self;
+}
+
+// Every collocation row (data->row_nodes), serially or on the threads of the caller's arena.
+void assembleRows(const LaplaceBemModel& model, const BoundaryMesh& mesh, LaplaceBemData* data) {
+  const int np = static_cast<int>(data->row_nodes.size());
+  const auto rowAt = [&](int i, BemRowScratch* sc) {
+    const std::array<int, 2>& at = data->row_nodes[static_cast<std::size_t>(i)];
+    assembleRow(model, mesh, data, at[0], at[1], sc);
+  };
+  const int slots = data->parallel_rows ? tbb::this_task_arena::max_concurrency() : 1;
+  if (slots <= 1) {
+    for (int i = 0; i < np; ++i) rowAt(i, &data->row_scratch[0]);
+    return;
+  }
+  if (static_cast<int>(data->row_scratch.size()) < slots) {
+    // First parallel assembly with this many threads: their scratch, with no block filled.
+    const std::size_t had = data->row_scratch.size();
+    data->row_scratch.resize(static_cast<std::size_t>(slots));
+    for (std::size_t t = had; t < data->row_scratch.size(); ++t)
+      allocateRowScratch(data, static_cast<int>(data->span_info.cols()),
+                         model.config().gauss_points, model.numQ(), &data->row_scratch[t]);
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, np, 4), [&](const tbb::blocked_range<int>& r) {
+    // Inside a task no other task runs on this thread: its slot's scratch is its own.
+    const int slot = tbb::this_task_arena::current_thread_index();
+    BemRowScratch* sc = &data->row_scratch[static_cast<std::size_t>(slot)];
+    for (int i = r.begin(); i != r.end(); ++i) rowAt(i, sc);
+  });
+}
+
+}  // namespace
+
 BemAssemblyReport assembleInfluenceMatrices(const LaplaceBemModel& model, const BoundaryMesh& mesh,
                                             LaplaceBemData* data) {
   BemAssemblyReport report;
@@ -807,65 +913,31 @@ BemAssemblyReport assembleInfluenceMatrices(const LaplaceBemModel& model, const 
   data->assembled = false;
   data->factorised = false;
   prepareSpans(model, mesh, data);
-  for (int s = 0; s < model.numSegments(); ++s) {
+  assembleRows(model, mesh, data);
+  const LaplaceBemConfig& cfg = model.config();
+  // The counts: every row's, with each reused self block's stored counts in place of its own
+  // (zero: not integrated), and the recomputed self blocks' stored for the next assembly.
+  const int ns = model.numSegments();
+  for (int s = 0; s < ns; ++s) {
     auto& c = data->self_report[s];
     if (data->segment_cached[s]) {
       report.singular_panels += c[0];
       report.near_singular_panels += c[1];
       report.max_depth_reached = std::max(report.max_depth_reached, c[2]);
-    } else {
-      c = {0, 0, 0};
+      continue;
+    }
+    c = {0, 0, 0};
+    for (int k = 0; k + 1 < model.numNodes(s); ++k) {
+      const auto& r = data->self_row_counts[static_cast<std::size_t>(model.phiIndex(s, k))];
+      c[0] += r[0];
+      c[1] += r[1];
+      c[2] = std::max(c[2], r[2]);
     }
   }
-
-  const LaplaceBemConfig& cfg = model.config();
-  const int ns = model.numSegments();
-  const int ng = cfg.gauss_points;
-  const bool far_levels = data->min_level_points < ng;
-  RowContext ctx;
-  ctx.row_g = data->row_g.data();
-  ctx.row_h = data->row_h.data();
-  ctx.config = &cfg;
-  ctx.gl = &gaussLegendre(ng);
-  ctx.glog = &gaussLog(cfg.log_gauss_points);
-  ctx.report = &report;
-
-  for (int s = 0; s < ns; ++s) {
-    const int prev = (s + ns - 1) % ns;
-    for (int k = 0; k + 1 < model.numNodes(s); ++k) {
-      const int row = model.phiIndex(s, k);
-      ctx.x = mesh.curve(s).nodes()(0, k);
-      ctx.z = mesh.curve(s).nodes()(1, k);
-      data->row_g.setZero();
-      data->row_h.setZero();
-      // Where x lies on the boundary: node k of s, and for a corner also the end of prev.
-      const int on_segment[2] = {s, k == 0 ? prev : -1};
-      const double on_param[2] = {mesh.curve(s).nodeParameters()(k),
-                                  mesh.curve(prev).parameterEnd()};
-      for (int s2 = 0; s2 < ns; ++s2) {
-        const BsplineCurve& curve = mesh.curve(s2);
-        const int off = model.qOffset(s2);
-        const int nn = model.numNodes(s2);
-        if (s2 == s && data->segment_cached[s]) {
-          // Unchanged segment: its own contribution to its own rows is reused bitwise.
-          data->row_g.segment(off, nn) = data->self_g[s].row(k).transpose();
-          data->row_h.segment(off, nn) = data->self_h[s].row(k).transpose();
-          continue;
-        }
-        const BemAssemblyReport before = report;
-        integrateSegmentIntoRow(data, curve, s2, off, on_segment, on_param, far_levels, ctx);
-        if (s2 == s) {
-          data->self_g[s].row(k) = data->row_g.segment(off, nn).transpose();
-          data->self_h[s].row(k) = data->row_h.segment(off, nn).transpose();
-          auto& c = data->self_report[s];
-          c[0] += report.singular_panels - before.singular_panels;
-          c[1] += report.near_singular_panels - before.near_singular_panels;
-          c[2] = std::max(c[2], report.max_depth_reached);
-        }
-      }
-      data->G.row(row) = data->row_g.transpose();
-      data->h_coef.row(row) = data->row_h.transpose();
-    }
+  for (const auto& r : data->row_counts) {
+    report.singular_panels += r[0];
+    report.near_singular_panels += r[1];
+    report.max_depth_reached = std::max(report.max_depth_reached, r[2]);
   }
 
   assembleSystem(model, mesh, data);

@@ -2,6 +2,7 @@
 #include "sloshing_vessel_sim/core/coupling/coupled_simulation.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -21,6 +22,7 @@ void CouplingConfig::validate(const std::string& p, ConfigErrors& e) const {
   e.requireAboveAtMost(p + ".tolerance", tolerance, 0.0, 1e-2, "");
   e.requireIntInRange(p + ".max_iterations", max_iterations, 1, 10000);
   e.requireAboveAtMost(p + ".initial_relaxation", initial_relaxation, 0.0, 1.0, "");
+  e.requireIntInRange(p + ".threads", threads, 0, 64);
 }
 
 namespace {
@@ -47,9 +49,15 @@ const RigidBodyConfig& checked(const RigidBodyConfig& b, const CouplingConfig& c
 CoupledSimulation::CoupledSimulation(const RigidBodyConfig& body,
                                      const std::vector<TankConfig>& tanks, double g,
                                      const CouplingConfig& coupling)
-    : body_(checked(body, coupling), g), g_(g), coupling_(coupling) {
+    : body_(checked(body, coupling), g),
+      g_(g),
+      coupling_(coupling),
+      runner_(std::make_unique<TaskRunner>(coupling.threads)) {
   tanks_.reserve(tanks.size());
-  for (const TankConfig& t : tanks) tanks_.emplace_back(t, g);
+  for (const TankConfig& t : tanks) {
+    tanks_.emplace_back(t, g);
+    tanks_.back().setParallelAssembly(runner_->threads() > 1);  // rows on the stage's threads
+  }
   setState(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 0.0);
 }
 
@@ -145,8 +153,22 @@ void CoupledSimulation::evaluate(double t, const Eigen::Vector3d& q, const Eigen
   d->tanks.resize(tanks_.size());
   d->reduced.resize(tanks_.size());
   reduced_affine_.resize(tanks_.size());
-  for (std::size_t k = 0; k < tanks_.size(); ++k) {
-    if (fallback_[k].active()) {
+  const bool md = coupling_.method == CouplingMethod::kModeDecomposition || coupling_.cross_check;
+  const bool it = coupling_.method == CouplingMethod::kIsitimfb || coupling_.cross_check;
+  // Every tank and the sea (the acceleration-independent loads and, for mode decomposition, the
+  // flows' affine loads) depend on the stage state alone: they are the runner's items (one
+  // per tank, then the sea), each writing its own results, summed below in a fixed order.
+  Eigen::Vector3d rhs;
+  std::vector<AffineLoad> flow_affine(md ? flows_.size() : 0);
+  const std::size_t nt = tanks_.size();
+  std::vector<char> tank_failed(nt, 0);  // one flag per item: no shared write
+  const auto items = [&](std::size_t k) {
+    if (k == nt) {
+      rhs = body_.inertialAndWeightLoad(q[2], v[2]);
+      for (const auto& l : loads_) rhs += l.second(t, m);
+      for (std::size_t f = 0; f < flow_affine.size(); ++f)
+        flow_affine[f] = flows_[f].second->affineLoad(t, m);
+    } else if (fallback_[k].active()) {
       // On the reduced model: the surface markers stand still within the step (they are
       // rebuilt from the modes after it); the load is the model's.
       TankStateRate& r = d->tanks[k];  // zeroed in place (no allocation per stage)
@@ -154,17 +176,24 @@ void CoupledSimulation::evaluate(double t, const Eigen::Vector3d& q, const Eigen
       r.phi.setZero(states[k].phi.size());
       r.absorbed_power = r.wall_power = 0.0;
       reduced_affine_[k] = fallback_[k].model().loads(reduced_x[k], m);
-      continue;
+    } else {
+      try {
+        tanks_[k].evaluate(states[k], TankFrame(m, tanks_[k].config().position_B), &d->tanks[k]);
+      } catch (...) {
+        tank_failed[k] = 1;
+        throw;
+      }
     }
-    attributeTo(&failed_tank_, k, [&] {
-      tanks_[k].evaluate(states[k], TankFrame(m, tanks_[k].config().position_B), &d->tanks[k]);
-    });
+  };
+  try {
+    runner_->run(nt + 1, items);
+  } catch (...) {
+    // The runner rethrows the lowest item's exception: the first failed tank's, if any.
+    const auto first = std::find(tank_failed.begin(), tank_failed.end(), 1);
+    if (first != tank_failed.end()) failed_tank_ = static_cast<int>(first - tank_failed.begin());
+    throw;
   }
-  Eigen::Vector3d rhs = body_.inertialAndWeightLoad(q[2], v[2]);
-  for (const auto& l : loads_) rhs += l.second(t, m);
 
-  const bool md = coupling_.method == CouplingMethod::kModeDecomposition || coupling_.cross_check;
-  const bool it = coupling_.method == CouplingMethod::kIsitimfb || coupling_.cross_check;
   std::vector<AffineLoad> affine;
   Eigen::Vector3d a_md = Eigen::Vector3d::Zero(), a_it = Eigen::Vector3d::Zero();
   if (md) {
@@ -172,7 +201,7 @@ void CoupledSimulation::evaluate(double t, const Eigen::Vector3d& q, const Eigen
       affine.push_back(fallback_[k].active()
                            ? reduced_affine_[k]
                            : tanks_[k].loads(TankFrame(m, tanks_[k].config().position_B)));
-    for (auto& fl : flows_) affine.push_back(fl.second->affineLoad(t, m));
+    affine.insert(affine.end(), flow_affine.begin(), flow_affine.end());
     a_md = solveModeDecomposition(m, rhs, &affine);
   }
   // ISITIMFB starts from the previous stage's acceleration (never from the mode-decomposition

@@ -812,6 +812,7 @@ void OuterFlowStepper::reset() {
   }
   tail_ = UniformTailSum(model_->memorySteps());
   memory_rhs_.setZero(nz);
+  memory_stale_ = false;
   memory_now_.setZero(nz);
   stage_rhs_.setZero(nz);
   stage_x_.setZero(nz);
@@ -822,7 +823,15 @@ void OuterFlowStepper::reset() {
   rhs_.setZero(nz);
 }
 
-void OuterFlowStepper::updateMemoryRhs() {
+const Eigen::VectorXd& OuterFlowStepper::memoryRhs() const {
+  if (memory_stale_) {
+    updateMemoryRhs();
+    memory_stale_ = false;
+  }
+  return memory_rhs_;
+}
+
+void OuterFlowStepper::updateMemoryRhs() const {
   // Memory of step n+1 (n = steps_): lags 1…K, window = z_n, z_{n−1}, …, z_{n−K+1}.
   const int n = model_->unknownCount();
   const int nz = model_->systemSize();
@@ -850,7 +859,7 @@ OuterForceSplit OuterFlowStepper::predict(const Eigen::VectorXd* extra_normal,
                                           const OuterStepSystem* system) const {
   const OuterStepSystem& y = sys(system);
   OuterForceSplit s;
-  s.memory_force = -y.pressure_to_force * memory_rhs_;
+  s.memory_force = -y.pressure_to_force * memoryRhs();
   if (extra_normal != nullptr) s.memory_force += y.pressure_to_force * (y.source * (*extra_normal));
   s.added_mass = y.added_mass;
   return s;
@@ -865,7 +874,7 @@ Eigen::Vector3d OuterFlowStepper::advance(const Eigen::Vector3d& accel,
   const int K = model_->memorySteps();
   b_now_.noalias() = y.modes * accel;
   if (extra_normal != nullptr) b_now_ += *extra_normal;
-  rhs_ = memory_rhs_;
+  rhs_ = memoryRhs();
   rhs_.noalias() -= y.source * b_now_;
   z_now_ = y.lu.solve(rhs_);
   x_now_ = z_now_.head(n);
@@ -889,7 +898,7 @@ Eigen::Vector3d OuterFlowStepper::advance(const Eigen::Vector3d& accel,
   }
   ++steps_;
   memory_now_ = memory_rhs_;
-  updateMemoryRhs();
+  memory_stale_ = true;  // summed when first needed: in a coupled step, beside the tanks
   return force;
 }
 
@@ -898,7 +907,7 @@ OuterForceSplit OuterFlowStepper::stageSplit(double theta, const Eigen::VectorXd
   const OuterStepSystem& y = sys(system);
   OuterForceSplit s;
   s.memory_force.noalias() = -(1.0 - theta) * (y.pressure_to_force * memory_now_);
-  s.memory_force.noalias() -= theta * (y.pressure_to_force * memory_rhs_);
+  s.memory_force.noalias() -= theta * (y.pressure_to_force * memoryRhs());
   if (extra_normal != nullptr) s.memory_force += y.pressure_to_force * (y.source * (*extra_normal));
   s.added_mass = y.added_mass;
   return s;
@@ -907,7 +916,7 @@ OuterForceSplit OuterFlowStepper::stageSplit(double theta, const Eigen::VectorXd
 StagePanelValues OuterFlowStepper::stagePanels(double theta, const Eigen::VectorXd* extra_normal,
                                                const OuterStepSystem* system) const {
   const OuterStepSystem& y = sys(system);
-  Eigen::VectorXd rhs = (1.0 - theta) * memory_now_ + theta * memory_rhs_;
+  Eigen::VectorXd rhs = (1.0 - theta) * memory_now_ + theta * memoryRhs();
   if (extra_normal != nullptr) rhs.noalias() -= y.source * (*extra_normal);
   StagePanelValues v;
   v.phi_t = y.lu.solve(rhs).head(model_->unknownCount());
@@ -921,7 +930,7 @@ Eigen::Vector3d OuterFlowStepper::stageForce(double theta, const Eigen::Vector3d
   const OuterStepSystem& y = sys(system);
   stage_b_.noalias() = y.modes * accel;
   if (extra_normal != nullptr) stage_b_ += *extra_normal;
-  stage_rhs_ = (1.0 - theta) * memory_now_ + theta * memory_rhs_;
+  stage_rhs_ = (1.0 - theta) * memory_now_ + theta * memoryRhs();
   stage_rhs_.noalias() -= y.source * stage_b_;
   stage_x_ = y.lu.solve(stage_rhs_);
   // f = −ρ Nᵀ W φ_S,t (pressure −ρ φ_S,t integrated against the generalised normals; the

@@ -269,6 +269,7 @@ CouplingConfig loadCoupling(ParamSource& p, ConfigErrors& errors) {
   c.tolerance = p.getDouble("coupling.tolerance", c.tolerance);
   c.max_iterations = static_cast<int>(p.getInt("coupling.max_iterations", c.max_iterations));
   c.cross_check = p.getBool("coupling.cross_check", c.cross_check);
+  c.threads = static_cast<int>(p.getInt("coupling.threads", c.threads));
   c.validate("coupling", errors);
   return c;
 }

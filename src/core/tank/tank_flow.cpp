@@ -207,6 +207,8 @@ TankDiagnostics TankFlow::diagnostics(const TankState& s, const TankFrame& frame
   return d;
 }
 
+void TankFlow::setParallelAssembly(bool on) { impl_->data.parallel_rows = on; }
+
 void TankFlow::setReferenceVolume(const TankState& s) {
   impl_->layout(s);
   const QuadratureRule& gl = gaussLegendre(6);

@@ -147,6 +147,23 @@ class LaplaceBemModel {
 /// Mesh with the model's segment node counts and curve configuration.
 BoundaryMesh makeBoundaryMesh(const LaplaceBemModel& model);
 
+/// One assembling thread's work space: a collocation row in coefficient space, and the Gauss
+/// blocks of the spans filled on first use (they depend on the span alone, so every thread's copy
+/// is the same).
+struct BemRowScratch {
+  Eigen::VectorXd row_g, row_h;  ///< row accumulators (numQ each)
+  /// Per span and Gauss level (n points): structure-of-arrays blocks (y, z, n_y, n_z, w, then
+  /// the basis values point-major); level_valid marks the filled ones.
+  std::vector<double> level_cache;
+  std::vector<unsigned char> level_valid;
+  /// Per span: Gauss blocks of the near-singular bisection pieces of depth 1..3 (shared by all
+  /// collocation points).
+  std::vector<double> piece_cache;
+  std::vector<unsigned char> piece_valid;
+  /// Counts of the rows this thread did in one assembly (summed after it).
+  int singular_panels = 0, near_singular_panels = 0, max_depth_reached = 0;
+};
+
 /// Scratch and results: everything the hot path touches, allocated once by the constructor.
 struct LaplaceBemData {
   explicit LaplaceBemData(const LaplaceBemModel& model);
@@ -170,8 +187,6 @@ struct LaplaceBemData {
   /// Coefficient-space double-layer matrix (numPhi x numQ); the single-layer one is integrated
   /// directly into G and mapped to nodal values in place.
   Eigen::MatrixXd h_coef;
-  /// One collocation row in coefficient space (numQ each), contiguous accumulators.
-  Eigen::VectorXd row_g, row_h;
   /// Per span: (length, y_begin, z_begin, y_end, z_end, y_centre, z_centre, radius, turning)
   /// with radius the bounding-circle radius about the centre and turning the largest
   /// |n_0 x n_q| over its Gauss points (0 on a straight span).
@@ -181,17 +196,22 @@ struct LaplaceBemData {
   /// Per span: power-form coefficients in tau in [-1, 1] (u = centre + half tau) of the k basis
   /// functions (k*k) and of the curve (2k), so a point costs a few Horner steps.
   Eigen::MatrixXd span_poly;
-  /// Per span and Gauss level (n points): structure-of-arrays blocks (y, z, n_y, n_z, w, then
-  /// the basis values point-major), filled on first use; level_valid marks the filled ones.
-  std::vector<double> level_cache;
-  std::vector<int> level_offset;
-  std::vector<unsigned char> level_valid;
+  std::vector<int> level_offset;  ///< per span and Gauss level n: the block's offset
+  int level_total = 0;            ///< doubles of all the Gauss blocks of one row scratch
   int min_level_points = 0;
-  /// Per span: Gauss blocks of the near-singular bisection pieces of depth 1..3 (shared by all
-  /// collocation points), filled on first use in an assembly.
-  std::vector<double> piece_cache;
-  std::vector<unsigned char> piece_valid;
   int piece_max_order = 0;
+  /// The row work space of each thread that assembles rows (BemRowScratch); [0] is the calling
+  /// thread's (allocated by the constructor), more on the first parallel assembly.
+  std::vector<BemRowScratch> row_scratch;
+  /// Rows assembled on the threads of the task arena the assembly runs in (set by the owner;
+  /// false: serial). Either way the matrices are the same to the last bit: every row is
+  /// computed alone from the same span data.
+  bool parallel_rows = false;
+  /// The collocation rows as (segment s, node k): every node but each segment's last.
+  std::vector<std::array<int, 2>> row_nodes;
+  /// Per collocation row: (singular, near-singular, deepest bisection) of the whole row, and of
+  /// its own segment's part (the reusable self block), summed after the rows.
+  std::vector<std::array<int, 3>> row_counts, self_row_counts;
   /// Per segment: nodes of the previous assembly; if bitwise unchanged (segment_cached), the
   /// segment's span data and its self-influence block (its rows x its coefficients, coefficient
   /// space, self_g / self_h, with the report counts self_report) are reused.

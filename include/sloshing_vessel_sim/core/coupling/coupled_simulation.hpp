@@ -12,11 +12,13 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "sloshing_vessel_sim/core/body/rigid_body.hpp"
+#include "sloshing_vessel_sim/core/common/parallel_for.hpp"
 #include "sloshing_vessel_sim/core/common/step_recovery.hpp"
 #include "sloshing_vessel_sim/core/coupling/accelerated_load.hpp"
 #include "sloshing_vessel_sim/core/coupling/coupling_config.hpp"
@@ -81,6 +83,8 @@ class CoupledSimulation {
   const TankFlow& tank(int k) const { return tanks_[static_cast<std::size_t>(k)]; }
   const TankState& tankState(int k) const { return tank_states_[static_cast<std::size_t>(k)]; }
   const CouplingStatistics& statistics() const { return stats_; }
+  /// Threads a stage runs on (coupling.threads resolved).
+  int threads() const { return runner_->threads(); }
 
   /// Body, tank and statistics state (the accelerated loads keep their own: HullHydrodynamics
   /// has its checkpoint). Restoring it and stepping again reproduces the same results.
@@ -140,6 +144,7 @@ class CoupledSimulation {
   long steps_ = 0;
   CouplingStatistics stats_;
   Derivative k_[4];
+  std::unique_ptr<TaskRunner> runner_;  // the stage's items: each tank, then the sea
 };
 
 }  // namespace svs

@@ -19,6 +19,9 @@ struct CouplingConfig {
   int max_iterations = 100;         ///< ISITIMFB iteration cap, [1, 10000]
   double initial_relaxation = 0.5;  ///< ISITIMFB first Aitken factor [-], (0, 1]
   bool cross_check = false;         ///< also solve by the other method, record the difference
+  /// Threads of one stage: the tanks and the sea are evaluated concurrently (bit-identical to
+  /// one thread); ≤ 0: one per core available (availableCores()), [0, 64].
+  int threads = 0;
   void validate(const std::string& prefix, ConfigErrors& errors) const;
 };
 

@@ -404,7 +404,10 @@ class OuterFlowStepper {
   void reset();
 
  private:
-  void updateMemoryRhs();
+  // The memory of the coming step, summed on first use after advance() (the product with the
+  // kernels is most of a step's cost; deferred, a coupler's stage overlaps it with the tanks).
+  const Eigen::VectorXd& memoryRhs() const;
+  void updateMemoryRhs() const;
   const OuterStepSystem& sys(const OuterStepSystem* s) const {
     return s != nullptr ? *s : model_->mean_system_;
   }
@@ -415,10 +418,11 @@ class OuterFlowStepper {
   Eigen::VectorXd x_hist_;  ///< doubled ring of z = (x, x'), 2K slots of N (+M)
   Eigen::VectorXd b_hist_;  ///< doubled ring of b
   Eigen::VectorXf x_hist_f_, b_hist_f_;  ///< kSingle: the same rings in single precision
-  Eigen::VectorXf memory_f_;             ///< kSingle: work space of the memory sum
+  mutable Eigen::VectorXf memory_f_;     ///< kSingle: work space of the memory sum
   /// Q_m = Σ_j L_j b_{m,j} − α Σ_lid L_j x'_{m,j} per step, summed into the uniform tail
   UniformTailSum tail_;
-  Eigen::VectorXd memory_rhs_;  ///< Σ_{k≥1} (W^D_k z_{n+1−k} − W^S_k b_{n+1−k}) + tail
+  mutable Eigen::VectorXd memory_rhs_;  ///< Σ_{k≥1} (W^D_k z_{n+1−k} − W^S_k b_{n+1−k}) + tail
+  mutable bool memory_stale_ = false;  ///< memory_rhs_ not yet summed for this step
   Eigen::VectorXd memory_now_;  ///< the memory right-hand side the step to time() used
   Eigen::VectorXd stage_rhs_, stage_x_, stage_b_;  ///< stageForce() work space
   Eigen::VectorXd x_now_, b_now_, rhs_;

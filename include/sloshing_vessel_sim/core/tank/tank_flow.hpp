@@ -190,6 +190,9 @@ class TankFlow {
 
   /// Sets the reference for TankDiagnostics::volume_error to the volume of `state`.
   void setReferenceVolume(const TankState& state);
+  /// Assembles the BEM rows on the threads of the task arena it runs in (a TaskRunner's). The
+  /// results are the same to the last bit either way.
+  void setParallelAssembly(bool on);
 
   /// Redistributes markers evenly in arc length along the free-surface spline, Φ with it.
   void regrid(TankState* state) const;
