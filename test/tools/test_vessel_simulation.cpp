@@ -99,6 +99,43 @@ TEST(VesselSimulation, StagesOnTwoThreadsReproduceTheSerialRunBitForBit) {
   }
 }
 
+TEST(VesselSimulation, OutputRowsDoNotChangeTheRun) {
+  // An output row asks for the loads at the current state (one stage, with the tanks' wall
+  // pressures) and the tank diagnostics; the next step's first stage is at the same state and
+  // takes the tanks' solutions from it. None of that may move the run: the same steps with a
+  // row after every step and with none must agree to the last bit (porous walls, whose
+  // leakage lags one stage, in both cases; a pump transfer; ISITIMFB's guess).
+  const std::vector<std::string> coarse = {"outer_flow.max_panel_length=0.2",
+                                           "outer_flow.memory_length=12"};
+  struct Case {
+    const char* name;
+    std::vector<std::string> sets;
+  };
+  const std::vector<Case> cases = {{"two_side_tanks", {"control.transfer.0.start=0.5"}},
+                                   {"default", {"coupling.method=isitimfb", "waves.height=0.1"}}};
+  for (const Case& c : cases) {
+    std::vector<std::string> sets = coarse;
+    sets.insert(sets.end(), c.sets.begin(), c.sets.end());
+    VesselSimulation quiet(shippedWith(c.name, sets));
+    VesselSimulation rows(shippedWith(c.name, sets));
+    std::vector<double> a, b;
+    for (int i = 0; i < 40; ++i) {
+      a = trajectory(&quiet, 1);
+      b = trajectory(&rows, 1);
+      rows.loads();
+      for (int k = 0; k < rows.numTanks(); ++k) rows.tankDiagnosticsAfterLoads(k);
+      if (a != b) break;
+    }
+    double worst = 0.0;
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+      worst = std::max(worst, std::abs(a[i] - b[i]));
+    EXPECT_TRUE(a == b) << c.name << ": a row after every step moves the run by " << worst
+                        << " by t = " << rows.time() << " s";
+    std::printf("[ MEASURED ] %s, 40 steps: with and without output rows differ by %g\n", c.name,
+                worst);
+  }
+}
+
 TEST(VesselSimulation, AnUnstableOuterFlowMemoryIsRefusedAtConstruction) {
   // The default barge: 5 s of memory cut off (memory_window: none) grows on its own
   // (docs/outer_flow.md §10; the guard's growth test is checked against the recurrence's

@@ -419,7 +419,24 @@ std::vector<std::pair<std::string, Eigen::Vector3d>> CoupledSimulation::loadBrea
   std::vector<std::pair<std::string, Eigen::Vector3d>> out;
   Derivative d;
   std::vector<Eigen::Vector3d> tank_loads;
-  evaluate(t_, q_, v_, tank_states_, reducedStates(), &d, &tank_loads);
+  // The stage changes nothing the run goes on from: the last acceleration (the next step's
+  // ISITIMFB guess and sub-step count) and each tank's lagged wall pressure are put back, so
+  // a run is the same whatever its output interval. The next step's first stage is at this
+  // state, and each tank gives it this stage's solution again (TankFlow::evaluate).
+  const Eigen::Vector3d a0 = a_;
+  std::vector<TankFlow::AttemptState> attempt0;
+  for (const TankFlow& tk : tanks_) attempt0.push_back(tk.attemptState());
+  const auto putBack = [&] {
+    a_ = a0;
+    for (std::size_t k = 0; k < tanks_.size(); ++k) tanks_[k].restoreAttemptState(attempt0[k]);
+  };
+  try {
+    evaluate(t_, q_, v_, tank_states_, reducedStates(), &d, &tank_loads);
+  } catch (...) {
+    putBack();
+    throw;
+  }
+  putBack();
   PlanarMotion m;
   m.q = q_;
   m.v = v_;

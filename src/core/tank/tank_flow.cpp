@@ -476,6 +476,7 @@ void TankFlow::restore(const Checkpoint& c) {
   m.reference_fs_area = c.reference_fs_area;
   m.ballast_limited = c.ballast_limited;
   m.evaluated = false;
+  m.last_valid = false;
 }
 
 double TankFlow::absorbedEnergy() const { return impl_->absorbed_energy_J_m; }

@@ -32,6 +32,8 @@ struct TankFlowImpl {
   bool sanitiseFreeSurface();
   void wallWeights(const TankFrame& frame);
   void evaluate(const TankState& state, const TankFrame& frame, TankStateRate* rate);
+  /// True if the last evaluate() had exactly these inputs and its results are still in place.
+  bool sameAsLastEvaluate(const TankState& state, const TankFrame& frame) const;
   void checkStageEnergy(const TankFrame& frame) const;  // throws: TankFlow::evaluate
   void checkStageVolume() const;                        // throws: TankFlow::evaluate
   /// π / (smallest marker spacing, at least a quarter of the even one): the shortest wave.
@@ -95,6 +97,23 @@ struct TankFlowImpl {
   bool ballast_limited = false;
   double reference_fs_area = 0.0;  ///< ∫ z dy under the reference state's markers [m²]
   bool evaluated = false;
+
+  // The last evaluate()'s inputs and rates. A stage at the same state (the next step's first
+  // stage after an output row's, CoupledSimulation::loadBreakdown) returns them instead of
+  // solving again: everything evaluate() writes (mesh, BEM data, Φ, q, gradients, weights) is
+  // written by it alone, so it is still in place while last_valid holds; layout() and
+  // TankFlow::restore() clear it. The inputs: the state, the frame's pose and velocity, the
+  // lagged wall pressure p_d, the absorber, the pump flow and the liquid volume.
+  struct EvaluateInputs {
+    Eigen::Matrix2Xd markers;
+    Eigen::VectorXd phi, p_d, absorber_nu;
+    TankFrame frame{PlanarMotion(), Eigen::Vector2d::Zero()};
+    double inflow_m2_s = 0.0, inflow_dt_s = 0.0, liquid_volume = 0.0;
+  };
+  EvaluateInputs last_inputs;
+  TankStateRate last_rate;
+  bool last_clipped = false;  ///< the last evaluate() clipped its stage geometry (an event)
+  bool last_valid = false;
 };
 
 }  // namespace svs

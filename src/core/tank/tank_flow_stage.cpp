@@ -148,6 +148,7 @@ void TankFlowImpl::setLine(int s, const Eigen::Vector2d& a, const Eigen::Vector2
 }
 
 void TankFlowImpl::layout(const TankState& st) {
+  last_valid = false;  // the mesh is no longer the last evaluate()'s
   const double l = cfg.breadth_m, half = 0.5 * l;
   const ChamferConfig& ch = cfg.lower_chamfer;
   const double zb = cfg.sideWallBottom();
@@ -156,7 +157,8 @@ void TankFlowImpl::layout(const TankState& st) {
   for (int k = 0; k < n_fs; ++k) fs_nodes.col(k) = st.markers.col(n_fs - 1 - k);
   fs_nodes.col(0).x() = half;  // contact points exactly on the walls
   fs_nodes.col(n_fs - 1).x() = -half;
-  if (sanitiseFreeSurface()) ++events.stage_clip;
+  last_clipped = sanitiseFreeSurface();
+  if (last_clipped) ++events.stage_clip;
   const Eigen::Vector2d cr = fs_nodes.col(0), cl = fs_nodes.col(n_fs - 1);
   setLine(seg.bottom, bl, br);
   if (seg.chamfer_pos >= 0) setLine(seg.chamfer_pos, br, wr);
@@ -238,7 +240,21 @@ void TankFlowImpl::wallWeights(const TankFrame& frame) {
 // Φ problem and rates (T5)–(T7)
 // ---------------------------------------------------------------------------------------------
 
+bool TankFlowImpl::sameAsLastEvaluate(const TankState& st, const TankFrame& frame) const {
+  const EvaluateInputs& l = last_inputs;
+  return last_valid && l.markers == st.markers && l.phi == st.phi && l.p_d == p_d &&
+         l.absorber_nu == absorber_nu && l.frame.samePoseAndVelocity(frame) &&
+         l.inflow_m2_s == inflow_m2_s && l.inflow_dt_s == inflow_dt_s &&
+         l.liquid_volume == liquidVolume();
+}
+
 void TankFlowImpl::evaluate(const TankState& st, const TankFrame& frame, TankStateRate* rate) {
+  if (sameAsLastEvaluate(st, frame)) {
+    *rate = last_rate;  // same inputs, same (deterministic) results, which are still in place
+    if (last_clipped) ++events.stage_clip;
+    evaluated = true;
+    return;
+  }
   layout(st);
   assembleInfluenceMatrices(model, mesh, &data);
   const BemFactorisationReport fr = factoriseSystem(model, &data);
@@ -331,6 +347,16 @@ void TankFlowImpl::evaluate(const TankState& st, const TankFrame& frame, TankSta
   checkStageEnergy(frame);
   checkStageVolume();
   evaluated = true;
+  last_inputs.markers = st.markers;
+  last_inputs.phi = st.phi;
+  last_inputs.p_d = p_d;
+  last_inputs.absorber_nu = absorber_nu;
+  last_inputs.frame = frame;
+  last_inputs.inflow_m2_s = inflow_m2_s;
+  last_inputs.inflow_dt_s = inflow_dt_s;
+  last_inputs.liquid_volume = liquidVolume();
+  last_rate = *rate;
+  last_valid = true;
 }
 
 void TankFlowImpl::checkStageEnergy(const TankFrame& frame) const {

@@ -102,8 +102,9 @@ class CoupledSimulation {
   Checkpoint checkpoint() const;
   void restore(const Checkpoint& c);
 
-  /// Every load on the body at the current state (one extra stage): each named load, each
-  /// tank ("tank.<name>"), and the weight; the acceleration they produce is stored.
+  /// Every load on the body at the current state (one stage, which the next step's first stage
+  /// reuses): each named load, each tank ("tank.<name>"), and the weight. It changes nothing
+  /// the run depends on: a run is the same with or without it.
   std::vector<std::pair<std::string, Eigen::Vector3d>> loadBreakdown();
 
  private:

@@ -67,6 +67,12 @@ class TankFrame {
   const Eigen::Vector3d& bodyAccelerations() const { return body_acc_; }
   /// Unit earth-vertical direction in tank components: R ᵀ e_z.
   Eigen::Vector2d up() const { return {sa_, ca_}; }
+  /// Bitwise the same tank position, pose and velocity (what a stage's Φ problem depends on;
+  /// the accelerations are not compared).
+  bool samePoseAndVelocity(const TankFrame& o) const {
+    return c_B_ == o.c_B_ && ca_ == o.ca_ && sa_ == o.sa_ && z_o_ == o.z_o_ && rate_ == o.rate_ &&
+           U_ == o.U_;
+  }
 
  private:
   Eigen::Vector2d c_B_;
