@@ -270,6 +270,33 @@ TEST(OuterFlow, ConfigValidationListsEveryError) {
   EXPECT_THROW(OuterFlowModel(baseConfig(), open), ConfigError);
 }
 
+TEST(OuterFlow, KernelsBuiltOnTwoThreadsAreTheSerialOnesBitForBit) {
+  // setup_threads spreads the lags of the kernel build (and the B-spline transform of the
+  // source kernels) over threads; each lag is computed alone, so the kernels must be the
+  // serial ones to the last bit: B-splines with the lid and the product rule at every lag (the
+  // vessel defaults), and constant panels with sampled lags beyond 0.5 s.
+  for (const bool bspline : {true, false}) {
+    OuterFlowConfig c = bspline ? vesselOuterFlowDefaults() : baseConfig();
+    c.time_step_s = 0.05;
+    c.memory_length_s = 4.0;
+    c.max_panel_length_m = 0.25;
+    c.density_kg_m3 = kRho;
+    if (!bspline) c.fine_kernel_time_s = 0.5;
+    c.setup_threads = 1;
+    const OuterFlowModel serial(c, boxContour(2.0, 1.0));
+    c.setup_threads = 2;
+    const OuterFlowModel two(c, boxContour(2.0, 1.0));
+    int differing = 0;
+    for (int k = 0; k <= serial.memorySteps(); ++k)
+      differing += (serial.systemDipoleKernel(k) != two.systemDipoleKernel(k)) +
+                   (serial.sourceKernel(k) != two.sourceKernel(k));
+    EXPECT_EQ(differing, 0) << (bspline ? "B-splines" : "constant panels");
+    std::printf("[ MEASURED ] %s: %d lags, kernels on 1 and 2 threads differ in %d blocks\n",
+                bspline ? "B-splines with the lid" : "constant panels", serial.memorySteps(),
+                differing);
+  }
+}
+
 TEST(OuterFlow, RankinePanelIntegralsMatchQuadrature) {
   // Reference: composite 200 × 10-point Gauss of ln r and ∂ln r/∂n_Q along the panel.
   const Eigen::Vector2d a(0.3, -0.2), b(-0.4, -0.9);

@@ -5,6 +5,7 @@
 
 #include "sloshing_vessel_sim/core/bem/quadrature.hpp"
 #include "sloshing_vessel_sim/core/common/constants.hpp"
+#include "sloshing_vessel_sim/core/common/parallel_for.hpp"
 #include "sloshing_vessel_sim/core/outer/bspline_hull_rankine.hpp"
 
 #include <Eigen/Dense>
@@ -526,10 +527,11 @@ void OuterFlowModel::assemble() {
   if (basis != nullptr) {
     // B-splines: the source kernels of every lag act on b's values.
     const Eigen::PartialPivLU<Eigen::MatrixXd> bt(Eigen::MatrixXd(basis->values.transpose()));
-    for (int k = 0; k <= memory_steps_; ++k) {
-      auto block = source_kernels_.middleCols(static_cast<Eigen::Index>(k) * n, n);
-      block = bt.solve(Eigen::MatrixXd(block.transpose())).transpose();
-    }
+    parallelFor(static_cast<std::size_t>(memory_steps_) + 1, config_.setup_threads,
+                [&](std::size_t k) {
+                  auto block = source_kernels_.middleCols(static_cast<Eigen::Index>(k) * n, n);
+                  block = bt.solve(Eigen::MatrixXd(block.transpose())).transpose();
+                });
   }
   applyMemoryWindow();
   // The hull block (constant: πI − D0, S0; B-splines: πB − D0, S0 B⁻¹), kept as
@@ -706,12 +708,14 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
       dy[static_cast<std::size_t>(i) * nq + q] = field(0, i) - kq.qy[q];
       ds[static_cast<std::size_t>(i) * nq + q] = field(1, i) + kq.qz[q];
     }
-  std::vector<TransientGreenValue> out(nq);
 
   // Lag-k time samples (s, weight) of ∫ hat_k(s) K(s) ds (lagSamples()), accumulated into the
-  // column blocks (dk, sk) of one lag, panels j0 … npan − 1 only.
-  std::vector<LagSample> samples;
-  auto accumulate = [&](double* dk, double* sk, int j0 = 0, int j1 = -1) {
+  // column blocks (dk, sk) of one lag, panels j0 … npan − 1 only. Every lag writes its own
+  // blocks with its own scratch, so the lags of each loop below are spread over the threads.
+  const int threads = config_.setup_threads;
+  auto accumulate = [&](const std::vector<LagSample>& samples, double* dk, double* sk, int j0 = 0,
+                        int j1 = -1) {
+    std::vector<TransientGreenValue> out(nq);
     accumulateKernels(kq, dy, ds, np, samples, dk, sk, j0, j1 < 0 ? npan : j1, &out);
   };
   // Lags up to fine_kernel_time_s: the product rule, Gauss in time against the hat.
@@ -729,25 +733,22 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
   // The lid's columns take lid_time_gauss_points (their kernel chirps, see below).
   const int lid_gauss = config_.lid_time_gauss_points;
   const bool split = nl > 0 && lid_gauss != config_.time_gauss_points;
-  for (int k = 0; k < first_sampled && k <= K; ++k) {
-    samples = lagSamples(config_, k);
+  const int product_lags = std::min(first_sampled, K + 1);
+  parallelFor(static_cast<std::size_t>(product_lags), threads, [&](std::size_t kk) {
+    const int k = static_cast<int>(kk);
     double* dk = dipole->data() + static_cast<std::size_t>(k) * np * nz;
     double* sk = source->data() + static_cast<std::size_t>(k) * np * n;
-    accumulate(dk, sk, 0, split ? ns : npan);
-    if (split) {
-      samples = lagSamples(config_, k, true, lid_gauss);
-      accumulate(dk, sk, ns);
-    }
-  }
+    accumulate(lagSamples(config_, k), dk, sk, 0, split ? ns : npan);
+    if (split) accumulate(lagSamples(config_, k, true, lid_gauss), dk, sk, ns);
+  });
   if (first_sampled > K) return;
   const int raw_count = K + 3 - first_sampled;  // lags first_sampled − 1 … K + 1
   Eigen::MatrixXd raw_d = Eigen::MatrixXd::Zero(np, static_cast<Eigen::Index>(nz) * raw_count);
   Eigen::MatrixXd raw_s = Eigen::MatrixXd::Zero(np, static_cast<Eigen::Index>(n) * raw_count);
-  for (int r = 0; r < raw_count; ++r) {
-    samples.assign(1, LagSample{(first_sampled - 1 + r) * dt, 1.0});
-    accumulate(raw_d.data() + static_cast<std::size_t>(r) * np * nz,
-               raw_s.data() + static_cast<std::size_t>(r) * np * n);
-  }
+  parallelFor(static_cast<std::size_t>(raw_count), threads, [&](std::size_t r) {
+    accumulate({LagSample{(first_sampled - 1 + static_cast<int>(r)) * dt, 1.0}},
+               raw_d.data() + r * np * nz, raw_s.data() + r * np * n);
+  });
   for (int k = first_sampled; k <= K; ++k) {
     const int r = k - first_sampled + 1;
     const Eigen::Index cd = nz, cs = n;
@@ -767,12 +768,13 @@ void OuterFlowModel::memoryKernels(const Eigen::Matrix2Xd& field, Eigen::MatrixX
   // product rule it decays). With 3 Gauss points long memories still grew at coarse steps (the
   // 46 m section at 0.25-0.3 sqrt(B_wp/g) from 70 sqrt(B_wp/g); 4 were enough at 100, 5 at 150).
   if (nl == 0) return;
-  for (int k = first_sampled; k <= K; ++k) {
+  parallelFor(static_cast<std::size_t>(K + 1 - first_sampled), threads, [&](std::size_t kk) {
+    const int k = first_sampled + static_cast<int>(kk);
     double* dk = dipole->data() + static_cast<std::size_t>(k) * np * nz;
     std::fill(dk + static_cast<std::size_t>(n) * np, dk + static_cast<std::size_t>(nz) * np, 0.0);
-    samples = lagSamples(config_, k, true, lid_gauss);
-    accumulate(dk, source->data() + static_cast<std::size_t>(k) * np * n, ns);
-  }
+    accumulate(lagSamples(config_, k, true, lid_gauss), dk,
+               source->data() + static_cast<std::size_t>(k) * np * n, ns);
+  });
 }
 
 Eigen::Ref<const Eigen::MatrixXd> OuterFlowModel::dipoleKernel(int k) const {

@@ -360,6 +360,7 @@ VesselScenario loadVesselScenario(ParamSource& p, double g, double time_step_s,
   loadMooringAndWrench(p, &s, errors);
   s.coupling = loadCoupling(p, errors);
   const bool has_hull = loadSea(p, g, time_step_s, &s, errors);
+  s.sea.outer.setup_threads = s.coupling.threads;  // the kernels on the stages' threads
   const OuterFlowConfig& of = s.sea.outer;
   if (s.outer_flow_enabled) {
     if (!has_hull) errors.add("body.hull", "is required when outer_flow.enabled is true");

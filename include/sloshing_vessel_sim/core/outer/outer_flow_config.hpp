@@ -54,6 +54,9 @@ struct OuterFlowConfig {
   /// (WettedMeshOptions::max_turn_rad); a polygon of corners (a sharp box) is unaffected.
   double max_panel_turn_rad = 0.0;
   int space_gauss_points = 4;  ///< Gauss–Legendre points per panel for F, [1, 16]
+  /// Threads that build the memory kernels (each lag on its own: the same kernels on any
+  /// number), ≤ 0 one per core. Not a scenario key: a vessel takes `coupling.threads`.
+  int setup_threads = 1;
   /// Gauss points per half hat-interval in the lag integral for lags ≤ fine_kernel_time_s,
   /// [1, 8]; beyond, the hat-weighted integral from samples at the lag and its neighbours
   /// with the hat's second moment, Δt [K_k + (K_{k+1} − 2K_k + K_{k−1})/12] (docs §5.5).
