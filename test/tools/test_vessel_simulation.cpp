@@ -34,6 +34,14 @@ std::vector<double> trajectory(VesselSimulation* sim, int n) {
   return out;
 }
 
+// Largest |a_i − b_i| over the common length.
+double largestDifference(const std::vector<double>& a, const std::vector<double>& b) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+    worst = std::max(worst, std::abs(a[i] - b[i]));
+  return worst;
+}
+
 TEST(VesselSimulation, CheckpointRestoreAndResetReproduceTheRunExactly) {
   for (const char* name : {"default", "prescribed_tank"}) {
     VesselSimulation sim(shipped(name));
@@ -44,9 +52,7 @@ TEST(VesselSimulation, CheckpointRestoreAndResetReproduceTheRunExactly) {
     sim.restore(*cp);
     EXPECT_DOUBLE_EQ(sim.time(), t_cp);
     const std::vector<double> b = trajectory(&sim, 30);
-    double worst = 0.0;
-    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
-      worst = std::max(worst, std::abs(a[i] - b[i]));
+    const double worst = largestDifference(a, b);
     EXPECT_TRUE(a == b) << name << ": restored run differs by up to " << worst;
     sim.reset();
     EXPECT_DOUBLE_EQ(sim.time(), 0.0);
@@ -63,14 +69,19 @@ ScenarioConfig shippedWith(const std::string& name, const std::vector<std::strin
   return loadScenarioConfig(p);
 }
 
+// A shipped scenario with a coarse hull and a short memory (a short set-up, for tests of the
+// coupling rather than the outer flow), then `sets`.
+ScenarioConfig coarseShipped(const std::string& name, const std::vector<std::string>& sets) {
+  std::vector<std::string> all = {"outer_flow.max_panel_length=0.2", "outer_flow.memory_length=12"};
+  all.insert(all.end(), sets.begin(), sets.end());
+  return shippedWith(name, all);
+}
+
 TEST(VesselSimulation, StagesOnTwoThreadsReproduceTheSerialRunBitForBit) {
   // coupling.threads 2 evaluates each tank and the sea (hull loads, the outer flow's memory sum)
   // of a stage concurrently; each item writes its own results, summed in a fixed order, so the
   // run must equal the serial one to the last bit: two side tanks with a pump transfer under
-  // mode decomposition, and the one-tank barge under ISITIMFB with the cross-check. A coarse
-  // hull and a short memory keep the set-up short (the coupling is what is tested).
-  const std::vector<std::string> coarse = {"outer_flow.max_panel_length=0.2",
-                                           "outer_flow.memory_length=12"};
+  // mode decomposition, and the one-tank barge under ISITIMFB with the cross-check.
   struct Case {
     const char* name;
     std::vector<std::string> sets;
@@ -82,17 +93,14 @@ TEST(VesselSimulation, StagesOnTwoThreadsReproduceTheSerialRunBitForBit) {
   for (const Case& c : cases) {
     std::vector<std::vector<double>> runs;
     for (const char* threads : {"1", "2"}) {
-      std::vector<std::string> sets = coarse;
-      sets.insert(sets.end(), c.sets.begin(), c.sets.end());
+      std::vector<std::string> sets = c.sets;
       sets.push_back(std::string("coupling.threads=") + threads);
-      VesselSimulation sim(shippedWith(c.name, sets));
+      VesselSimulation sim(coarseShipped(c.name, sets));
       std::vector<double> r = trajectory(&sim, c.steps);
       for (const auto& l : sim.loads()) r.insert(r.end(), l.second.data(), l.second.data() + 3);
       runs.push_back(r);
     }
-    double worst = 0.0;
-    for (std::size_t i = 0; i < runs[0].size() && i < runs[1].size(); ++i)
-      worst = std::max(worst, std::abs(runs[0][i] - runs[1][i]));
+    const double worst = largestDifference(runs[0], runs[1]);
     EXPECT_TRUE(runs[0] == runs[1]) << c.name << ": two threads differ by up to " << worst;
     std::printf("[ MEASURED ] %s, %d steps: 1 vs 2 stage threads differ by %g (%zu values)\n",
                 c.name, c.steps, worst, runs[0].size());
@@ -105,8 +113,6 @@ TEST(VesselSimulation, OutputRowsDoNotChangeTheRun) {
   // takes the tanks' solutions from it. None of that may move the run: the same steps with a
   // row after every step and with none must agree to the last bit (porous walls, whose
   // leakage lags one stage, in both cases; a pump transfer; ISITIMFB's guess).
-  const std::vector<std::string> coarse = {"outer_flow.max_panel_length=0.2",
-                                           "outer_flow.memory_length=12"};
   struct Case {
     const char* name;
     std::vector<std::string> sets;
@@ -114,10 +120,8 @@ TEST(VesselSimulation, OutputRowsDoNotChangeTheRun) {
   const std::vector<Case> cases = {{"two_side_tanks", {"control.transfer.0.start=0.5"}},
                                    {"default", {"coupling.method=isitimfb", "waves.height=0.1"}}};
   for (const Case& c : cases) {
-    std::vector<std::string> sets = coarse;
-    sets.insert(sets.end(), c.sets.begin(), c.sets.end());
-    VesselSimulation quiet(shippedWith(c.name, sets));
-    VesselSimulation rows(shippedWith(c.name, sets));
+    VesselSimulation quiet(coarseShipped(c.name, c.sets));
+    VesselSimulation rows(coarseShipped(c.name, c.sets));
     std::vector<double> a, b;
     for (int i = 0; i < 40; ++i) {
       a = trajectory(&quiet, 1);
@@ -126,9 +130,7 @@ TEST(VesselSimulation, OutputRowsDoNotChangeTheRun) {
       for (int k = 0; k < rows.numTanks(); ++k) rows.tankDiagnosticsAfterLoads(k);
       if (a != b) break;
     }
-    double worst = 0.0;
-    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
-      worst = std::max(worst, std::abs(a[i] - b[i]));
+    const double worst = largestDifference(a, b);
     EXPECT_TRUE(a == b) << c.name << ": a row after every step moves the run by " << worst
                         << " by t = " << rows.time() << " s";
     std::printf("[ MEASURED ] %s, 40 steps: with and without output rows differ by %g\n", c.name,
