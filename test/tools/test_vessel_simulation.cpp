@@ -220,6 +220,28 @@ TEST(VesselSimulation, BadInputIsRefusedAndChangesNothing) {
 // The body-axes wrench is turned by the roll and added to the earth-axes one: at α = 0.2 rad,
 // F_E = R_EB(α) F_B with R_EB = [cos α, −sin α; sin α, cos α] (docs/notation.md: positive roll
 // turns +y towards +z), the moment unchanged; reset() zeroes it.
+TEST(VesselSimulation, AHullTooCoarseForTheLidNamesTheKeyToChange) {
+  // Hull panels of 0.3 m on the default 3 m barge leave the extended lid's interior points too
+  // close to the hull. The error names what the scenario can change (not the model's internal
+  // lid fields) and the two ways out, each of which then builds.
+  try {
+    VesselSimulation sim(shippedWith("default", {"outer_flow.max_panel_length=0.3"}));
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.errors().size(), 1u) << e.what();
+    const std::string& m = e.errors()[0];
+    EXPECT_EQ(m.rfind("outer_flow.max_panel_length: ", 0), 0u) << m;
+    EXPECT_NE(m.find("interior points are closer than"), std::string::npos) << m;
+    EXPECT_NE(m.find("outer_flow.irregular_frequency_removal: none"), std::string::npos) << m;
+    std::printf("[ MEASURED ] %s\n", m.c_str());
+  }
+  EXPECT_NO_THROW(VesselSimulation(shippedWith(
+      "default", {"outer_flow.max_panel_length=0.3", "outer_flow.irregular_frequency_removal=none",
+                  "outer_flow.memory_length=12"})));
+  EXPECT_NO_THROW(VesselSimulation(
+      shippedWith("default", {"outer_flow.max_panel_length=0.2", "outer_flow.memory_length=12"})));
+}
+
 TEST(VesselSimulation, BodyAxesControlWrenchTurnsWithTheRoll) {
   ScenarioConfig sc = shipped("default");
   sc.vessel.body.initial = Eigen::Vector3d(0.0, 0.0, 0.2);

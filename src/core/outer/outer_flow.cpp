@@ -28,7 +28,7 @@ constexpr double kLidPanelFactor = 1.5;
 
 OuterPanels makeOuterPanels(const std::vector<Eigen::Vector2d>& c, const OuterFlowConfig& cfg) {
   ConfigErrors e;
-  const std::string key = "outer.mean_contour";
+  const std::string key = "outer_flow.mean_contour";
   if (c.size() < 2) {
     e.add(key, "needs at least 2 nodes, got " + std::to_string(c.size()));
     e.throwIfAny();
@@ -133,7 +133,7 @@ OuterFlowModel::OuterFlowModel(const OuterFlowConfig& config,
                  ? config.gravity_m_s2
                  : TransientGreenFunction::kStandardGravity) {
   ConfigErrors e;
-  config_.validate("outer", e);
+  config_.validate("outer_flow", e);
   e.throwIfAny();
   panels_ = makeOuterPanels(contour_E, config_);
   buildElements();
@@ -160,10 +160,14 @@ void OuterFlowModel::placeLid(const std::vector<Eigen::Vector2d>& c) {
   // the middle `lid_fraction` of the waterplane; every point lies inside the body.
   ConfigErrors e;
   const double h = panels_.length_m.maxCoeff();  // the longest hull panel
+  // What a scenario can change when the lid does not fit: the hull panels' length, or no lid.
+  const std::string remedy =
+      "; shorten the hull panels (outer_flow.max_panel_length; the longest is " + formatValue(h) +
+      " m) or set outer_flow.irregular_frequency_removal: none (docs/outer_flow.md §5.4)";
   const double y_plus = c.front().x(), y_minus = c.back().x(), breadth = y_plus - y_minus;
   if (!(breadth > 0.0)) {
-    e.add("outer.mean_contour", "extended_lid needs the +y waterline point first (breadth " +
-                                    formatValue(breadth) + " m)");
+    e.add("outer_flow.mean_contour", "extended_lid needs the +y waterline point first (breadth " +
+                                         formatValue(breadth) + " m)");
     e.throwIfAny();
   }
   const double g = green_.gravity();
@@ -195,10 +199,11 @@ void OuterFlowModel::placeLid(const std::vector<Eigen::Vector2d>& c) {
     lo = std::max(best_lo, y_minus) + clearance;
     hi = std::min(best_hi, y_plus) - clearance;
     if (!(hi - lo > 0.0)) {
-      e.add("outer.lid_fraction",
-            "no room for the lid and its interior points at depth " + formatValue(d) +
-                " m with clearance " + formatValue(clearance) +
-                " m from the hull; increase lid_fraction or reduce lid_point_depth_factor");
+      e.add("outer_flow.lid_fraction",
+            "value " + formatValue(config_.lid_fraction) +
+                " leaves no room for the extended lid and its interior points at depth " +
+                formatValue(d) + " m with clearance " + formatValue(clearance) +
+                " m from the hull; increase it" + remedy);
       e.throwIfAny();
     }
     m = config_.lid_panels > 0
@@ -207,10 +212,13 @@ void OuterFlowModel::placeLid(const std::vector<Eigen::Vector2d>& c) {
     hl = (hi - lo) / m;
   }
   if (hl < h) {
-    e.add("outer.lid_panels",
-          std::to_string(m) + " lid panels of " + formatValue(hl) +
-              " m are shorter than the longest hull panel (" + formatValue(h) +
-              " m): the extended step is then unstable (docs/outer_flow.md §5.4)");
+    const std::string what = std::to_string(m) + " lid panels of " + formatValue(hl) +
+                             " m are shorter than the longest hull panel (" + formatValue(h) +
+                             " m): the extended step is then unstable";
+    if (config_.lid_panels > 0)
+      e.add("outer_flow.lid_panels", "value " + std::to_string(m) + ": " + what);
+    else
+      e.add("outer_flow.max_panel_length", "the waterplane leaves room for " + what + remedy);
     e.throwIfAny();
   }
   const double d = config_.lid_point_depth_factor * hl;
@@ -229,20 +237,26 @@ void OuterFlowModel::placeLid(const std::vector<Eigen::Vector2d>& c) {
     interior_points_.col(j) << lid_.centre_E(0, j), -d;
   }
   // On a sloping hull the horizontal clearance is not the distance: check it.
+  int too_close = 0;
+  std::string first;
   for (int k = 0; k < m; ++k) {
     const Eigen::Vector2d q = interior_points_.col(k);
     for (int j = 0; j < panels_.size(); ++j) {
       const Eigen::Vector2d a = panels_.start_E.col(j), dd = panels_.end_E.col(j) - a;
       const double u = std::clamp((q - a).dot(dd) / dd.squaredNorm(), 0.0, 1.0);
       if ((q - a - u * dd).norm() < 0.5 * h) {
-        e.add("outer.lid_point_depth_factor", "interior point " + std::to_string(k) + " at (" +
-                                                  formatValue(q.x()) + ", " + formatValue(q.y()) +
-                                                  ") m is closer than " + formatValue(0.5 * h) +
-                                                  " m to hull panel " + std::to_string(j));
+        if (too_close++ == 0)
+          first = "point " + std::to_string(k) + " at (" + formatValue(q.x()) + ", " +
+                  formatValue(q.y()) + ") m to hull panel " + std::to_string(j);
         break;
       }
     }
   }
+  if (too_close > 0)
+    e.add("outer_flow.max_panel_length",
+          std::to_string(too_close) + " of the extended lid's " + std::to_string(m) +
+              " interior points are closer than " + formatValue(0.5 * h) +
+              " m (half the longest hull panel) to the hull (the first: " + first + ")" + remedy);
   e.throwIfAny();
 }
 
