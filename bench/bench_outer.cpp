@@ -13,6 +13,9 @@
 //                           the uniform tail then adds a scalar sum of n − K terms (two log1p
 //                           each) per step, which a long run pays.
 //   BM_OuterStepSingle/N/K  BM_OuterStep with memory_precision kSingle.
+//   BM_OuterStepVessel/N/K  BM_OuterStep with the vessel defaults (vesselOuterFlowDefaults():
+//                           quadratic B-spline elements, the extended lid, the Bohman window,
+//                           single precision) on N spans; kernels built on every core.
 //   BM_OuterSetup/N/K       OuterFlowModel construction (Rankine matrices, LU, memory kernels).
 //   BM_PosedStepSystem/N    OuterFlowModel::posedStepSystem() of the same box with the extended
 //                           lid (vessel default) for panels translated by a sway: the per-stage
@@ -53,9 +56,14 @@ constexpr int kRestoreEvery = 32;
 
 double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
-svs::OuterFlowConfig benchConfig(int panels, int memory_steps, bool single) {
-  svs::OuterFlowConfig c;
-  if (single) c.memory_precision = svs::MemoryPrecision::kSingle;
+// The model variants the step benchmarks time.
+enum Variant { kDouble = 0, kSingle = 1, kVessel = 2 };
+
+svs::OuterFlowConfig benchConfig(int panels, int memory_steps, int variant) {
+  svs::OuterFlowConfig c =
+      variant == kVessel ? svs::vesselOuterFlowDefaults() : svs::OuterFlowConfig();
+  if (variant == kSingle) c.memory_precision = svs::MemoryPrecision::kSingle;
+  if (variant == kVessel) c.setup_threads = 0;  // the build is not timed
   c.time_step_s = kDt;
   c.memory_length_s = memory_steps * kDt;
   c.max_panel_length_m = 4.0 / panels;
@@ -66,11 +74,11 @@ std::vector<Eigen::Vector2d> box() { return {{1.0, 0.0}, {1.0, -1.0}, {-1.0, -1.
 
 // Models are shared between the repeated calls of a step benchmark (setup takes 0.1–3 s).
 std::shared_ptr<const svs::OuterFlowModel> cachedModel(int panels, int memory_steps,
-                                                       bool single = false) {
-  static std::map<std::tuple<int, int, bool>, std::shared_ptr<const svs::OuterFlowModel>> cache;
-  auto& m = cache[{panels, memory_steps, single}];
+                                                       int variant = kDouble) {
+  static std::map<std::tuple<int, int, int>, std::shared_ptr<const svs::OuterFlowModel>> cache;
+  auto& m = cache[{panels, memory_steps, variant}];
   if (!m)
-    m = std::make_shared<const svs::OuterFlowModel>(benchConfig(panels, memory_steps, single),
+    m = std::make_shared<const svs::OuterFlowModel>(benchConfig(panels, memory_steps, variant),
                                                     box());
   return m;
 }
@@ -88,15 +96,15 @@ void warm(svs::OuterFlowStepper& st, int steps) {
 // A stepper after `steps` steps from rest; built from the longest cached run of the same model
 // (warming to n costs O(n²) tail terms, ~10 s at n = 20000).
 const svs::OuterFlowStepper& warmedStepper(int panels, int memory_steps, int steps,
-                                           bool single = false) {
-  static std::map<std::tuple<int, int, int, bool>, svs::OuterFlowStepper> cache;
-  const auto key = std::make_tuple(panels, memory_steps, steps, single);
+                                           int variant = kDouble) {
+  static std::map<std::tuple<int, int, int, int>, svs::OuterFlowStepper> cache;
+  const auto key = std::make_tuple(panels, memory_steps, steps, variant);
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
-  svs::OuterFlowStepper st(cachedModel(panels, memory_steps, single));
+  svs::OuterFlowStepper st(cachedModel(panels, memory_steps, variant));
   for (const auto& [k, s] : cache)
     if (std::get<0>(k) == panels && std::get<1>(k) == memory_steps && std::get<2>(k) <= steps &&
-        std::get<3>(k) == single && s.steps() > st.steps())
+        std::get<3>(k) == variant && s.steps() > st.steps())
       st = s;
   warm(st, steps);
   return cache.emplace(key, st).first->second;
@@ -125,7 +133,7 @@ void setCounters(benchmark::State& state, const svs::OuterFlowModel& m, double t
 // Times steps from `start` on, restoring `start` (untimed) every kRestoreEvery steps so that the
 // step count, and with it the uniform-tail length, stays within kRestoreEvery of start's.
 void timeSteps(benchmark::State& state, const svs::OuterFlowStepper& start, int memory_steps,
-               bool single = false) {
+               int variant = kDouble) {
   svs::OuterFlowStepper st = start;
   double tail_terms = 0;
   int since_restore = 0;
@@ -138,7 +146,7 @@ void timeSteps(benchmark::State& state, const svs::OuterFlowStepper& start, int 
     }
     timedStep(st, memory_steps, tail_terms);
   }
-  setCounters(state, *cachedModel(static_cast<int>(state.range(0)), memory_steps, single),
+  setCounters(state, *cachedModel(static_cast<int>(state.range(0)), memory_steps, variant),
               tail_terms);
 }
 
@@ -154,10 +162,20 @@ BENCHMARK(BM_OuterStep)
 // The same step with outer.memory_precision = kSingle (lag weights and histories in float).
 void BM_OuterStepSingle(benchmark::State& state) {
   const int panels = static_cast<int>(state.range(0)), K = static_cast<int>(state.range(1));
-  timeSteps(state, warmedStepper(panels, K, K + 1, true), K, true);
+  timeSteps(state, warmedStepper(panels, K, K + 1, kSingle), K, kSingle);
 }
 BENCHMARK(BM_OuterStepSingle)
     ->ArgsProduct({{40, 80}, {200, 400}})
+    ->Unit(benchmark::kMicrosecond)
+    ->ComputeStatistics("min", minimum);
+
+// The same step with the vessel defaults (B-splines, lid, window, single precision).
+void BM_OuterStepVessel(benchmark::State& state) {
+  const int panels = static_cast<int>(state.range(0)), K = static_cast<int>(state.range(1));
+  timeSteps(state, warmedStepper(panels, K, K + 1, kVessel), K, kVessel);
+}
+BENCHMARK(BM_OuterStepVessel)
+    ->ArgsProduct({{20, 40, 80}, {200, 400}})
     ->Unit(benchmark::kMicrosecond)
     ->ComputeStatistics("min", minimum);
 

@@ -40,9 +40,15 @@ void BM_TankStageWithLoads(benchmark::State& state) {
   const int markers = static_cast<int>(state.range(0));
   svs::TankFlow flow(benchTank(markers), 9.80665);
   const svs::TankState s = flow.calmState();
-  const svs::TankFrame frame(benchMotion().at(2.0), flow.config().position_B);
+  // Two poses in turn: TankFlow::evaluate returns the last stage's result for bitwise the same
+  // inputs, and every timed stage must be solved.
+  const svs::TankFrame frames[2] = {
+      svs::TankFrame(benchMotion().at(2.0), flow.config().position_B),
+      svs::TankFrame(benchMotion().at(2.01), flow.config().position_B)};
   svs::TankStateRate rate;
+  int i = 0;
   for (auto _ : state) {
+    const svs::TankFrame& frame = frames[i++ & 1];
     flow.evaluate(s, frame, &rate);
     benchmark::DoNotOptimize(flow.loads(frame));
   }
