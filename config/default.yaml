@@ -54,7 +54,8 @@ outer_flow:
   # memory_length: kept memory [s] ([time_step, 1e5]); unset: 70 sqrt(B_wp/g) (38.7 s here),
   # the 1/t tail beyond is exact and memory_window (bohman | none) tapers the rest passively
   # (docs/outer_flow.md §4.1)
-  # max_panel_length: hull panels no longer than this [m] ((0, 1e3]); unset: the upright wetted
+  # max_panel_length: each contour side in ceil(length / this) panels [m] ((0, 1e3]; the
+  # longest is up to 1 + c (pi/2 - 1) times it at panel_clustering c); unset: the upright wetted
   # contour over 40 (0.105 m here), within 1 % of a converged run (docs/outer_flow.md §10)
   # hull_elements: quadratic_bspline | constant; unset: B-splines (constant panels with
   # second_order_loads). panel_clustering: 0 uniform .. 1 cosine towards corners and waterline
