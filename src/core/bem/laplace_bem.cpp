@@ -261,15 +261,22 @@ constexpr int kCachedPieces = (1 << (kCachedDepth + 1)) - 2;
 
 int pieceStride(int ng, int max_order) { return (5 + max_order) * ng + 5; }
 
-// A row work space for `spans` spans, ng Gauss points and nq coefficients (all blocks unfilled).
-void allocateRowScratch(const LaplaceBemData* d, int spans, int ng, int nq, BemRowScratch* sc) {
+// A row work space for d's spans, ng Gauss points and nq coefficients (all blocks unfilled).
+void allocateRowScratch(const LaplaceBemData& d, int ng, int nq, BemRowScratch* sc) {
+  const std::size_t spans = static_cast<std::size_t>(d.span_info.cols());
   sc->row_g.setZero(nq);
   sc->row_h.setZero(nq);
-  sc->level_cache.assign(static_cast<std::size_t>(d->level_total), 0.0);
-  sc->level_valid.assign(static_cast<std::size_t>(spans) * (ng + 1), 0);
-  sc->piece_cache.assign(
-      static_cast<std::size_t>(spans) * kCachedPieces * pieceStride(ng, d->piece_max_order), 0.0);
-  sc->piece_valid.assign(static_cast<std::size_t>(spans) * kCachedPieces, 0);
+  sc->level_cache.assign(static_cast<std::size_t>(d.level_total), 0.0);
+  sc->level_valid.assign(spans * (ng + 1), 0);
+  sc->piece_cache.assign(spans * kCachedPieces * pieceStride(ng, d.piece_max_order), 0.0);
+  sc->piece_valid.assign(spans * kCachedPieces, 0);
+}
+
+// Panels integrated in one or more rows: (singular, near-singular, deepest bisection).
+using PanelCounts = std::array<int, 3>;
+
+void addCounts(const PanelCounts& part, PanelCounts* into) {
+  *into = {(*into)[0] + part[0], (*into)[1] + part[1], std::max((*into)[2], part[2])};
 }
 
 // Near-singular panels (docs/bem.md §4.3): bisect [a, b] in the parameter until the distance
@@ -498,7 +505,7 @@ LaplaceBemData::LaplaceBemData(const LaplaceBemModel& model) {
   level_total = total;
   piece_max_order = max_order;
   row_scratch.resize(1);
-  allocateRowScratch(this, spans, ng, nq, &row_scratch[0]);
+  allocateRowScratch(*this, ng, nq, &row_scratch[0]);
   for (int s = 0; s < model.numSegments(); ++s)
     for (int k = 0; k + 1 < model.numNodes(s); ++k) row_nodes.push_back({s, k});
   row_counts.assign(np, {0, 0, 0});
@@ -816,10 +823,6 @@ void compatibilityCornerRows(const LaplaceBemModel& model, const BoundaryMesh& m
   }
 }
 
-}  // namespace
-
-namespace {
-
 // Collocation row k of segment s (node k; the last node of a segment is the next one's first)
 // into G and h_coef, with the scratch's accumulators and Gauss blocks; its counts go to
 // data->row_counts / self_row_counts. Reads the span data, writes only this row: rows can be
@@ -847,8 +850,7 @@ void assembleRow(const LaplaceBemModel& model, const BoundaryMesh& mesh, Laplace
   // Where x lies on the boundary: node k of s, and for a corner also the end of prev.
   const int on_segment[2] = {s, k == 0 ? prev : -1};
   const double on_param[2] = {mesh.curve(s).nodeParameters()(k), mesh.curve(prev).parameterEnd()};
-  std::array<int, 3> self = {0, 0, 0};
-  std::array<int, 3> total = {0, 0, 0};
+  PanelCounts self = {0, 0, 0}, total = {0, 0, 0};
   for (int s2 = 0; s2 < ns; ++s2) {
     const BsplineCurve& curve = mesh.curve(s2);
     const int off = model.qOffset(s2);
@@ -861,9 +863,9 @@ void assembleRow(const LaplaceBemModel& model, const BoundaryMesh& mesh, Laplace
     }
     report = BemAssemblyReport();
     integrateSegmentIntoRow(data, curve, s2, off, on_segment, on_param, far_levels, ctx);
-    const std::array<int, 3> part = {report.singular_panels, report.near_singular_panels,
-                                     report.max_depth_reached};
-    total = {total[0] + part[0], total[1] + part[1], std::max(total[2], part[2])};
+    const PanelCounts part = {report.singular_panels, report.near_singular_panels,
+                              report.max_depth_reached};
+    addCounts(part, &total);
     if (s2 == s) {
       data->self_g[s].row(k) = sc->row_g.segment(off, nn).transpose();
       data->self_h[s].row(k) = sc->row_h.segment(off, nn).transpose();
@@ -893,8 +895,7 @@ void assembleRows(const LaplaceBemModel& model, const BoundaryMesh& mesh, Laplac
     const std::size_t had = data->row_scratch.size();
     data->row_scratch.resize(static_cast<std::size_t>(slots));
     for (std::size_t t = had; t < data->row_scratch.size(); ++t)
-      allocateRowScratch(data, static_cast<int>(data->span_info.cols()),
-                         model.config().gauss_points, model.numQ(), &data->row_scratch[t]);
+      allocateRowScratch(*data, model.config().gauss_points, model.numQ(), &data->row_scratch[t]);
   }
   tbb::parallel_for(tbb::blocked_range<int>(0, np, 4), [&](const tbb::blocked_range<int>& r) {
     // Inside a task no other task runs on this thread: its slot's scratch is its own.
@@ -918,27 +919,21 @@ BemAssemblyReport assembleInfluenceMatrices(const LaplaceBemModel& model, const 
   // The counts: every row's, with each reused self block's stored counts in place of its own
   // (zero: not integrated), and the recomputed self blocks' stored for the next assembly.
   const int ns = model.numSegments();
+  PanelCounts counts = {0, 0, 0};
   for (int s = 0; s < ns; ++s) {
-    auto& c = data->self_report[s];
+    PanelCounts& c = data->self_report[s];
     if (data->segment_cached[s]) {
-      report.singular_panels += c[0];
-      report.near_singular_panels += c[1];
-      report.max_depth_reached = std::max(report.max_depth_reached, c[2]);
+      addCounts(c, &counts);
       continue;
     }
     c = {0, 0, 0};
-    for (int k = 0; k + 1 < model.numNodes(s); ++k) {
-      const auto& r = data->self_row_counts[static_cast<std::size_t>(model.phiIndex(s, k))];
-      c[0] += r[0];
-      c[1] += r[1];
-      c[2] = std::max(c[2], r[2]);
-    }
+    for (int k = 0; k + 1 < model.numNodes(s); ++k)
+      addCounts(data->self_row_counts[static_cast<std::size_t>(model.phiIndex(s, k))], &c);
   }
-  for (const auto& r : data->row_counts) {
-    report.singular_panels += r[0];
-    report.near_singular_panels += r[1];
-    report.max_depth_reached = std::max(report.max_depth_reached, r[2]);
-  }
+  for (const PanelCounts& r : data->row_counts) addCounts(r, &counts);
+  report.singular_panels = counts[0];
+  report.near_singular_panels = counts[1];
+  report.max_depth_reached = counts[2];
 
   assembleSystem(model, mesh, data);
   if (cfg.mixed_corner == MixedCornerEquation::kCompatibility)

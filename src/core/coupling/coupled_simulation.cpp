@@ -158,16 +158,18 @@ void CoupledSimulation::evaluate(double t, const Eigen::Vector3d& q, const Eigen
   // Every tank and the sea (the acceleration-independent loads and, for mode decomposition, the
   // flows' affine loads) depend on the stage state alone: they are the runner's items (one
   // per tank, then the sea), each writing its own results, summed below in a fixed order.
-  Eigen::Vector3d rhs;
-  std::vector<AffineLoad> flow_affine(md ? flows_.size() : 0);
+  // Mode decomposition's affine loads: the tanks', then the flows' (the sea's item).
   const std::size_t nt = tanks_.size();
+  Eigen::Vector3d rhs;
+  std::vector<AffineLoad> affine(md ? nt + flows_.size() : 0);
   std::vector<char> tank_failed(nt, 0);  // one flag per item: no shared write
   const auto items = [&](std::size_t k) {
     if (k == nt) {
       rhs = body_.inertialAndWeightLoad(q[2], v[2]);
       for (const auto& l : loads_) rhs += l.second(t, m);
-      for (std::size_t f = 0; f < flow_affine.size(); ++f)
-        flow_affine[f] = flows_[f].second->affineLoad(t, m);
+      if (md)
+        for (std::size_t f = 0; f < flows_.size(); ++f)
+          affine[nt + f] = flows_[f].second->affineLoad(t, m);
     } else if (fallback_[k].active()) {
       // On the reduced model: the surface markers stand still within the step (they are
       // rebuilt from the modes after it); the load is the model's.
@@ -194,14 +196,12 @@ void CoupledSimulation::evaluate(double t, const Eigen::Vector3d& q, const Eigen
     throw;
   }
 
-  std::vector<AffineLoad> affine;
   Eigen::Vector3d a_md = Eigen::Vector3d::Zero(), a_it = Eigen::Vector3d::Zero();
   if (md) {
-    for (std::size_t k = 0; k < tanks_.size(); ++k)
-      affine.push_back(fallback_[k].active()
-                           ? reduced_affine_[k]
-                           : tanks_[k].loads(TankFrame(m, tanks_[k].config().position_B)));
-    affine.insert(affine.end(), flow_affine.begin(), flow_affine.end());
+    for (std::size_t k = 0; k < nt; ++k)
+      affine[k] = fallback_[k].active()
+                      ? reduced_affine_[k]
+                      : tanks_[k].loads(TankFrame(m, tanks_[k].config().position_B));
     a_md = solveModeDecomposition(m, rhs, &affine);
   }
   // ISITIMFB starts from the previous stage's acceleration (never from the mode-decomposition

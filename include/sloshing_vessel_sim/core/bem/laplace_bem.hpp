@@ -160,8 +160,6 @@ struct BemRowScratch {
   /// collocation points).
   std::vector<double> piece_cache;
   std::vector<unsigned char> piece_valid;
-  /// Counts of the rows this thread did in one assembly (summed after it).
-  int singular_panels = 0, near_singular_panels = 0, max_depth_reached = 0;
 };
 
 /// Scratch and results: everything the hot path touches, allocated once by the constructor.
